@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.22)
+project(swirl VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SWIRL_BUILD_TESTS "Build the test suite" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings for our own targets only (generated and third-party code is not ours).
+add_library(swirl_warnings INTERFACE)
+target_compile_options(swirl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+add_subdirectory(common)
+add_subdirectory(world)
+
+if(SWIRL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

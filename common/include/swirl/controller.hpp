@@ -1,0 +1,71 @@
+#pragma once
+// One agent's self-controller, eq. 18: u_i = ug_i + (ucr_i + uct_i) + uo_i.
+// It sees only what its own sensing ring S_i reports (eq. 4-6): nothing global, nothing about other agents' goals.
+
+#include "swirl/fields.hpp"
+
+#include <limits>
+#include <vector>
+
+namespace swirl {
+
+inline constexpr double kUnlimited = std::numeric_limits<double>::infinity();
+
+/// Everything that defines one agent. Lengths in metres, speeds in metres per second.
+struct AgentParams {
+  int id = 0;
+  double radius = 1.0;          ///< rho_i, eq. 1
+  double sensing_range = 1.5;   ///< width of the ring S_i beyond the body: rho'_i = radius + sensing_range (eq. 2)
+  double target_radius = 2.5;   ///< radius of the target zone T_i around the goal (eq. 3), >= rho'_i
+  Vec3 start = Vec3::Zero();
+  Vec3 goal = Vec3::Zero();     ///< C_i; for a constant PRF, the finish plane through C_i normal to the flow
+  WeightParams weight;
+  CrfParams crf;
+  PurposeParams purpose;
+  GuardParams guard;
+  bool cooperative = true;      ///< false: the CRF is ignored (Case 4's malfunctioning D2)
+  bool circulation = true;      ///< false: uct = 0 (Case 6 without circulation)
+  double max_speed = kUnlimited;  ///< |u| limit, applied last, after the sum of eq. 18 [m/s]
+};
+
+/// A neighbour seen in the ring (eq. 6): where it is relative to me and how big it is.
+struct NeighbourObservation {
+  Vec3 offset;    ///< x_j - x_i, world frame [m]
+  double radius;  ///< rho_j [m]
+};
+
+/// An obstacle boundary point seen in the ring (S_i intersect Gamma, eq. 4).
+struct BoundaryObservation {
+  Vec3 offset;  ///< p - x_i, p the nearest boundary point of one obstacle, world frame [m]
+  Vec3 normal;  ///< unit normal at p out of the obstacle [-]
+};
+
+/// What the world tells agent i at one step: its own ring, nothing else.
+struct Sensing {
+  std::vector<NeighbourObservation> neighbours;
+  std::vector<BoundaryObservation> boundary;
+};
+
+/// The control and the four terms it is made of, for recording. `u` is after the speed limit; the terms are before.
+struct Command {
+  Vec3 u = Vec3::Zero();
+  Vec3 ug = Vec3::Zero();   ///< PRF, eq. 11
+  Vec3 ucr = Vec3::Zero();  ///< radial CRF, eq. 15
+  Vec3 uct = Vec3::Zero();  ///< tangential CRF, eq. 16
+  Vec3 uo = Vec3::Zero();   ///< obstacle guard, eq. 28
+};
+
+/// A purpose field computed elsewhere (the harmonic field of eq. 13, issue 4). It replaces ug when given.
+class PurposeField {
+ public:
+  virtual ~PurposeField() = default;
+  /// ug at position x [m/s].
+  virtual Vec3 velocity(const Vec3& x) const = 0;
+};
+
+/// u_i of eq. 18 for agent `params` at position `x`, from its own sensing.
+/// `purpose_override`, when not null, supplies ug in place of `params.purpose`.
+Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& sensing,
+                       const PurposeField* purpose_override = nullptr);
+
+}  // namespace swirl

@@ -1,0 +1,34 @@
+#pragma once
+// The run directory: trajectories.csv and events.csv, append-only and flushed every step, and summary.json,
+// written at the end (and rewritten atomically, so a reader never sees half of it).
+
+#include "swirl/simulator.hpp"
+
+#include <cstdio>
+#include <string>
+
+namespace swirl {
+
+class RunRecorder : public StepObserver {
+ public:
+  /// Creates `directory` if needed and opens its files; throws std::runtime_error naming the path.
+  explicit RunRecorder(const std::string& directory);
+  ~RunRecorder() override;
+  RunRecorder(const RunRecorder&) = delete;
+  RunRecorder& operator=(const RunRecorder&) = delete;
+
+  void onStep(const WorldModel& world, const std::vector<Command>& commands_by_slot) override;
+  void onEvents(const std::vector<Event>& events) override;
+
+  /// Writes summary.json for the world as it is now.
+  void writeSummary(const WorldModel& world);
+
+  const std::string& directory() const { return directory_; }
+
+ private:
+  std::string directory_;
+  std::FILE* trajectories_ = nullptr;
+  std::FILE* events_ = nullptr;
+};
+
+}  // namespace swirl

@@ -1,0 +1,63 @@
+#pragma once
+// The scenario model: workspace, obstacles, agents and run settings, and its YAML loader.
+// Every key is documented with its unit in docs/scenarios.md.
+
+#include "swirl/controller.hpp"
+#include "swirl/geometry.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace swirl {
+
+enum class Integrator { Euler, RK4 };
+
+struct RunSettings {
+  double dt = 0.01;                  ///< time step [s]
+  double duration = 60.0;            ///< longest run [s]
+  Integrator integrator = Integrator::Euler;
+  double arrival_tolerance = 0.05;   ///< arrived when |x - C| <= this [m]
+  double deadlock_window = 10.0;     ///< deadlocked after this long without progress [s]
+  double deadlock_min_progress = 0.05;  ///< progress that counts: this much closer to the goal [m]
+  double curvature_min_speed = 0.01;    ///< curvature is measured only above this speed [m/s]
+};
+
+struct Scenario {
+  std::string name;
+  std::string source;           ///< the file it came from, for messages
+  int dimension = 2;            ///< 2 or 3; 2-D scenes live in the z = 0 plane
+  Vec3 workspace_min = Vec3::Constant(-10.0);
+  Vec3 workspace_max = Vec3::Constant(10.0);
+  std::vector<Obstacle> obstacles;
+  std::vector<AgentParams> agents;
+  RunSettings run;
+  std::vector<std::string> warnings;  ///< advice that does not stop the run (e.g. dt too coarse for delta)
+};
+
+/// Bad user input: names the file, the line, the field and the offending value.
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string file, int line, std::string field, std::string value, const std::string& message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  ///< 1-based; 0 when unknown
+  const std::string& field() const { return field_; }
+  const std::string& value() const { return value_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string field_;
+  std::string value_;
+};
+
+/// Reads and validates a scenario file. Throws ScenarioError.
+Scenario loadScenario(const std::string& path);
+
+/// Parses and validates scenario text; `source` names it in messages. Throws ScenarioError.
+Scenario parseScenario(const std::string& text, const std::string& source);
+
+/// The agent defaults used when a scenario leaves a key out.
+AgentParams defaultAgentParams();
+
+}  // namespace swirl

@@ -1,0 +1,41 @@
+#pragma once
+// The in-process simulator: every agent's controller called directly, on the shared WorldModel.
+
+#include "swirl/world_model.hpp"
+
+#include <vector>
+
+namespace swirl {
+
+/// Receives each recorded step. Row k holds the state at t_k and the command computed there.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual void onStep(const WorldModel& world, const std::vector<Command>& commands_by_slot) = 0;
+  virtual void onEvents(const std::vector<Event>& events) = 0;
+};
+
+class Simulator {
+ public:
+  /// Admits every agent of the scenario in file order.
+  explicit Simulator(const Scenario& scenario);
+
+  WorldModel& world() { return world_; }
+  const WorldModel& world() const { return world_; }
+
+  /// u_i of every moving agent at the current state, by slot.
+  void commands(std::vector<Command>& by_slot) const;
+
+  /// One step of run.dt with run.integrator. `first_stage`, if given, is the command at the current state.
+  void step(const std::vector<Command>* first_stage = nullptr);
+
+  /// Steps until every agent is settled or run.duration is reached, reporting to `observer` if not null.
+  void run(StepObserver* observer);
+
+ private:
+  void evaluate(const std::vector<Vec3>* positions_by_slot, std::vector<Command>& out) const;
+
+  WorldModel world_;
+};
+
+}  // namespace swirl

@@ -1,0 +1,107 @@
+#pragma once
+// The ground truth of a run: bodies, first-order integration (eq. 7: x' = u), contacts, statuses and the
+// per-agent measures. swirl_sim and swirl_world share it, which is why a lockstep run can match the
+// in-process run step for step. Time is passed in; nothing here reads a clock.
+
+#include "swirl/scenario.hpp"
+#include "swirl/sensing.hpp"
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace swirl {
+
+enum class AgentStatus { Active, Arrived, Failed, Left, Deadlocked, Rejected };
+const char* toString(AgentStatus status);
+
+/// Something that happened to one agent: join, admit, reject, leave, fail, arrive, deadlock.
+struct Event {
+  long step;
+  double time;  ///< [s]
+  int id;
+  std::string kind;
+  std::string detail;
+};
+
+struct AgentRecord {
+  AgentParams params;
+  Vec3 position = Vec3::Zero();
+  AgentStatus status = AgentStatus::Active;
+  bool frozen = false;  ///< a failed body left in place: it is sensed and collided with, but never moves
+  double arrival_time = std::numeric_limits<double>::quiet_NaN();  ///< when it last entered its goal zone [s]
+  double path_length = 0.0;    ///< [m]
+  double max_curvature = 0.0;  ///< max of d(tangent)/ds over the path, above the speed threshold [1/m]
+
+  // Progress bookkeeping for the deadlock detector.
+  double best_distance = std::numeric_limits<double>::infinity();
+  double best_time = 0.0;
+  Vec3 last_step = Vec3::Zero();
+  bool has_last_step = false;
+
+  /// In the workspace as a body (sensed, collided with).
+  bool present() const {
+    return status != AgentStatus::Left && status != AgentStatus::Rejected && (status != AgentStatus::Failed || frozen);
+  }
+  /// Driven by a controller.
+  bool moving() const { return present() && !frozen && status != AgentStatus::Failed; }
+};
+
+class WorldModel {
+ public:
+  explicit WorldModel(const Scenario& scenario);
+
+  /// Admits an agent if its start is inside the workspace and free of obstacles and bodies.
+  /// Returns its slot, or -1 with `reason` set; a refused agent is recorded as rejected.
+  int addAgent(const AgentParams& params, std::string* reason = nullptr);
+
+  /// The bodies present now, and the slot each came from. `positions_by_slot`, when given, replaces the
+  /// recorded positions (the intermediate stages of RK4).
+  void bodies(std::vector<Body>& out, std::vector<int>& slots, const std::vector<Vec3>* positions_by_slot = nullptr) const;
+
+  /// Ring sensing for every present agent, by slot (empty for the others), at the recorded positions or at
+  /// `positions_by_slot`.
+  void senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>* positions_by_slot = nullptr) const;
+
+  /// Advances by dt with the given velocity per slot (eq. 7, x += v dt; ignored for non-moving agents), then
+  /// updates contacts, statuses and measures, and time.
+  void step(const std::vector<Vec3>& velocity_by_slot, double dt);
+
+  /// Marks an agent failed (kept as a frozen body when `freeze`) or gone; records the event.
+  void markFailed(int slot, bool freeze, const std::string& detail);
+  void markLeft(int slot, const std::string& detail);
+
+  /// True when every agent is settled: arrived, deadlocked, failed, left or rejected.
+  bool settled() const;
+
+  const std::vector<AgentRecord>& agents() const { return agents_; }
+  const Scenario& scenario() const { return scenario_; }
+  long stepIndex() const { return step_; }
+  double time() const { return time_; }
+
+  /// Events since the last call.
+  std::vector<Event> takeEvents();
+
+  double minSeparation() const { return min_separation_; }  ///< min over pairs and steps of |xi-xj| - rho_i - rho_j
+  long overlaps() const { return overlaps_; }                ///< pair-steps with an overlap
+  double minObstacleClearance() const { return min_obstacle_clearance_; }
+  long obstacleOverlaps() const { return obstacle_overlaps_; }  ///< agent-obstacle pair-steps with an overlap
+
+ private:
+  void evaluateContacts();
+  void updateStatuses();
+  double distanceToGoal(const AgentRecord& a) const;
+  void emit(int id, std::string kind, std::string detail = {});
+
+  Scenario scenario_;
+  std::vector<AgentRecord> agents_;
+  std::vector<Event> events_;
+  long step_ = 0;
+  double time_ = 0.0;
+  double min_separation_ = std::numeric_limits<double>::infinity();
+  long overlaps_ = 0;
+  double min_obstacle_clearance_ = std::numeric_limits<double>::infinity();
+  long obstacle_overlaps_ = 0;
+};
+
+}  // namespace swirl

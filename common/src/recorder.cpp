@@ -1,0 +1,105 @@
+#include "swirl/recorder.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace swirl {
+namespace {
+
+std::FILE* openFile(const std::string& path, const char* header) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error(path + ": cannot be written: " + std::strerror(errno));
+  std::fputs(header, f);
+  std::fflush(f);
+  return f;
+}
+
+void put(std::FILE* f, const Vec3& v) { std::fprintf(f, ",%.17g,%.17g,%.17g", v.x(), v.y(), v.z()); }
+
+nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+RunRecorder::RunRecorder(const std::string& directory) : directory_(directory) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) throw std::runtime_error(directory + ": cannot be created: " + ec.message());
+  trajectories_ = openFile(directory + "/trajectories.csv",
+                           "step,time,id,status,x,y,z,vx,vy,vz,ugx,ugy,ugz,ucrx,ucry,ucrz,uctx,ucty,uctz,uox,uoy,uoz\n");
+  events_ = openFile(directory + "/events.csv", "step,time,id,event,detail\n");
+}
+
+RunRecorder::~RunRecorder() {
+  if (trajectories_) std::fclose(trajectories_);
+  if (events_) std::fclose(events_);
+}
+
+void RunRecorder::onStep(const WorldModel& world, const std::vector<Command>& commands_by_slot) {
+  const auto& agents = world.agents();
+  for (std::size_t s = 0; s < agents.size(); ++s) {
+    const AgentRecord& a = agents[s];
+    if (!a.present()) continue;
+    const Command c = s < commands_by_slot.size() && a.moving() ? commands_by_slot[s] : Command{};
+    std::fprintf(trajectories_, "%ld,%.17g,%d,%s", world.stepIndex(), world.time(), a.params.id, toString(a.status));
+    put(trajectories_, a.position);
+    put(trajectories_, c.u);
+    put(trajectories_, c.ug);
+    put(trajectories_, c.ucr);
+    put(trajectories_, c.uct);
+    put(trajectories_, c.uo);
+    std::fputc('\n', trajectories_);
+  }
+  std::fflush(trajectories_);
+}
+
+void RunRecorder::onEvents(const std::vector<Event>& events) {
+  for (const Event& e : events) {
+    std::string detail = e.detail;
+    for (char& ch : detail)
+      if (ch == '"') ch = '\'';
+    std::fprintf(events_, "%ld,%.17g,%d,%s,\"%s\"\n", e.step, e.time, e.id, e.kind.c_str(), detail.c_str());
+  }
+  std::fflush(events_);
+}
+
+void RunRecorder::writeSummary(const WorldModel& world) {
+  nlohmann::json agents = nlohmann::json::array();
+  for (const AgentRecord& a : world.agents()) {
+    agents.push_back({{"id", a.params.id},
+                      {"status", toString(a.status)},
+                      {"arrival_time", numberOrNull(a.arrival_time)},
+                      {"path_length", a.path_length},
+                      {"max_curvature", a.max_curvature},
+                      {"final_position", {a.position.x(), a.position.y(), a.position.z()}}});
+  }
+  const Scenario& sc = world.scenario();
+  nlohmann::json summary = {
+      {"scenario", sc.name},
+      {"dimension", sc.dimension},
+      {"integrator", sc.run.integrator == Integrator::Euler ? "euler" : "rk4"},
+      {"dt", sc.run.dt},
+      {"steps", world.stepIndex()},
+      {"time", world.time()},
+      {"agents", agents},
+      {"min_separation", numberOrNull(world.minSeparation())},
+      {"overlaps", world.overlaps()},
+      {"min_obstacle_clearance", numberOrNull(world.minObstacleClearance())},
+      {"obstacle_overlaps", world.obstacleOverlaps()},
+  };
+  const std::string path = directory_ + "/summary.json";
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error(tmp + ": cannot be written");
+    out << summary.dump(2) << "\n";
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace swirl

@@ -1,0 +1,69 @@
+#include "swirl/simulator.hpp"
+
+#include <cmath>
+
+namespace swirl {
+
+Simulator::Simulator(const Scenario& scenario) : world_(scenario) {
+  for (const AgentParams& a : scenario.agents) world_.addAgent(a);
+}
+
+void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector<Command>& out) const {
+  std::vector<Sensing> sensing;
+  world_.senseAll(sensing, positions_by_slot);
+  const auto& agents = world_.agents();
+  out.assign(agents.size(), Command{});
+  for (std::size_t s = 0; s < agents.size(); ++s) {
+    if (!agents[s].moving()) continue;
+    const Vec3& x = positions_by_slot ? (*positions_by_slot)[s] : agents[s].position;
+    out[s] = computeCommand(agents[s].params, x, sensing[s]);
+  }
+}
+
+void Simulator::commands(std::vector<Command>& by_slot) const { evaluate(nullptr, by_slot); }
+
+void Simulator::step(const std::vector<Command>* first_stage) {
+  const RunSettings& run = world_.scenario().run;
+  const double dt = run.dt;
+  std::vector<Command> k1;
+  if (first_stage) {
+    k1 = *first_stage;
+  } else {
+    evaluate(nullptr, k1);
+  }
+  const auto& agents = world_.agents();
+  const std::size_t n = agents.size();
+  std::vector<Vec3> velocity(n, Vec3::Zero());
+  if (run.integrator == Integrator::Euler) {
+    for (std::size_t s = 0; s < n; ++s) velocity[s] = k1[s].u;
+  } else {
+    // Classic RK4 on x' = u(X), every stage re-sensed at its own positions.
+    std::vector<Vec3> x(n);
+    std::vector<Command> k2, k3, k4;
+    const auto stage = [&](const std::vector<Command>& k, double h, std::vector<Command>& out) {
+      for (std::size_t s = 0; s < n; ++s) x[s] = agents[s].position + h * k[s].u;
+      evaluate(&x, out);
+    };
+    stage(k1, 0.5 * dt, k2);
+    stage(k2, 0.5 * dt, k3);
+    stage(k3, dt, k4);
+    for (std::size_t s = 0; s < n; ++s) velocity[s] = (k1[s].u + 2.0 * k2[s].u + 2.0 * k3[s].u + k4[s].u) / 6.0;
+  }
+  world_.step(velocity, dt);
+}
+
+void Simulator::run(StepObserver* observer) {
+  const RunSettings& run = world_.scenario().run;
+  const long max_steps = std::lround(run.duration / run.dt);
+  std::vector<Command> cmds;
+  if (observer) observer->onEvents(world_.takeEvents());
+  while (true) {
+    commands(cmds);
+    if (observer) observer->onStep(world_, cmds);
+    if (world_.settled() || world_.stepIndex() >= max_steps) break;
+    step(&cmds);
+    if (observer) observer->onEvents(world_.takeEvents());
+  }
+}
+
+}  // namespace swirl

@@ -1,0 +1,191 @@
+#include "swirl/world_model.hpp"
+
+#include <cmath>
+
+namespace swirl {
+
+const char* toString(AgentStatus status) {
+  switch (status) {
+    case AgentStatus::Active: return "active";
+    case AgentStatus::Arrived: return "arrived";
+    case AgentStatus::Failed: return "failed";
+    case AgentStatus::Left: return "left";
+    case AgentStatus::Deadlocked: return "deadlocked";
+    case AgentStatus::Rejected: return "rejected";
+  }
+  return "unknown";
+}
+
+WorldModel::WorldModel(const Scenario& scenario) : scenario_(scenario) { scenario_.agents.clear(); }
+
+void WorldModel::emit(int id, std::string kind, std::string detail) {
+  events_.push_back({step_, time_, id, std::move(kind), std::move(detail)});
+}
+
+std::vector<Event> WorldModel::takeEvents() {
+  std::vector<Event> out;
+  out.swap(events_);
+  return out;
+}
+
+int WorldModel::addAgent(const AgentParams& params, std::string* reason) {
+  std::string why;
+  for (const AgentRecord& a : agents_)
+    if (a.params.id == params.id && a.status != AgentStatus::Rejected) why = "duplicate id " + std::to_string(params.id);
+  for (int k = 0; why.empty() && k < scenario_.dimension; ++k)
+    if (params.start[k] < scenario_.workspace_min[k] || params.start[k] > scenario_.workspace_max[k])
+      why = "start is outside the workspace";
+  for (std::size_t o = 0; why.empty() && o < scenario_.obstacles.size(); ++o)
+    if (ballHitsObstacle(scenario_.obstacles[o], params.start, params.radius))
+      why = "start overlaps obstacle " + std::to_string(o);
+  for (const AgentRecord& a : agents_) {
+    if (!why.empty()) break;
+    if (!a.present()) continue;
+    if ((a.position - params.start).norm() < a.params.radius + params.radius)
+      why = "start overlaps agent " + std::to_string(a.params.id);
+  }
+  AgentRecord rec;
+  rec.params = params;
+  rec.position = params.start;
+  if (!why.empty()) {
+    rec.status = AgentStatus::Rejected;
+    agents_.push_back(rec);
+    emit(params.id, "reject", why);
+    if (reason) *reason = why;
+    return -1;
+  }
+  rec.best_distance = distanceToGoal(rec);
+  rec.best_time = time_;
+  agents_.push_back(rec);
+  emit(params.id, "admit");
+  evaluateContacts();
+  updateStatuses();
+  return static_cast<int>(agents_.size() - 1);
+}
+
+void WorldModel::bodies(std::vector<Body>& out, std::vector<int>& slots,
+                        const std::vector<Vec3>* positions_by_slot) const {
+  out.clear();
+  slots.clear();
+  for (std::size_t s = 0; s < agents_.size(); ++s) {
+    const AgentRecord& a = agents_[s];
+    if (!a.present()) continue;
+    out.push_back({positions_by_slot ? (*positions_by_slot)[s] : a.position, a.params.radius, a.moving() ? a.params.sensing_range : 0.0});
+    slots.push_back(static_cast<int>(s));
+  }
+}
+
+void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>* positions_by_slot) const {
+  std::vector<Body> b;
+  std::vector<int> slots;
+  bodies(b, slots, positions_by_slot);
+  std::vector<Sensing> sensed;
+  senseFromPairs(b, candidatePairs(b), scenario_.obstacles, sensed);
+  by_slot.assign(agents_.size(), Sensing{});
+  for (std::size_t k = 0; k < slots.size(); ++k) by_slot[slots[k]] = std::move(sensed[k]);
+}
+
+void WorldModel::step(const std::vector<Vec3>& velocity_by_slot, double dt) {
+  const double min_speed = scenario_.run.curvature_min_speed;
+  for (std::size_t s = 0; s < agents_.size(); ++s) {
+    AgentRecord& a = agents_[s];
+    if (!a.moving() || s >= velocity_by_slot.size()) continue;
+    const Vec3 dx = velocity_by_slot[s] * dt;
+    const double len = dx.norm();
+    // Curvature kappa = |d tau / ds| (Case 2): the turn between two steps over the arc between their midpoints.
+    if (a.has_last_step) {
+      const double prev = a.last_step.norm();
+      if (prev >= min_speed * dt && len >= min_speed * dt) {
+        const double turn = std::atan2(a.last_step.cross(dx).norm(), a.last_step.dot(dx));
+        a.max_curvature = std::max(a.max_curvature, turn / (0.5 * (prev + len)));
+      }
+    }
+    a.last_step = dx;
+    a.has_last_step = true;
+    a.path_length += len;
+    a.position += dx;
+  }
+  ++step_;
+  time_ = static_cast<double>(step_) * dt;
+  evaluateContacts();
+  updateStatuses();
+}
+
+void WorldModel::evaluateContacts() {
+  std::vector<Body> b;
+  std::vector<int> slots;
+  bodies(b, slots);
+  for (const auto& [i, j] : candidatePairs(b)) {
+    const double sep = (b[i].position - b[j].position).norm() - b[i].radius - b[j].radius;
+    min_separation_ = std::min(min_separation_, sep);
+    if (sep < 0.0) ++overlaps_;
+  }
+  for (const Body& body : b) {
+    for (const Obstacle& o : scenario_.obstacles) {
+      const double clearance = nearestBoundary(o, body.position).signed_distance - body.radius;
+      min_obstacle_clearance_ = std::min(min_obstacle_clearance_, clearance);
+      if (clearance < 0.0) ++obstacle_overlaps_;
+    }
+  }
+}
+
+double WorldModel::distanceToGoal(const AgentRecord& a) const {
+  if (a.params.purpose.kind == PurposeKind::Constant) {
+    // The finish plane through C normal to the flow: the distance still to go along the flow.
+    const Vec3 flow = a.params.purpose.velocity.normalized();
+    return std::max(0.0, (a.params.goal - a.position).dot(flow));
+  }
+  return (a.params.goal - a.position).norm();
+}
+
+void WorldModel::updateStatuses() {
+  const RunSettings& run = scenario_.run;
+  for (AgentRecord& a : agents_) {
+    if (!a.moving()) continue;
+    const double d = distanceToGoal(a);
+    const AgentStatus before = a.status;
+    if (d <= run.arrival_tolerance) {
+      if (before != AgentStatus::Arrived) {
+        a.status = AgentStatus::Arrived;
+        a.arrival_time = time_;
+        emit(a.params.id, "arrive");
+      }
+      continue;
+    }
+    if (before == AgentStatus::Arrived) {  // pushed out of its goal zone: progress is measured afresh
+      a.best_distance = d;
+      a.best_time = time_;
+      a.arrival_time = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (d < a.best_distance - run.deadlock_min_progress) {
+      a.best_distance = d;
+      a.best_time = time_;
+    }
+    a.status = time_ - a.best_time >= run.deadlock_window ? AgentStatus::Deadlocked : AgentStatus::Active;
+    if (a.status == AgentStatus::Deadlocked && before != AgentStatus::Deadlocked)
+      emit(a.params.id, "deadlock",
+           "no progress of " + std::to_string(run.deadlock_min_progress) + " m in " +
+               std::to_string(run.deadlock_window) + " s, " + std::to_string(d) + " m from the goal");
+  }
+}
+
+void WorldModel::markFailed(int slot, bool freeze, const std::string& detail) {
+  AgentRecord& a = agents_.at(slot);
+  a.status = AgentStatus::Failed;
+  a.frozen = freeze;
+  emit(a.params.id, "fail", detail);
+}
+
+void WorldModel::markLeft(int slot, const std::string& detail) {
+  AgentRecord& a = agents_.at(slot);
+  a.status = AgentStatus::Left;
+  emit(a.params.id, "leave", detail);
+}
+
+bool WorldModel::settled() const {
+  for (const AgentRecord& a : agents_)
+    if (a.status == AgentStatus::Active) return false;
+  return true;
+}
+
+}  // namespace swirl
