@@ -1,2 +1,37 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Unit tests of the pure core: milliseconds, no processes.
+add_executable(swirl_unit_tests
+  unit/test_geometry.cpp
+  unit/test_fields.cpp
+  unit/test_controller.cpp
+  unit/test_sensing.cpp
+  unit/test_scenario.cpp
+  unit/test_world_model.cpp
+  unit/test_simulator.cpp
+)
+target_link_libraries(swirl_unit_tests PRIVATE swirl_core GTest::gtest_main swirl_warnings)
+target_compile_definitions(swirl_unit_tests PRIVATE SWIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(swirl_unit_tests PROPERTIES LABELS unit)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# The paper's experiments, run through swirl_sim and judged from the run directory.
+set(SWIRL_PAPER_CASES
+  case1-swap case2-profiles case2-delta case3-swap-3d case4-triangle-all-cooperative
+  case4-triangle-d2-non-cooperative case5-lanes case6-no-circulation case6-circulation
+  circle-8 circle-16 circle-32 integrators)
+foreach(case IN LISTS SWIRL_PAPER_CASES)
+  add_test(NAME paper.${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/paper/check_paper_case.py ${case}
+      --sim $<TARGET_FILE:swirl_sim> --scenarios ${PROJECT_SOURCE_DIR}/scenarios/paper
+      --work ${CMAKE_CURRENT_BINARY_DIR}/paper-runs)
+  set_tests_properties(paper.${case} PROPERTIES LABELS paper TIMEOUT 300)
+endforeach()
+
+# Bad input through the command line: message and exit status 2.
+add_test(NAME cli.bad_input
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_input.py
+    --sim $<TARGET_FILE:swirl_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/cli-runs)
+set_tests_properties(cli.bad_input PROPERTIES LABELS cli TIMEOUT 120)

@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""Bad input through swirl_sim's command line: each gets a message naming file, line, field and value, and exit 2."""
+import argparse
+import os
+import subprocess
+import sys
+
+GOOD = """name: ok
+dimension: 2
+workspace: {min: [-10, -10], max: [10, 10]}
+run: {dt: 0.01, duration: 20}
+agents:
+  - {id: 1, start: [-4, 0], goal: [4, 0]}
+  - {id: 2, start: [4, 0], goal: [-4, 0]}
+"""
+
+# (name, text or None for a missing file, extra args, what the message must contain)
+CASES = [
+    ("unknown-key", GOOD.replace("duration: 20", "duration: 20, speed: 3"), [], [":4:", "run.speed", "'speed'"]),
+    ("wrong-type", GOOD.replace("dt: 0.01", "dt: [1]"), [], [":4:", "run.dt", "[1]"]),
+    ("negative-radius", GOOD.replace("{id: 2,", "{id: 2, radius: -1,"), [], [":7:", "agents[1].radius", "-1"]),
+    ("delta-zero", GOOD.replace("{id: 1,", "{id: 1, delta: 0,"), [], [":6:", "agents[0].delta", "'0'"]),
+    ("goal-in-obstacle", GOOD.replace("agents:", "obstacles: [{type: circle, center: [4, 0], radius: 1}]\nagents:"),
+     [], [":7:", "agents[0].goal", "[4, 0]", "obstacles[0]"]),
+    ("overlapping-starts", GOOD.replace("start: [4, 0]", "start: [-3, 0.5]"), [], [":7:", "agents[1].start", "[-3, 0.5]"]),
+    ("overlapping-target-zones", GOOD.replace("goal: [-4, 0]", "goal: [2, 1]"), [], [":7:", "agents[1].goal", "eq. 3"]),
+    ("not-yaml", "agents: [\n", [], ["not valid YAML"]),
+    ("missing-file", None, [], ["missing.yaml"]),
+    ("bad-option", GOOD, ["--integrator", "leapfrog"], ["leapfrog"]),
+    ("no-out", GOOD, ["--no-out"], ["--out"]),
+]
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--sim", required=True)
+    p.add_argument("--work", required=True)
+    args = p.parse_args()
+    os.makedirs(args.work, exist_ok=True)
+    failures = 0
+    for name, text, extra, expected in CASES:
+        path = os.path.join(args.work, name + ".yaml") if text is not None else os.path.join(args.work, "missing.yaml")
+        if text is not None:
+            with open(path, "w") as f:
+                f.write(text)
+        out = os.path.join(args.work, name + "-run")
+        cmd = [args.sim, path]
+        cmd += [] if "--no-out" in extra else ["--out", out]
+        cmd += [e for e in extra if e != "--no-out"]
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=30)
+        message = proc.stderr.strip()
+        ok = proc.returncode == 2 and all(e in message for e in expected)
+        if text is not None and "--no-out" not in extra and "bad-option" != name:
+            ok = ok and not os.path.exists(os.path.join(out, "summary.json"))
+        print(("ok   " if ok else "FAIL ") + f"{name}: exit {proc.returncode}: {message}")
+        failures += not ok
+    print(f"{len(CASES) - failures} passed, {failures} failed")
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,256 @@
+#!/usr/bin/env python3
+"""Runs one of the paper's experiments through swirl_sim and checks what the paper claims and what holds.
+
+Usage: check_paper_case.py CASE --sim SWIRL_SIM --scenarios DIR --work DIR
+Each check reads the run directory (summary.json, trajectories.csv, events.csv), as a user would.
+Measured numbers go to WORK/CASE/measured.json for docs/paper-results.md.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+FAILURES = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message)
+    if not condition:
+        FAILURES.append(message)
+
+
+def simulate(args, scenario_path, out_dir, extra=()):
+    cmd = [args.sim, scenario_path, "--out", out_dir, *extra]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=240)
+    sys.stdout.write(proc.stdout)
+    sys.stderr.write(proc.stderr)
+    if proc.returncode != 0:
+        print(f"FAIL {' '.join(cmd)} exited {proc.returncode}")
+        sys.exit(1)
+    with open(os.path.join(out_dir, "summary.json")) as f:
+        return json.load(f)
+
+
+def trajectories(out_dir):
+    rows = {}
+    with open(os.path.join(out_dir, "trajectories.csv")) as f:
+        for r in csv.DictReader(f):
+            rows.setdefault(int(r["id"]), []).append(r)
+    return rows
+
+
+def events(out_dir):
+    with open(os.path.join(out_dir, "events.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def vec(r, prefix):
+    return [float(r[prefix + c]) for c in "xyz"]
+
+
+def norm(v):
+    return math.sqrt(sum(c * c for c in v))
+
+
+def agents_by_id(summary):
+    return {a["id"]: a for a in summary["agents"]}
+
+
+def all_arrived_without_contact(summary):
+    statuses = {a["id"]: a["status"] for a in summary["agents"]}
+    check(all(s == "arrived" for s in statuses.values()), f"every agent arrived: {statuses}")
+    check(summary["overlaps"] == 0, f"no overlap (pair-steps with overlap: {summary['overlaps']})")
+    check(summary["min_separation"] is not None and summary["min_separation"] > 0,
+          f"min separation {summary['min_separation']} > 0")
+
+
+def variant(scenario_path, work, name, substitutions):
+    with open(scenario_path) as f:
+        text = f.read()
+    for old, new in substitutions:
+        if old not in text:
+            print(f"FAIL {scenario_path} has no '{old}' to vary")
+            sys.exit(1)
+        text = text.replace(old, new)
+    path = os.path.join(work, name + ".yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def case1(args, work):
+    s = simulate(args, os.path.join(args.scenarios, "case1-swap.yaml"), work)
+    all_arrived_without_contact(s)
+    rows = trajectories(work)[2]
+    active = [float(r["time"]) for r in rows if norm(vec(r, "ucr")) + norm(vec(r, "uct")) > 0]
+    check(bool(active), "the CRF switched on during the conflict")
+    if active:
+        last = max(active)
+        arrival = agents_by_id(s)[2]["arrival_time"]
+        check(last < arrival - 2.0, f"the CRF is zero from t = {last:.3f} s, well before arrival at {arrival:.3f} s (figure 14)")
+        after = [r for r in rows if float(r["time"]) > last]
+        check(all(norm(vec(r, "ucr")) == 0 and norm(vec(r, "uct")) == 0 for r in after),
+              f"every one of the {len(after)} rows after the conflict has zero CRF terms")
+    return {"min_separation": s["min_separation"], "arrival_time": agents_by_id(s)[1]["arrival_time"],
+            "max_curvature": agents_by_id(s)[1]["max_curvature"]}
+
+
+def case2_profiles(args, work):
+    measured = {}
+    for profile in ("linear", "sinusoidal", "exponential"):
+        out = os.path.join(work, profile)
+        s = simulate(args, os.path.join(args.scenarios, f"case2-{profile}.yaml"), out)
+        all_arrived_without_contact(s)
+        measured[profile] = {"max_curvature": max(a["max_curvature"] for a in s["agents"]),
+                             "min_separation": s["min_separation"], "time": s["time"]}
+    k = {p: m["max_curvature"] for p, m in measured.items()}
+    print("max curvature:", k, "(the paper: linear 0.0363, sinusoidal 0.01434, exponential 0.00144)")
+    check(k["exponential"] < k["linear"] and k["exponential"] < k["sinusoidal"],
+          "the exponential profile gives the smallest curvature")
+    return measured
+
+
+def case2_delta(args, work):
+    base = os.path.join(args.scenarios, "case2-linear.yaml")
+    measured = {}
+    for delta in (0.5, 1.0, 1.5, 2.0, 3.0):
+        path = variant(base, work, f"delta-{delta}", [("delta: 1.5", f"delta: {delta}")])
+        s = simulate(args, path, os.path.join(work, f"delta-{delta}"))
+        all_arrived_without_contact(s)
+        measured[delta] = max(a["max_curvature"] for a in s["agents"])
+    print("max curvature against delta:", measured)
+    values = [measured[d] for d in sorted(measured)]
+    check(all(b < a for a, b in zip(values, values[1:])), "the curvature falls as delta grows (figure 16)")
+    return {str(d): v for d, v in measured.items()}
+
+
+def case3(args, work):
+    s = simulate(args, os.path.join(args.scenarios, "case3-swap-3d.yaml"), work)
+    all_arrived_without_contact(s)
+    check(s["dimension"] == 3, "the run is 3-D")
+    rows = trajectories(work)[1]
+    z = [float(r["z"]) for r in rows]
+    check(max(z) - min(z) > 3.0, f"the path climbs through z ({min(z):.2f} to {max(z):.2f})")
+    return {"min_separation": s["min_separation"], "time": s["time"]}
+
+
+def case4(args, work, non_cooperative):
+    name = "case4-triangle-d2-non-cooperative" if non_cooperative else "case4-triangle-all-cooperative"
+    s = simulate(args, os.path.join(args.scenarios, name + ".yaml"), work)
+    all_arrived_without_contact(s)
+    rows = trajectories(work)[2]
+    start, goal = vec(rows[0], ""), vec(rows[-1], "")
+    line = [g - a for a, g in zip(start, goal)]
+    length = norm(line)
+    deviation = 0.0
+    for r in rows:
+        p = [c - a for c, a in zip(vec(r, ""), start)]
+        t = sum(pc * lc for pc, lc in zip(p, line)) / (length * length)
+        deviation = max(deviation, norm([pc - t * lc for pc, lc in zip(p, line)]))
+    if non_cooperative:
+        check(deviation < 1e-9, f"D2 ignores the CRF: its path is straight (largest deviation {deviation:.2e} m)")
+    else:
+        check(deviation > 0.1, f"a cooperative D2 makes room (largest deviation {deviation:.3f} m)")
+    return {"min_separation": s["min_separation"], "time": s["time"], "d2_deviation": deviation}
+
+
+def case5(args, work):
+    s = simulate(args, os.path.join(args.scenarios, "case5-lanes.yaml"), work)
+    all_arrived_without_contact(s)
+    a = agents_by_id(s)
+    left_movers, right_movers = (1, 2, 3, 4), (5, 6, 7, 8)
+    ly = {i: a[i]["final_position"][1] for i in left_movers}
+    ry = {i: a[i]["final_position"][1] for i in right_movers}
+    check(all(y > 0 for y in ly.values()), f"the left-movers form the upper lane: y = {ly}")
+    check(all(y < 0 for y in ry.values()), f"the right-movers form the lower lane: y = {ry}")
+    check(all(a[i]["final_position"][0] < -8.9 for i in left_movers) and
+          all(a[i]["final_position"][0] > 8.9 for i in right_movers), "the groups passed each other")
+    # The paper's rail guard (eq. 46: 30 * penetration, epsilon 0) is soft: report how far discs press into it.
+    print(f"rail clearance: min {s['min_obstacle_clearance']:.4f} m over {s['obstacle_overlaps']} agent-rail pair-steps in contact")
+    return {"min_separation": s["min_separation"], "time": s["time"],
+            "min_rail_clearance": s["min_obstacle_clearance"], "rail_contact_pair_steps": s["obstacle_overlaps"],
+            "final_y": {str(k): v for k, v in {**ly, **ry}.items()}}
+
+
+def case6(args, work, circulation):
+    name = "case6-circulation" if circulation else "case6-no-circulation"
+    s = simulate(args, os.path.join(args.scenarios, name + ".yaml"), work)
+    a = agents_by_id(s)
+    check(s["overlaps"] == 0, f"no overlap ({s['overlaps']})")
+    rows = trajectories(work)
+    holders = range(1, 8)
+    displaced = max(norm([c - g for c, g in zip(vec(r, ""), vec(rows[i][0], ""))]) for i in holders for r in rows[i])
+    if circulation:
+        check(a[8]["status"] == "arrived", f"with circulation D8 reaches C8 ({a[8]['status']})")
+        check(displaced > 0.2, f"D8 pushed the holders aside on its way (up to {displaced:.3f} m)")
+        check(all(a[i]["status"] == "arrived" for i in holders),
+              "D1-D7 are back at their places: " + str({i: a[i]["status"] for i in holders}))
+    else:
+        check(a[8]["status"] == "deadlocked", f"without circulation D8 is deadlocked ({a[8]['status']})")
+        dist = norm([c - g for c, g in zip(a[8]["final_position"], [9, 0, 0])])
+        check(dist > 3.0, f"D8 is stuck {dist:.2f} m from C8")
+        with open(os.path.join(args.scenarios, name + ".yaml")) as f:
+            duration = float(re.search(r"duration: ([0-9.]+)", f.read()).group(1))
+        check(s["time"] < duration, f"the deadlock ended the run at t = {s['time']:.1f} s, before the {duration:.0f} s time-out")
+        check(any(e["event"] == "deadlock" and e["id"] == "8" for e in events(work)), "events.csv says D8 deadlocked")
+    return {"d8_status": a[8]["status"], "time": s["time"], "holders_displaced": displaced}
+
+
+def circle(args, work, n):
+    s = simulate(args, os.path.join(args.scenarios, f"circle-{n}.yaml"), work)
+    all_arrived_without_contact(s)
+    return {"min_separation": s["min_separation"], "time": s["time"]}
+
+
+def integrators(args, work):
+    path = os.path.join(args.scenarios, "case1-swap.yaml")
+    rk4 = simulate(args, path, os.path.join(work, "rk4"), ["--integrator", "rk4"])
+    euler = simulate(args, path, os.path.join(work, "euler"), ["--integrator", "euler"])
+    all_arrived_without_contact(euler)
+    k_rk4 = rk4["agents"][0]["max_curvature"]
+    k_euler = euler["agents"][0]["max_curvature"]
+    check(abs(k_euler - k_rk4) < 0.05 * k_rk4, f"Euler and RK4 agree on the curvature: {k_euler:.4f} vs {k_rk4:.4f}")
+    check(abs(euler["min_separation"] - rk4["min_separation"]) < 0.01,
+          f"and on the min separation: {euler['min_separation']:.4f} vs {rk4['min_separation']:.4f}")
+    return {"euler_max_curvature": k_euler, "rk4_max_curvature": k_rk4}
+
+
+CASES = {
+    "case1-swap": case1,
+    "case2-profiles": case2_profiles,
+    "case2-delta": case2_delta,
+    "case3-swap-3d": case3,
+    "case4-triangle-all-cooperative": lambda a, w: case4(a, w, False),
+    "case4-triangle-d2-non-cooperative": lambda a, w: case4(a, w, True),
+    "case5-lanes": case5,
+    "case6-no-circulation": lambda a, w: case6(a, w, False),
+    "case6-circulation": lambda a, w: case6(a, w, True),
+    "circle-8": lambda a, w: circle(a, w, 8),
+    "circle-16": lambda a, w: circle(a, w, 16),
+    "circle-32": lambda a, w: circle(a, w, 32),
+    "integrators": integrators,
+}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("case", choices=sorted(CASES))
+    p.add_argument("--sim", required=True)
+    p.add_argument("--scenarios", required=True)
+    p.add_argument("--work", required=True)
+    args = p.parse_args()
+    work = os.path.join(args.work, args.case)
+    os.makedirs(work, exist_ok=True)
+    measured = CASES[args.case](args, work)
+    with open(os.path.join(work, "measured.json"), "w") as f:
+        json.dump(measured, f, indent=2)
+    print(f"{args.case}: {len(FAILURES)} failed check(s)")
+    sys.exit(1 if FAILURES else 0)
+
+
+if __name__ == "__main__":
+    main()

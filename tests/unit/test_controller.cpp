@@ -1,0 +1,138 @@
+// The self-controller of eq. 18 as a whole: switches, speed limit and symmetries.
+#include "swirl/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace swirl {
+namespace {
+
+AgentParams agent() {
+  AgentParams a;
+  a.goal = Vec3(6, 1, 0);
+  a.purpose.max_speed = kUnlimited;
+  a.guard = GuardParams{30.0, 0.3};
+  return a;
+}
+
+Sensing scene() {
+  Sensing s;
+  s.neighbours.push_back({Vec3(2.4, 0.3, 0), 1.0});
+  s.neighbours.push_back({Vec3(-0.5, -2.6, 0), 0.8});
+  s.boundary.push_back({Vec3(0, 1.2, 0), Vec3(0, -1, 0)});  // a wall 1.2 above the centre: gap 0.2
+  return s;
+}
+
+TEST(Controller, UIsTheSumOfTheFourTerms) {
+  const Command c = computeCommand(agent(), Vec3(0, 0, 0), scene());
+  EXPECT_TRUE(c.u.isApprox(c.ug + c.ucr + c.uct + c.uo));
+  EXPECT_NE(c.ucr, Vec3::Zero());
+  EXPECT_NE(c.uct, Vec3::Zero());
+  EXPECT_TRUE(c.uo.isApprox(Vec3(0, -30 * 0.1, 0)));  // 30 * (0.3 - 0.2) away from the wall
+}
+
+TEST(Controller, NeighbourOutsideTheShellExertsNothing) {
+  Sensing s;
+  s.neighbours.push_back({Vec3(3.6, 0, 0), 1.0});  // gap 1.6 > delta 1.5
+  const Command c = computeCommand(agent(), Vec3::Zero(), s);
+  EXPECT_EQ(c.ucr, Vec3::Zero());
+  EXPECT_EQ(c.uct, Vec3::Zero());
+}
+
+TEST(Controller, NonCooperativeAgentIgnoresTheCrf) {  // Case 4's D2
+  AgentParams a = agent();
+  a.cooperative = false;
+  const Command c = computeCommand(a, Vec3::Zero(), scene());
+  EXPECT_EQ(c.ucr, Vec3::Zero());
+  EXPECT_EQ(c.uct, Vec3::Zero());
+  EXPECT_TRUE(c.u.isApprox(c.ug + c.uo));
+}
+
+TEST(Controller, CirculationOffKeepsTheRadialPart) {  // Case 6
+  AgentParams a = agent();
+  const Command on = computeCommand(a, Vec3::Zero(), scene());
+  a.circulation = false;
+  const Command off = computeCommand(a, Vec3::Zero(), scene());
+  EXPECT_EQ(off.uct, Vec3::Zero());
+  EXPECT_TRUE(off.ucr.isApprox(on.ucr));
+}
+
+TEST(Controller, SpeedLimitScalesTheSumLast) {
+  AgentParams a = agent();
+  a.max_speed = 0.5;
+  const Command c = computeCommand(a, Vec3::Zero(), scene());
+  const Vec3 sum = c.ug + c.ucr + c.uct + c.uo;
+  EXPECT_NEAR(c.u.norm(), 0.5, 1e-12);
+  EXPECT_NEAR(c.u.normalized().dot(sum.normalized()), 1.0, 1e-12);
+}
+
+Eigen::Matrix3d rotationZ(double angle) {
+  return Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
+}
+
+TEST(Controller, RotatingTheSceneRotatesTheAnswer) {
+  const Eigen::Matrix3d R = rotationZ(0.7);
+  AgentParams a = agent();
+  const Vec3 x(0.3, -0.2, 0);
+  const Command c = computeCommand(a, x, scene());
+  AgentParams ar = a;
+  ar.goal = R * a.goal;
+  Sensing sr = scene();
+  for (auto& n : sr.neighbours) n.offset = R * n.offset;
+  for (auto& b : sr.boundary) {
+    b.offset = R * b.offset;
+    b.normal = R * b.normal;
+  }
+  const Command cr = computeCommand(ar, R * x, sr);
+  EXPECT_TRUE(cr.u.isApprox(R * c.u, 1e-12));
+  EXPECT_TRUE(cr.uct.isApprox(R * c.uct, 1e-12));
+}
+
+TEST(Controller, MirroringTheSceneMirrorsAllButTheCirculationWhichReverses) {
+  // A reflection turns counter-clockwise into clockwise, so uct comes back mirrored and negated:
+  // the common circulation sense (figure 10) is a chirality, not a symmetry.
+  const Eigen::Matrix3d M = Eigen::Vector3d(1, -1, 1).asDiagonal();
+  AgentParams a = agent();
+  const Vec3 x(0.3, -0.2, 0);
+  const Command c = computeCommand(a, x, scene());
+  AgentParams am = a;
+  am.goal = M * a.goal;
+  Sensing sm = scene();
+  for (auto& n : sm.neighbours) n.offset = M * n.offset;
+  for (auto& b : sm.boundary) {
+    b.offset = M * b.offset;
+    b.normal = M * b.normal;
+  }
+  const Command cm = computeCommand(am, M * x, sm);
+  EXPECT_TRUE(cm.ug.isApprox(M * c.ug, 1e-12));
+  EXPECT_TRUE(cm.ucr.isApprox(M * c.ucr, 1e-12));
+  EXPECT_TRUE(cm.uo.isApprox(M * c.uo, 1e-12));
+  EXPECT_TRUE(cm.uct.isApprox(-(M * c.uct), 1e-12));
+}
+
+TEST(Controller, ThreeDWithAxisZMatchesTwoDOnAPlanarScene) {
+  // The 3-D controller with circulation axis +z on the z = 0 plane is the 2-D controller.
+  AgentParams a2 = agent();
+  AgentParams a3 = agent();
+  a3.crf.axis = Vec3(0, 0, 2).normalized();
+  const Command c2 = computeCommand(a2, Vec3(0.1, 0.2, 0), scene());
+  const Command c3 = computeCommand(a3, Vec3(0.1, 0.2, 0), scene());
+  EXPECT_EQ(c2.u, c3.u);
+  EXPECT_EQ(c3.u.z(), 0.0);
+}
+
+TEST(Controller, ThreeDCirculationFollowsItsAxis) {
+  AgentParams a = agent();
+  a.goal = Vec3::Zero();
+  a.crf.axis = Vec3::UnitX();
+  Sensing s;
+  s.neighbours.push_back({Vec3(0, 2.5, 0), 1.0});  // d = (0, -2.5, 0); x-axis cross d = (0, 0, -2.5)
+  const Command c = computeCommand(a, Vec3::Zero(), s);
+  EXPECT_NEAR(c.uct.x(), 0.0, 1e-15);
+  EXPECT_NEAR(c.uct.y(), 0.0, 1e-15);
+  EXPECT_LT(c.uct.z(), 0.0);
+}
+
+}  // namespace
+}  // namespace swirl

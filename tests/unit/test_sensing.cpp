@@ -1,0 +1,50 @@
+#include "swirl/sensing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace swirl {
+namespace {
+
+TEST(Sensing, GridPairsEqualTheBruteForcePairs) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-30.0, 30.0), rad(0.3, 1.2), range(0.0, 2.0);
+  for (int dim : {2, 3}) {
+    std::vector<Body> bodies;
+    for (int i = 0; i < 400; ++i)
+      bodies.push_back({Vec3(pos(rng), pos(rng), dim == 3 ? pos(rng) : 0.0), rad(rng), range(rng)});
+    std::vector<std::pair<int, int>> brute;
+    for (int i = 0; i < 400; ++i)
+      for (int j = i + 1; j < 400; ++j) {
+        const double reach = bodies[i].radius + bodies[i].sensing_range + bodies[j].radius + bodies[j].sensing_range;
+        if ((bodies[i].position - bodies[j].position).norm() < reach) brute.emplace_back(i, j);
+      }
+    EXPECT_FALSE(brute.empty());
+    EXPECT_EQ(candidatePairs(bodies), brute) << "dimension " << dim;
+  }
+}
+
+TEST(Sensing, RingSeesADiscThatTouchesItAndNoFurther) {
+  const Body me{Vec3::Zero(), 1.0, 1.5};
+  EXPECT_TRUE(inRing(me, {Vec3(3.4, 0, 0), 1.0, 0.0}));   // its disc reaches 2.4 < 2.5
+  EXPECT_FALSE(inRing(me, {Vec3(3.6, 0, 0), 1.0, 0.0}));  // 2.6
+}
+
+TEST(Sensing, EachAgentSeesOnlyItsOwnRingAndTheObstaclesInIt) {
+  const std::vector<Body> bodies = {{Vec3(0, 0, 0), 1.0, 1.5}, {Vec3(3, 0, 0), 1.0, 0.5}, {Vec3(20, 0, 0), 1.0, 1.5}};
+  const std::vector<Obstacle> obstacles = {HalfSpace{Vec3(0, 2.2, 0), Vec3(0, -1, 0)}};
+  std::vector<Sensing> out;
+  senseFromPairs(bodies, candidatePairs(bodies), obstacles, out);
+  ASSERT_EQ(out.size(), 3u);
+  ASSERT_EQ(out[0].neighbours.size(), 1u);                      // sees body 1 (gap 1 < 1.5)
+  EXPECT_TRUE(out[0].neighbours[0].offset.isApprox(Vec3(3, 0, 0)));
+  EXPECT_TRUE(out[1].neighbours.empty());                       // its ring is 0.5 wide; the gap is 1
+  EXPECT_TRUE(out[2].neighbours.empty());
+  ASSERT_EQ(out[0].boundary.size(), 1u);                        // the wall is 1.2 from its surface
+  EXPECT_TRUE(out[0].boundary[0].offset.isApprox(Vec3(0, 2.2, 0)));
+  EXPECT_TRUE(out[1].boundary.empty());                          // the wall is 1.2 from it too, beyond 0.5
+}
+
+}  // namespace
+}  // namespace swirl
