@@ -20,7 +20,9 @@ add_library(swirl_warnings INTERFACE)
 target_compile_options(swirl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 add_subdirectory(common)
+add_subdirectory(idl)
 add_subdirectory(world)
+add_subdirectory(agent)
 
 if(SWIRL_BUILD_TESTS)
   enable_testing()

@@ -414,6 +414,11 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     for (std::size_t i = 0; i < obs.size(); ++i) s.obstacles.push_back(readObstacle(r, obs[i], "obstacles[" + std::to_string(i) + "]"));
   }
 
+  defaults.crf.axis = axis;
+  s.agent_defaults = defaults;
+  s.defaults_set_sensing_range = default_range;
+  s.defaults_set_target_radius = default_target;
+
   const YAML::Node agents = root["agents"];
   if (!agents || !agents.IsSequence() || agents.size() == 0) r.fail(agents ? agents : root, "agents", "needs at least one agent");
   for (std::size_t i = 0; i < agents.size(); ++i) {
@@ -423,14 +428,27 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     readAgentKeys(r, agents[i], field, a, true, has_range, has_target);
     for (const char* key : {"id", "start", "goal"})
       if (!agents[i][key]) r.fail(agents[i], field + "." + key, "is required");
-    if (!has_range) a.sensing_range = a.weight.delta;          // rho'_i = rho_i + delta_i by default
-    if (!has_target) a.target_radius = a.radius + a.sensing_range;  // the smallest T_i eq. 3 allows
-    a.weight.cutoff = a.sensing_range;
+    completeAgent(a, has_range, has_target);
     a.crf.axis = axis;
     s.agents.push_back(a);
   }
   validate(r, root, s);
   return s;
+}
+
+void completeAgent(AgentParams& a, bool has_sensing_range, bool has_target_radius) {
+  if (!has_sensing_range) a.sensing_range = a.weight.delta;        // rho'_i = rho_i + delta_i by default
+  if (!has_target_radius) a.target_radius = a.radius + a.sensing_range;  // the smallest T_i eq. 3 allows
+  a.weight.cutoff = a.sensing_range;
+}
+
+AgentParams agentFromDefaults(const Scenario& scenario, int id, const Vec3& start, const Vec3& goal) {
+  AgentParams a = scenario.agent_defaults;
+  a.id = id;
+  a.start = start;
+  a.goal = goal;
+  completeAgent(a, scenario.defaults_set_sensing_range, scenario.defaults_set_target_radius);
+  return a;
 }
 
 Scenario loadScenario(const std::string& path) {

@@ -62,8 +62,15 @@ bool senseObstacle(const Body& body, const Obstacle& obstacle, BoundaryObservati
   return true;
 }
 
+void GridProximity::obstaclesWithinReach(const std::vector<Body>& bodies, std::vector<std::vector<int>>& out) {
+  out.assign(bodies.size(), {});
+  for (auto& list : out)
+    for (std::size_t o = 0; o < obstacle_count_; ++o) list.push_back(static_cast<int>(o));
+}
+
 void senseFromPairs(const std::vector<Body>& bodies, const std::vector<std::pair<int, int>>& pairs,
-                    const std::vector<Obstacle>& obstacles, std::vector<Sensing>& out) {
+                    const std::vector<Obstacle>& obstacles, const std::vector<std::vector<int>>& obstacle_candidates,
+                    std::vector<Sensing>& out) {
   out.resize(bodies.size());
   for (Sensing& s : out) {
     s.neighbours.clear();
@@ -84,9 +91,9 @@ void senseFromPairs(const std::vector<Body>& bodies, const std::vector<std::pair
     out[i].neighbours.reserve(l.size());
     for (const auto& e : l) out[i].neighbours.push_back(e.second);
     if (bodies[i].sensing_range <= 0.0) continue;
-    for (const Obstacle& o : obstacles) {
+    for (int o : obstacle_candidates[i]) {
       BoundaryObservation obs;
-      if (senseObstacle(bodies[i], o, obs)) out[i].boundary.push_back(obs);
+      if (senseObstacle(bodies[i], obstacles[o], obs)) out[i].boundary.push_back(obs);
     }
   }
 }

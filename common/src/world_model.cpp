@@ -16,7 +16,10 @@ const char* toString(AgentStatus status) {
   return "unknown";
 }
 
-WorldModel::WorldModel(const Scenario& scenario) : scenario_(scenario) { scenario_.agents.clear(); }
+WorldModel::WorldModel(const Scenario& scenario, ProximityEngine* proximity)
+    : scenario_(scenario), grid_(scenario.obstacles.size()), proximity_(proximity ? proximity : &grid_) {
+  scenario_.agents.clear();
+}
 
 void WorldModel::emit(int id, std::string kind, std::string detail) {
   events_.push_back({step_, time_, id, std::move(kind), std::move(detail)});
@@ -31,7 +34,7 @@ std::vector<Event> WorldModel::takeEvents() {
 int WorldModel::addAgent(const AgentParams& params, std::string* reason) {
   std::string why;
   for (const AgentRecord& a : agents_)
-    if (a.params.id == params.id && a.status != AgentStatus::Rejected) why = "duplicate id " + std::to_string(params.id);
+    if (a.params.id == params.id && a.present()) why = "duplicate id " + std::to_string(params.id);
   for (int k = 0; why.empty() && k < scenario_.dimension; ++k)
     if (params.start[k] < scenario_.workspace_min[k] || params.start[k] > scenario_.workspace_max[k])
       why = "start is outside the workspace";
@@ -80,7 +83,9 @@ void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>
   std::vector<int> slots;
   bodies(b, slots, positions_by_slot);
   std::vector<Sensing> sensed;
-  senseFromPairs(b, candidatePairs(b), scenario_.obstacles, sensed);
+  std::vector<std::vector<int>> near;
+  proximity_->obstaclesWithinReach(b, near);
+  senseFromPairs(b, proximity_->pairsWithinReach(b), scenario_.obstacles, near, sensed);
   by_slot.assign(agents_.size(), Sensing{});
   for (std::size_t k = 0; k < slots.size(); ++k) by_slot[slots[k]] = std::move(sensed[k]);
 }
@@ -115,14 +120,19 @@ void WorldModel::evaluateContacts() {
   std::vector<Body> b;
   std::vector<int> slots;
   bodies(b, slots);
-  for (const auto& [i, j] : candidatePairs(b)) {
+  // Contacts are measured on the bodies' own discs: the reach used for the broadphase covers them.
+  for (Body& body : b) body.sensing_range = std::max(body.sensing_range, 1e-9);
+  for (const auto& [i, j] : proximity_->pairsWithinReach(b)) {
     const double sep = (b[i].position - b[j].position).norm() - b[i].radius - b[j].radius;
     min_separation_ = std::min(min_separation_, sep);
     if (sep < 0.0) ++overlaps_;
   }
-  for (const Body& body : b) {
-    for (const Obstacle& o : scenario_.obstacles) {
-      const double clearance = nearestBoundary(o, body.position).signed_distance - body.radius;
+  std::vector<std::vector<int>> near;
+  proximity_->obstaclesWithinReach(b, near);
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    for (int o : near[k]) {
+      const double clearance = nearestBoundary(scenario_.obstacles[o], b[k].position).signed_distance - b[k].radius;
+      if (clearance >= b[k].sensing_range) continue;  // out of reach: every engine may leave it out
       min_obstacle_clearance_ = std::min(min_obstacle_clearance_, clearance);
       if (clearance < 0.0) ++obstacle_overlaps_;
     }

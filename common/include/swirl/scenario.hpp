@@ -31,6 +31,9 @@ struct Scenario {
   Vec3 workspace_max = Vec3::Constant(10.0);
   std::vector<Obstacle> obstacles;
   std::vector<AgentParams> agents;
+  AgentParams agent_defaults;   ///< agent_defaults as given, with the circulation axis
+  bool defaults_set_sensing_range = false;
+  bool defaults_set_target_radius = false;
   RunSettings run;
   std::vector<std::string> warnings;  ///< advice that does not stop the run (e.g. dt too coarse for delta)
 };
@@ -59,5 +62,13 @@ Scenario parseScenario(const std::string& text, const std::string& source);
 
 /// The agent defaults used when a scenario leaves a key out.
 AgentParams defaultAgentParams();
+
+/// An agent that the scenario does not list (one added mid-run): the scenario's agent_defaults with this id,
+/// start and goal, completed as the loader completes listed agents.
+AgentParams agentFromDefaults(const Scenario& scenario, int id, const Vec3& start, const Vec3& goal);
+
+/// Fills what depends on other keys: sensing_range defaults to delta, target_radius to radius + sensing_range,
+/// and the exponential cut-off is the ring width.
+void completeAgent(AgentParams& agent, bool has_sensing_range, bool has_target_radius);
 
 }  // namespace swirl

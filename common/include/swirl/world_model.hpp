@@ -7,6 +7,7 @@
 #include "swirl/sensing.hpp"
 
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,8 @@ struct AgentRecord {
 
 class WorldModel {
  public:
-  explicit WorldModel(const Scenario& scenario);
+  /// `proximity`, if given, answers the broadphase (it must outlive the model); else a GridProximity does.
+  explicit WorldModel(const Scenario& scenario, ProximityEngine* proximity = nullptr);
 
   /// Admits an agent if its start is inside the workspace and free of obstacles and bodies.
   /// Returns its slot, or -1 with `reason` set; a refused agent is recorded as rejected.
@@ -71,6 +73,9 @@ class WorldModel {
   void markFailed(int slot, bool freeze, const std::string& detail);
   void markLeft(int slot, const std::string& detail);
 
+  /// Records an event from outside the model (a join, a refused command).
+  void note(int id, std::string kind, std::string detail = {}) { emit(id, std::move(kind), std::move(detail)); }
+
   /// True when every agent is settled: arrived, deadlocked, failed, left or rejected.
   bool settled() const;
 
@@ -84,6 +89,7 @@ class WorldModel {
 
   double minSeparation() const { return min_separation_; }  ///< min over pairs and steps of |xi-xj| - rho_i - rho_j
   long overlaps() const { return overlaps_; }                ///< pair-steps with an overlap
+  /// min over agents, obstacles and steps of the surface-to-boundary gap, counted while within the agent's ring.
   double minObstacleClearance() const { return min_obstacle_clearance_; }
   long obstacleOverlaps() const { return obstacle_overlaps_; }  ///< agent-obstacle pair-steps with an overlap
 
@@ -94,6 +100,8 @@ class WorldModel {
   void emit(int id, std::string kind, std::string detail = {});
 
   Scenario scenario_;
+  GridProximity grid_;
+  ProximityEngine* proximity_;
   std::vector<AgentRecord> agents_;
   std::vector<Event> events_;
   long step_ = 0;

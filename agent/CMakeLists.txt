@@ -1,0 +1,2 @@
+add_executable(swirl_agent main.cpp)
+target_link_libraries(swirl_agent PRIVATE swirl_wire CLI11::CLI11 swirl_warnings)

@@ -1,0 +1,184 @@
+#include "wire/adapter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace swirl::wire {
+namespace {
+
+std::string show(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+[[noreturn]] void refuse(const std::string& field, const std::string& value, const std::string& why) {
+  throw InvalidSample(field + ": " + why + " (got " + value + ")");
+}
+
+Vec3 point(const msg::Vec3& v, const std::string& field, double bound) {
+  const Vec3 p = fromMessage(v);
+  for (int i = 0; i < 3; ++i) {
+    const std::string f = field + "." + "xyz"[i];
+    if (!std::isfinite(p[i])) refuse(f, show(p[i]), "not finite");
+    if (std::abs(p[i]) > bound) refuse(f, show(p[i]), "beyond " + show(bound));
+  }
+  return p;
+}
+
+Vec3 unit(const msg::Vec3& v, const std::string& field) {
+  const Vec3 n = point(v, field, 2.0);
+  if (std::abs(n.norm() - 1.0) > 1e-6) refuse(field, show(n.norm()), "not a unit vector");
+  return n;
+}
+
+double length(double v, const std::string& field, double bound) {
+  if (!std::isfinite(v)) refuse(field, show(v), "not finite");
+  if (!(v > 0.0) || v > bound) refuse(field, show(v), "must be in (0, " + show(bound) + "]");
+  return v;
+}
+
+int identifier(std::int32_t id, const std::string& field) {
+  if (id < 0) refuse(field, std::to_string(id), "must be >= 0");
+  return id;
+}
+
+}  // namespace
+
+Vec3 fromMessage(const msg::Vec3& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+msg::Vec3 toMessage(const Vec3& v) {
+  msg::Vec3 m;
+  m.x(v.x());
+  m.y(v.y());
+  m.z(v.z());
+  return m;
+}
+
+msg::Announcement toMessage(const AgentParams& p, std::uint64_t incarnation) {
+  msg::Announcement m;
+  m.agent_id(p.id);
+  m.incarnation(incarnation);
+  m.radius(p.radius);
+  m.delta(p.weight.delta);
+  m.sensing_range(p.sensing_range);
+  m.start(toMessage(p.start));
+  m.goal(toMessage(p.goal));
+  m.finish_direction(toMessage(p.purpose.kind == PurposeKind::Constant ? Vec3(p.purpose.velocity.normalized())
+                                                                       : Vec3(Vec3::Zero())));
+  m.cooperative(p.cooperative);
+  return m;
+}
+
+Announced fromMessage(const msg::Announcement& m, const Limits& limits) {
+  Announced a;
+  AgentParams& p = a.params;
+  p.id = identifier(m.agent_id(), "Announcement.agent_id");
+  a.incarnation = m.incarnation();
+  p.radius = length(m.radius(), "Announcement.radius", limits.max_length);
+  p.weight.delta = length(m.delta(), "Announcement.delta", limits.max_length);
+  p.sensing_range = length(m.sensing_range(), "Announcement.sensing_range", limits.max_length);
+  p.start = point(m.start(), "Announcement.start", limits.max_coordinate);
+  p.goal = point(m.goal(), "Announcement.goal", limits.max_coordinate);
+  const Vec3 finish = point(m.finish_direction(), "Announcement.finish_direction", 2.0);
+  if (finish.norm() > 0.0) {
+    if (std::abs(finish.norm() - 1.0) > 1e-6)
+      refuse("Announcement.finish_direction", show(finish.norm()), "must be zero or a unit vector");
+    p.purpose.kind = PurposeKind::Constant;
+    p.purpose.velocity = finish;
+  }
+  p.cooperative = m.cooperative();
+  p.target_radius = p.radius + p.sensing_range;
+  return a;
+}
+
+msg::SensingSample toMessage(int id, std::uint64_t step, double time, const Vec3& position, const Sensing& s) {
+  msg::SensingSample m;
+  m.agent_id(id);
+  m.step(step);
+  m.time(time);
+  m.position(toMessage(position));
+  std::vector<NeighbourObservation> neighbours = s.neighbours;
+  std::vector<BoundaryObservation> boundary = s.boundary;
+  if (neighbours.size() > kMaxObservations) {
+    std::stable_sort(neighbours.begin(), neighbours.end(), [](const auto& a, const auto& b) {
+      return a.offset.norm() - a.radius < b.offset.norm() - b.radius;
+    });
+    neighbours.resize(kMaxObservations);
+  }
+  if (boundary.size() > kMaxObservations) {
+    std::stable_sort(boundary.begin(), boundary.end(),
+                     [](const auto& a, const auto& b) { return a.offset.norm() < b.offset.norm(); });
+    boundary.resize(kMaxObservations);
+  }
+  for (const auto& n : neighbours) {
+    msg::Neighbour mn;
+    mn.offset(toMessage(n.offset));
+    mn.radius(n.radius);
+    m.neighbours().push_back(mn);
+  }
+  for (const auto& b : boundary) {
+    msg::BoundaryPoint mb;
+    mb.offset(toMessage(b.offset));
+    mb.normal(toMessage(b.normal));
+    m.boundary().push_back(mb);
+  }
+  return m;
+}
+
+SensingIn fromMessage(const msg::SensingSample& m, const Limits& limits) {
+  SensingIn s;
+  s.id = identifier(m.agent_id(), "SensingSample.agent_id");
+  s.step = m.step();
+  if (!std::isfinite(m.time()) || m.time() < 0.0) refuse("SensingSample.time", show(m.time()), "must be finite, >= 0");
+  s.time = m.time();
+  s.position = point(m.position(), "SensingSample.position", limits.max_coordinate);
+  if (m.neighbours().size() > kMaxObservations)
+    refuse("SensingSample.neighbours", std::to_string(m.neighbours().size()), "too many");
+  if (m.boundary().size() > kMaxObservations)
+    refuse("SensingSample.boundary", std::to_string(m.boundary().size()), "too many");
+  for (std::size_t k = 0; k < m.neighbours().size(); ++k) {
+    const std::string f = "SensingSample.neighbours[" + std::to_string(k) + "]";
+    const auto& n = m.neighbours()[k];
+    s.sensing.neighbours.push_back({point(n.offset(), f + ".offset", limits.max_coordinate),
+                                    length(n.radius(), f + ".radius", limits.max_length)});
+  }
+  for (std::size_t k = 0; k < m.boundary().size(); ++k) {
+    const std::string f = "SensingSample.boundary[" + std::to_string(k) + "]";
+    const auto& b = m.boundary()[k];
+    s.sensing.boundary.push_back({point(b.offset(), f + ".offset", limits.max_coordinate), unit(b.normal(), f + ".normal")});
+  }
+  return s;
+}
+
+msg::CommandSample toMessage(int id, std::uint64_t incarnation, std::uint64_t step, const Command& c, bool leaving) {
+  msg::CommandSample m;
+  m.agent_id(id);
+  m.incarnation(incarnation);
+  m.step(step);
+  m.leaving(leaving);
+  m.u(toMessage(c.u));
+  m.ug(toMessage(c.ug));
+  m.ucr(toMessage(c.ucr));
+  m.uct(toMessage(c.uct));
+  m.uo(toMessage(c.uo));
+  return m;
+}
+
+CommandIn fromMessage(const msg::CommandSample& m, const Limits& limits) {
+  CommandIn c;
+  c.id = identifier(m.agent_id(), "CommandSample.agent_id");
+  c.incarnation = m.incarnation();
+  c.step = m.step();
+  c.leaving = m.leaving();
+  c.command.u = point(m.u(), "CommandSample.u", limits.max_speed);
+  c.command.ug = point(m.ug(), "CommandSample.ug", limits.max_speed);
+  c.command.ucr = point(m.ucr(), "CommandSample.ucr", limits.max_speed);
+  c.command.uct = point(m.uct(), "CommandSample.uct", limits.max_speed);
+  c.command.uo = point(m.uo(), "CommandSample.uo", limits.max_speed);
+  return c;
+}
+
+}  // namespace swirl::wire

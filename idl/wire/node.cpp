@@ -1,0 +1,141 @@
+#include "wire/node.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+
+#include <memory>
+#include <stdexcept>
+
+namespace swirl::wire {
+
+void SignallingListener::on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& status) {
+  if (status.not_alive_count_change > 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    lost_.push_back(status.last_publication_handle);
+  }
+  wakeup_.notify();
+}
+
+std::vector<dds::InstanceHandle_t> SignallingListener::takeLostWriters() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<dds::InstanceHandle_t> out;
+  out.swap(lost_);
+  return out;
+}
+
+std::string participantOf(const dds::InstanceHandle_t& handle) {
+  const eprosima::fastrtps::rtps::octet* bytes = handle.value;
+  return std::string(reinterpret_cast<const char*>(bytes), 12);
+}
+
+Node::Node(const NodeOptions& options) : options_(options) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  qos.name(options.name);
+  // UDP only: shared memory leaves segments behind when a process is killed (design notes), and UDP is what
+  // crosses hosts.
+  qos.transport().use_builtin_transports = false;
+  qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  // A participant that vanishes is dropped after 2 s; its writers' liveliness is what notices a kill sooner.
+  qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(2.0);
+  qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+      eprosima::fastrtps::Duration_t(0.5);
+  participant_ = factory->create_participant(options.domain, qos);
+  if (!participant_) throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain));
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw std::runtime_error("cannot create a DDS publisher or subscriber");
+  }
+}
+
+Node::~Node() {
+  if (!participant_) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* Node::topic(const std::string& name, const dds::TypeSupport& type) {
+  auto it = topics_.find(name);
+  if (it != topics_.end()) return it->second;
+  if (!participant_->find_type(type.get_type_name())) type.register_type(participant_);
+  dds::Topic* t = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (!t) throw std::runtime_error("cannot create topic " + name);
+  topics_[name] = t;
+  return t;
+}
+
+dds::DataWriter* Node::writer(dds::Topic* topic, const dds::DataWriterQos& qos) {
+  dds::DataWriter* w = publisher_->create_datawriter(topic, qos);
+  if (!w) throw std::runtime_error("cannot create a writer on " + topic->get_name());
+  return w;
+}
+
+dds::DataReader* Node::reader(dds::Topic* topic, const dds::DataReaderQos& qos, dds::DataReaderListener* listener) {
+  const dds::StatusMask mask = dds::StatusMask::data_available() << dds::StatusMask::liveliness_changed()
+                               << dds::StatusMask::subscription_matched();
+  dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener, mask);
+  if (!r) throw std::runtime_error("cannot create a reader on " + topic->get_name());
+  return r;
+}
+
+void Node::destroy(dds::DataWriter* writer) {
+  if (writer) publisher_->delete_datawriter(writer);
+}
+
+void Node::destroy(dds::DataReader* reader) {
+  if (reader) subscriber_->delete_datareader(reader);
+}
+
+namespace {
+
+template <class Qos>
+void limits(Qos& qos, int depth) {
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = depth;
+  // Keyed topics allow only 10 instances by default; the 11th key would make write() fail silently.
+  qos.resource_limits().max_instances = 10000;
+  qos.resource_limits().max_samples_per_instance = depth;
+  qos.resource_limits().max_samples = 10000 * depth;
+}
+
+}  // namespace
+
+dds::DataWriterQos Node::stateWriterQos(bool transient_local, int depth) const {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  q.data_sharing().off();
+  limits(q, depth);
+  return q;
+}
+
+dds::DataReaderQos Node::stateReaderQos(bool transient_local, int depth) const {
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  q.data_sharing().off();
+  limits(q, depth);
+  return q;
+}
+
+dds::DataWriterQos Node::commandWriterQos() const {
+  dds::DataWriterQos q = stateWriterQos(false, 1);
+  q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(options_.liveliness_lease);
+  q.liveliness().announcement_period = eprosima::fastrtps::Duration_t(options_.liveliness_lease / 4.0);
+  return q;
+}
+
+dds::DataReaderQos Node::commandReaderQos() const {
+  dds::DataReaderQos q = stateReaderQos(false, 1);
+  q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(options_.liveliness_lease);
+  return q;
+}
+
+}  // namespace swirl::wire

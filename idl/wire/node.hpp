@@ -1,0 +1,115 @@
+#pragma once
+// One DDS participant with its publisher and subscriber, RAII: the constructor throws, the destructor deletes
+// every entity it made. Topic names and QoS are those of docs/interface.md.
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace swirl::wire {
+
+namespace dds = eprosima::fastdds::dds;
+
+/// Topic names (docs/interface.md).
+inline const char* const kAnnounceTopic = "swirl/announce";
+inline const char* const kCommandTopic = "swirl/command";
+inline const char* const kWorldStateTopic = "swirl/world_state";
+inline std::string admissionTopic(int id) { return "swirl/admission/" + std::to_string(id); }
+inline std::string sensingTopic(int id) { return "swirl/sensing/" + std::to_string(id); }
+
+struct NodeOptions {
+  int domain = 0;
+  std::string name = "swirl";
+  double liveliness_lease = 0.5;  ///< command writers' liveliness lease [s]; a dead agent is noticed after it
+};
+
+/// Wakes the main thread. Listeners only signal it; no controller code runs on a DDS thread.
+class Wakeup {
+ public:
+  void notify() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++count_;
+    }
+    cv_.notify_all();
+  }
+  /// Waits until notified after `seen`, or until the deadline; returns the new count.
+  unsigned long waitFor(unsigned long seen, std::chrono::steady_clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_until(lock, deadline, [&] { return count_ != seen; });
+    return count_;
+  }
+  unsigned long count() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return count_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  unsigned long count_ = 0;
+};
+
+/// A reader listener that signals data and records lost writers (liveliness).
+class SignallingListener : public dds::DataReaderListener {
+ public:
+  explicit SignallingListener(Wakeup& wakeup) : wakeup_(wakeup) {}
+  void on_data_available(dds::DataReader*) override { wakeup_.notify(); }
+  void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& status) override;
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus&) override { wakeup_.notify(); }
+  /// Writers whose liveliness was lost since the last call.
+  std::vector<dds::InstanceHandle_t> takeLostWriters();
+
+ private:
+  Wakeup& wakeup_;
+  std::mutex mutex_;
+  std::vector<dds::InstanceHandle_t> lost_;
+};
+
+class Node {
+ public:
+  explicit Node(const NodeOptions& options);
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  /// The topic of that name, made once; the type is registered once.
+  dds::Topic* topic(const std::string& name, const dds::TypeSupport& type);
+
+  dds::DataWriter* writer(dds::Topic* topic, const dds::DataWriterQos& qos);
+  dds::DataReader* reader(dds::Topic* topic, const dds::DataReaderQos& qos, dds::DataReaderListener* listener);
+  void destroy(dds::DataWriter* writer);
+  void destroy(dds::DataReader* reader);
+
+  /// QoS of each kind of endpoint (docs/interface.md).
+  dds::DataWriterQos stateWriterQos(bool transient_local, int depth) const;
+  dds::DataReaderQos stateReaderQos(bool transient_local, int depth) const;
+  dds::DataWriterQos commandWriterQos() const;
+  dds::DataReaderQos commandReaderQos() const;
+
+  const NodeOptions& options() const { return options_; }
+
+ private:
+  NodeOptions options_;
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, dds::Topic*> topics_;
+};
+
+/// The 12-byte participant prefix of a writer's handle: every endpoint of one process shares it.
+std::string participantOf(const dds::InstanceHandle_t& handle);
+
+}  // namespace swirl::wire

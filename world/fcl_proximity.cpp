@@ -1,0 +1,143 @@
+#include "proximity.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/halfspace.h>
+#include <fcl/geometry/shape/sphere.h>
+
+#include <algorithm>
+#include <cstdint>
+
+namespace swirl {
+namespace {
+
+using Object = fcl::CollisionObjectd;
+
+std::shared_ptr<fcl::CollisionGeometryd> geometryOf(const Obstacle& o, fcl::Transform3d& pose) {
+  pose = fcl::Transform3d::Identity();
+  if (const auto* s = std::get_if<Sphere>(&o)) {
+    pose.translation() = s->center;
+    return std::make_shared<fcl::Sphered>(s->radius);
+  }
+  if (const auto* b = std::get_if<Box>(&o)) {
+    pose.translation() = 0.5 * (b->min + b->max);
+    return std::make_shared<fcl::Boxd>(b->max - b->min);
+  }
+  if (const auto* p = std::get_if<ConvexPolygon>(&o)) {
+    // The prism of the polygon over z in [-1, 1].
+    auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
+    const int n = static_cast<int>(p->vertices.size());
+    for (double z : {-1.0, 1.0})
+      for (const Vec3& v : p->vertices) vertices->emplace_back(v.x(), v.y(), z);
+    auto faces = std::make_shared<std::vector<int>>();
+    for (int k = 0; k < n; ++k) {  // the sides
+      const int a = k, b = (k + 1) % n;
+      faces->insert(faces->end(), {4, a, b, n + b, n + a});
+    }
+    faces->push_back(n);  // bottom and top
+    for (int k = n - 1; k >= 0; --k) faces->push_back(k);
+    faces->push_back(n);
+    for (int k = 0; k < n; ++k) faces->push_back(n + k);
+    return std::make_shared<fcl::Convexd>(vertices, 2 + n, faces);
+  }
+  const auto& h = std::get<HalfSpace>(o);
+  // FCL's half-space is {x : n.x < d}, inside; ours is the obstacle side of the wall, the same set.
+  return std::make_shared<fcl::Halfspaced>(h.normal, h.normal.dot(h.point));
+}
+
+std::intptr_t indexOf(const Object* o) { return reinterpret_cast<std::intptr_t>(o->getUserData()); }
+
+}  // namespace
+
+struct FclProximity::Impl {
+  std::vector<std::unique_ptr<Object>> obstacle_objects;
+  fcl::DynamicAABBTreeCollisionManagerd obstacles;
+  std::vector<std::unique_ptr<Object>> body_objects;
+  fcl::DynamicAABBTreeCollisionManagerd bodies;
+  std::vector<std::shared_ptr<fcl::Sphered>> shapes;
+
+  /// Puts every body in the tree as a sphere of its reach (radius + sensing range).
+  void update(const std::vector<Body>& in) {
+    if (in.size() != body_objects.size()) {
+      bodies.clear();
+      body_objects.clear();
+      shapes.clear();
+      std::vector<Object*> raw;
+      for (std::size_t i = 0; i < in.size(); ++i) {
+        shapes.push_back(std::make_shared<fcl::Sphered>(1.0));
+        body_objects.push_back(std::make_unique<Object>(shapes.back()));
+        body_objects.back()->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+        raw.push_back(body_objects.back().get());
+      }
+      place(in);
+      bodies.registerObjects(raw);
+      bodies.setup();
+      return;
+    }
+    place(in);
+    bodies.update();
+  }
+
+  void place(const std::vector<Body>& in) {
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const double reach = in[i].radius + in[i].sensing_range;
+      if (shapes[i]->radius != reach) {
+        shapes[i]->radius = reach;
+        shapes[i]->computeLocalAABB();  // the object's AABB is built from the shape's local one
+      }
+      body_objects[i]->setTranslation(in[i].position);
+      body_objects[i]->computeAABB();
+    }
+  }
+};
+
+FclProximity::FclProximity(const std::vector<Obstacle>& obstacles) : impl_(std::make_unique<Impl>()) {
+  std::vector<Object*> raw;
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    fcl::Transform3d pose;
+    auto geometry = geometryOf(obstacles[k], pose);
+    impl_->obstacle_objects.push_back(std::make_unique<Object>(geometry, pose));
+    // Obstacles carry -(k + 1), bodies their index i >= 0, so a callback can tell them apart.
+    impl_->obstacle_objects.back()->setUserData(reinterpret_cast<void*>(-static_cast<std::intptr_t>(k) - 1));
+    impl_->obstacle_objects.back()->computeAABB();
+    raw.push_back(impl_->obstacle_objects.back().get());
+  }
+  impl_->obstacles.registerObjects(raw);
+  impl_->obstacles.setup();
+}
+
+FclProximity::~FclProximity() = default;
+
+std::vector<std::pair<int, int>> FclProximity::pairsWithinReach(const std::vector<Body>& bodies) {
+  impl_->update(bodies);
+  std::vector<std::pair<int, int>> pairs;
+  impl_->bodies.collide(&pairs, [](Object* a, Object* b, void* data) {
+    auto i = static_cast<int>(indexOf(a)), j = static_cast<int>(indexOf(b));
+    static_cast<std::vector<std::pair<int, int>>*>(data)->emplace_back(std::min(i, j), std::max(i, j));
+    return false;  // keep going
+  });
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+void FclProximity::obstaclesWithinReach(const std::vector<Body>& bodies, std::vector<std::vector<int>>& out) {
+  impl_->update(bodies);
+  out.assign(bodies.size(), {});
+  if (impl_->obstacle_objects.empty()) return;
+  struct Hits {
+    std::vector<std::vector<int>>* out;
+  } hits{&out};
+  impl_->bodies.collide(&impl_->obstacles, &hits, [](Object* a, Object* b, void* data) {
+    auto* h = static_cast<Hits*>(data);
+    std::intptr_t body = indexOf(a), obstacle = indexOf(b);
+    if (body < 0) std::swap(body, obstacle);
+    if (body < 0 || obstacle >= 0) return false;  // not a body-obstacle pair
+    (*h->out)[static_cast<std::size_t>(body)].push_back(static_cast<int>(-obstacle - 1));
+    return false;
+  });
+  for (auto& list : out) std::sort(list.begin(), list.end());
+}
+
+}  // namespace swirl

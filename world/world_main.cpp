@@ -1,0 +1,61 @@
+// swirl_world SCENARIO --out DIR: the world process. Exit status 0 for a completed run, 2 for bad input,
+// 1 for other failures.
+
+#include "world_node.hpp"
+
+#include "swirl/scenario.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <iostream>
+
+namespace {
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swirl_world: the world process of a distributed swirl run"};
+  swirl::WorldOptions o;
+  std::string mode = "lockstep", failed = "freeze";
+  app.add_option("scenario", o.scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  app.add_option("--out,-o", o.out_dir, "run directory to write")->required();
+  app.add_option("--domain,-d", o.domain, "DDS domain id")->check(CLI::Range(0, 232))->envname("SWIRL_DOMAIN");
+  app.add_option("--mode", mode, "lockstep (deterministic) or realtime (fixed rate)")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--deadline", o.deadline, "lockstep: longest wait for the commands of a step [s]")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--start-timeout", o.start_timeout, "wait this long for the scenario's agents [s]")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--liveliness", o.liveliness_lease, "liveliness lease of agents' command writers [s]")
+      ->check(CLI::Range(0.05, 60.0));
+  app.add_option("--failed", failed, "what a failed agent leaves: freeze (a frozen body) or remove")
+      ->check(CLI::IsMember({"freeze", "remove"}));
+  app.add_option("--hold", o.hold, "realtime: a command older than this decays [s]")->check(CLI::NonNegativeNumber);
+  app.add_option("--decay", o.decay, "realtime: time for a stale command to decay to zero [s]")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-command-speed", o.max_command_speed, "refuse commands faster than this [m/s]")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--quiet,-q", o.quiet, "print nothing but errors");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  o.realtime = mode == "realtime";
+  o.remove_failed = failed == "remove";
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  try {
+    return swirl::runWorld(o, g_stop);
+  } catch (const swirl::ScenarioError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,411 @@
+#include "world_node.hpp"
+
+#include "proximity.hpp"
+#include "wire/adapter.hpp"
+#include "wire/node.hpp"
+
+#include "swirl/recorder.hpp"
+#include "swirl/world_model.hpp"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <set>
+#include <thread>
+
+namespace swirl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using wire::dds::DataReader;
+using wire::dds::DataWriter;
+using wire::dds::SampleInfo;
+
+Clock::time_point after(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+/// One admitted agent process and its two private topics.
+struct Link {
+  int slot = -1;
+  std::uint64_t incarnation = 0;
+  std::string participant;
+  DataWriter* sensing = nullptr;
+  std::optional<Command> answer;     ///< the command for the step in progress (lockstep)
+  Command latest;                    ///< realtime: the latest command and when it came
+  Clock::time_point latest_at;
+  bool has_latest = false;
+};
+
+class World {
+ public:
+  World(const WorldOptions& o, const std::atomic<bool>& stop)
+      : options_(o),
+        stop_(stop),
+        scenario_(loadScenario(o.scenario_path)),
+        proximity_(scenario_.obstacles),
+        world_(scenario_, &proximity_),
+        recorder_(o.out_dir),
+        node_({o.domain, "swirl_world", o.liveliness_lease}),
+        announce_listener_(wakeup_),
+        command_listener_(wakeup_) {
+    for (const std::string& w : scenario_.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const AgentParams& a : scenario_.agents) expected_.push_back(a.id);
+    announce_type_ = wire::dds::TypeSupport(new msg::AnnouncementPubSubType());
+    admission_type_ = wire::dds::TypeSupport(new msg::AdmissionPubSubType());
+    sensing_type_ = wire::dds::TypeSupport(new msg::SensingSamplePubSubType());
+    command_type_ = wire::dds::TypeSupport(new msg::CommandSamplePubSubType());
+    state_type_ = wire::dds::TypeSupport(new msg::WorldStatePubSubType());
+    announce_reader_ = node_.reader(node_.topic(wire::kAnnounceTopic, announce_type_),
+                                    node_.stateReaderQos(true, 1), &announce_listener_);
+    command_reader_ = node_.reader(node_.topic(wire::kCommandTopic, command_type_), node_.commandReaderQos(),
+                                   &command_listener_);
+    state_writer_ = node_.writer(node_.topic(wire::kWorldStateTopic, state_type_), node_.stateWriterQos(false, 1));
+  }
+
+  int run() {
+    recorder_.onEvents(world_.takeEvents());
+    if (!options_.quiet)
+      std::printf("swirl_world: %s, domain %d, %s; waiting for %zu agents\n", scenario_.name.c_str(),
+                  options_.domain, options_.realtime ? "realtime" : "lockstep", expected_.size());
+    std::fflush(stdout);
+    waitForStart();
+    const long max_steps = std::lround(scenario_.run.duration / scenario_.run.dt);
+    std::vector<Command> commands;
+    Clock::time_point tick = Clock::now();
+    while (!stop_) {
+      serviceDiscovery();
+      publishSensing();
+      if (options_.realtime) {
+        tick += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(scenario_.run.dt));
+        collectUntil(tick, false);
+      } else {
+        collectUntil(after(options_.deadline), true);
+      }
+      chooseCommands(commands);
+      recorder_.onStep(world_, commands);
+      if (world_.settled() || world_.stepIndex() >= max_steps) break;
+      std::vector<Vec3> velocity(commands.size());
+      for (std::size_t s = 0; s < commands.size(); ++s) velocity[s] = commands[s].u;
+      world_.step(velocity, scenario_.run.dt);
+      flushEvents();
+      progress();
+    }
+    flushEvents();
+    finish();
+    return 0;
+  }
+
+ private:
+  // ---- joining -----------------------------------------------------------------------------------------
+  void drainAnnouncements() {
+    msg::Announcement sample;
+    SampleInfo info;
+    while (announce_reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      try {
+        wire::Announced a = wire::fromMessage(sample);
+        const auto key = std::make_pair(a.params.id, a.incarnation);
+        if (seen_.count(key)) continue;  // an agent repeats its announcement until it is answered
+        seen_.insert(key);
+        a.params.target_radius = a.params.radius + a.params.sensing_range;
+        pending_.push_back({a, wire::participantOf(info.publication_handle)});
+        world_.note(a.params.id, "join", "incarnation " + std::to_string(a.incarnation));
+      } catch (const wire::InvalidSample& e) {
+        world_.note(sample.agent_id(), "announce_rejected", e.what());
+      }
+    }
+  }
+
+  void waitForStart() {
+    const Clock::time_point give_up = after(options_.start_timeout);
+    while (!stop_) {
+      drainAnnouncements();
+      std::set<int> present;
+      for (const auto& p : pending_) present.insert(p.first.params.id);
+      const bool all = std::all_of(expected_.begin(), expected_.end(), [&](int id) { return present.count(id); });
+      if (all || (Clock::now() >= give_up && !pending_.empty())) break;
+      wakeup_.waitFor(wakeup_.count(), after(0.05));
+    }
+    // Admit in the scenario's order, then the others by id: the same slots as the in-process run.
+    std::stable_sort(pending_.begin(), pending_.end(), [&](const auto& a, const auto& b) {
+      return rank(a.first.params.id) < rank(b.first.params.id);
+    });
+    admitPending();
+    // Lockstep starts once every admitted agent's sensing reader is matched, so step 0 reaches everyone.
+    const Clock::time_point matched_by = after(std::max(2.0, options_.start_timeout));
+    while (!stop_ && Clock::now() < matched_by) {
+      bool all = true;
+      for (auto& [id, link] : links_) {
+        wire::dds::PublicationMatchedStatus st;
+        link.sensing->get_publication_matched_status(st);
+        all &= st.current_count > 0;
+      }
+      if (all) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    flushEvents();
+  }
+
+  std::size_t rank(int id) const {
+    const auto it = std::find(expected_.begin(), expected_.end(), id);
+    return it == expected_.end() ? expected_.size() + static_cast<std::size_t>(id) : static_cast<std::size_t>(it - expected_.begin());
+  }
+
+  DataWriter* admissionWriter(int id) {
+    auto it = admission_writers_.find(id);
+    if (it != admission_writers_.end()) return it->second;
+    DataWriter* w = node_.writer(node_.topic(wire::admissionTopic(id), admission_type_), node_.stateWriterQos(true, 1));
+    admission_writers_[id] = w;
+    return w;
+  }
+
+  void answer(int id, std::uint64_t incarnation, msg::AdmissionState state, const std::string& reason) {
+    msg::Admission m;
+    m.agent_id(id);
+    m.incarnation(incarnation);
+    m.state(state);
+    wire::assign(m.reason(), reason);
+    admissionWriter(id)->write(&m);
+  }
+
+  void admitPending() {
+    for (auto& [a, participant] : pending_) {
+      std::string reason;
+      const int slot = world_.addAgent(a.params, &reason);
+      if (slot < 0) {
+        answer(a.params.id, a.incarnation, msg::REJECTED, reason);
+        if (!options_.quiet) std::printf("swirl_world: agent %d rejected: %s\n", a.params.id, reason.c_str());
+        continue;
+      }
+      Link link;
+      link.slot = slot;
+      link.incarnation = a.incarnation;
+      link.participant = participant;
+      link.sensing = node_.writer(node_.topic(wire::sensingTopic(a.params.id), sensing_type_),
+                                  node_.stateWriterQos(true, 1));
+      links_[a.params.id] = link;
+      answer(a.params.id, a.incarnation, msg::ADMITTED, "");
+    }
+    pending_.clear();
+  }
+
+  void serviceDiscovery() {
+    drainAnnouncements();
+    admitPending();
+    handleLostWriters();
+  }
+
+  // ---- failing and leaving -------------------------------------------------------------------------------
+  void handleLostWriters() {
+    for (const auto& handle : command_listener_.takeLostWriters()) {
+      const std::string participant = wire::participantOf(handle);
+      for (auto it = links_.begin(); it != links_.end(); ++it) {
+        if (it->second.participant != participant) continue;
+        const AgentRecord& a = world_.agents()[it->second.slot];
+        if (a.moving())
+          world_.markFailed(it->second.slot, !options_.remove_failed, "liveliness lost (no sign of life for " +
+                                                                          std::to_string(options_.liveliness_lease) + " s)");
+        drop(it);
+        break;
+      }
+    }
+  }
+
+  void drop(std::map<int, Link>::iterator it) {
+    node_.destroy(it->second.sensing);
+    links_.erase(it);
+  }
+
+  // ---- commands ----------------------------------------------------------------------------------------
+  void refuse(int id, const std::string& why) {
+    if (++refusals_[id] <= 10) world_.note(id, "command_rejected", why);
+    ++refused_total_;
+  }
+
+  void drainCommands(std::uint64_t step) {
+    msg::CommandSample sample;
+    SampleInfo info;
+    while (command_reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      wire::CommandIn c;
+      try {
+        c = wire::fromMessage(sample, {1e6, options_.max_command_speed, 1e3});
+      } catch (const wire::InvalidSample& e) {
+        refuse(sample.agent_id(), e.what());
+        continue;
+      }
+      auto it = links_.find(c.id);
+      if (it == links_.end()) {
+        refuse(c.id, "no admitted agent has id " + std::to_string(c.id));
+        continue;
+      }
+      Link& link = it->second;
+      if (c.incarnation != link.incarnation || wire::participantOf(info.publication_handle) != link.participant) {
+        refuse(c.id, "command from another process than the admitted agent " + std::to_string(c.id));
+        continue;
+      }
+      if (c.leaving) {
+        world_.markLeft(link.slot, "the agent left");
+        drop(it);
+        continue;
+      }
+      if (!world_.agents()[link.slot].moving()) continue;
+      if (options_.realtime) {
+        link.latest = c.command;
+        link.latest_at = Clock::now();
+        link.has_latest = true;
+      } else if (c.step == step) {
+        link.answer = c.command;
+      }  // an answer to an older step is late: ignored
+    }
+  }
+
+  bool everyoneAnswered() const {
+    for (const auto& [id, link] : links_)
+      if (world_.agents()[link.slot].moving() && !link.answer) return false;
+    return true;
+  }
+
+  void collectUntil(Clock::time_point deadline, bool until_all) {
+    const auto step = static_cast<std::uint64_t>(world_.stepIndex());
+    while (!stop_) {
+      const unsigned long seen = wakeup_.count();
+      drainCommands(step);
+      handleLostWriters();
+      if (until_all && everyoneAnswered()) return;
+      if (Clock::now() >= deadline) return;
+      wakeup_.waitFor(seen, deadline);
+    }
+  }
+
+  void chooseCommands(std::vector<Command>& out) {
+    out.assign(world_.agents().size(), Command{});
+    const Clock::time_point now = Clock::now();
+    for (auto& [id, link] : links_) {
+      if (options_.realtime) {
+        if (!link.has_latest) continue;
+        // A stale command is held for `hold`, then decays linearly to zero over `decay`.
+        const double age = std::chrono::duration<double>(now - link.latest_at).count();
+        const double gain = std::clamp(1.0 - (age - options_.hold) / options_.decay, 0.0, 1.0);
+        Command c = link.latest;
+        c.u *= gain;
+        out[link.slot] = c;
+      } else if (link.answer) {
+        out[link.slot] = *link.answer;
+        link.answer.reset();
+      }  // no answer by the deadline: the agent holds still this step
+    }
+  }
+
+  // ---- sensing and state ---------------------------------------------------------------------------------
+  void publishSensing() {
+    world_.senseAll(sensing_);
+    const auto step = static_cast<std::uint64_t>(world_.stepIndex());
+    for (auto& [id, link] : links_) {
+      const AgentRecord& a = world_.agents()[link.slot];
+      if (!a.moving()) continue;
+      msg::SensingSample m = wire::toMessage(id, step, world_.time(), a.position, sensing_[link.slot]);
+      link.sensing->write(&m);
+    }
+  }
+
+  void flushEvents() {
+    std::vector<Event> events = world_.takeEvents();
+    recorder_.onEvents(events);
+    msg::WorldState state;
+    state.step(static_cast<std::uint64_t>(world_.stepIndex()));
+    state.time(world_.time());
+    for (const AgentRecord& a : world_.agents()) {
+      if (a.status == AgentStatus::Rejected) continue;
+      msg::AgentState s;
+      s.agent_id(a.params.id);
+      s.position(wire::toMessage(a.position));
+      wire::assign(s.status(), toString(a.status));
+      state.agents().push_back(s);
+    }
+    for (const Event& e : events) {
+      msg::EventRecord r;
+      r.agent_id(e.id);
+      wire::assign(r.kind(), e.kind);
+      wire::assign(r.detail(), e.detail);
+      state.events().push_back(r);
+      if (!options_.quiet && e.kind != "arrive" && e.kind != "join")
+        std::printf("swirl_world: t = %.3f s: agent %d %s%s%s\n", e.time, e.id, e.kind.c_str(),
+                    e.detail.empty() ? "" : ": ", e.detail.c_str());
+    }
+    state_writer_->write(&state);
+    std::fflush(stdout);
+  }
+
+  void progress() {
+    if (options_.quiet) return;
+    const Clock::time_point now = Clock::now();
+    if (now < next_progress_) return;
+    next_progress_ = now + std::chrono::seconds(2);
+    std::map<std::string, int> counts;
+    for (const AgentRecord& a : world_.agents()) ++counts[toString(a.status)];
+    std::printf("swirl_world: t = %.2f s, step %ld:", world_.time(), world_.stepIndex());
+    for (const auto& [status, n] : counts) std::printf(" %s %d", status.c_str(), n);
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+
+  void finish() {
+    recorder_.writeSummary(world_);
+    for (const auto& [id, link] : links_) {
+      const AgentRecord& a = world_.agents()[link.slot];
+      answer(id, link.incarnation, msg::RUN_FINISHED, toString(a.status));
+    }
+    for (const auto& [id, writer] : admission_writers_)
+      writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
+    if (!options_.quiet) {
+      std::map<std::string, int> counts;
+      for (const AgentRecord& a : world_.agents()) ++counts[toString(a.status)];
+      std::printf("swirl_world: finished at t = %.3f s after %ld steps:", world_.time(), world_.stepIndex());
+      for (const auto& [status, n] : counts) std::printf(" %s %d", status.c_str(), n);
+      std::printf("; min separation %.4f m, %ld overlaps; %ld commands refused\nrun directory: %s\n",
+                  world_.minSeparation(), world_.overlaps(), refused_total_, options_.out_dir.c_str());
+    }
+  }
+
+  const WorldOptions& options_;
+  const std::atomic<bool>& stop_;
+  Scenario scenario_;
+  FclProximity proximity_;
+  WorldModel world_;
+  RunRecorder recorder_;
+  std::vector<int> expected_;
+
+  wire::Node node_;
+  wire::Wakeup wakeup_;
+  wire::SignallingListener announce_listener_;
+  wire::SignallingListener command_listener_;
+  wire::dds::TypeSupport announce_type_, admission_type_, sensing_type_, command_type_, state_type_;
+  DataReader* announce_reader_ = nullptr;
+  DataReader* command_reader_ = nullptr;
+  DataWriter* state_writer_ = nullptr;
+  std::map<int, DataWriter*> admission_writers_;
+
+  std::set<std::pair<int, std::uint64_t>> seen_;
+  std::vector<std::pair<wire::Announced, std::string>> pending_;
+  std::map<int, Link> links_;
+  std::vector<Sensing> sensing_;
+  std::map<int, long> refusals_;
+  long refused_total_ = 0;
+  Clock::time_point next_progress_ = Clock::now();
+};
+
+}  // namespace
+
+int runWorld(const WorldOptions& options, const std::atomic<bool>& stop) {
+  World world(options, stop);
+  return world.run();
+}
+
+}  // namespace swirl

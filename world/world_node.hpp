@@ -1,0 +1,29 @@
+#pragma once
+// The world process: it owns the ground truth, senses for each agent with FCL, and talks to each agent process
+// over Fast DDS only through that agent's own topics (docs/interface.md).
+
+#include <atomic>
+#include <string>
+
+namespace swirl {
+
+struct WorldOptions {
+  std::string scenario_path;
+  std::string out_dir;
+  int domain = 0;
+  bool realtime = false;         ///< false: lockstep
+  double deadline = 1.0;         ///< lockstep: longest wait for every live agent's command [s, wall]
+  double start_timeout = 30.0;   ///< wait this long for the scenario's agents before starting without them [s]
+  double liveliness_lease = 0.5; ///< an agent whose command writer is silent this long has failed [s]
+  bool remove_failed = false;    ///< false: a failed agent stays as a frozen body
+  double hold = 0.1;             ///< realtime: a command older than this starts to decay [s]
+  double decay = 0.2;            ///< realtime: and reaches zero this much later [s]
+  double max_command_speed = 100.0;  ///< commands faster than this are refused as absurd [m/s]
+  bool quiet = false;
+};
+
+/// Runs the world until every agent is settled, run.duration passes, or `stop` becomes true.
+/// Returns the exit status: 0 for a completed run. Throws ScenarioError for a bad scenario.
+int runWorld(const WorldOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace swirl
