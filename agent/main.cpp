@@ -61,9 +61,9 @@ class Agent {
       : params_(params),
         quiet_(quiet),
         incarnation_(std::random_device{}() * 4294967296ULL + std::random_device{}()),
-        node_({domain, "swirl_agent_" + std::to_string(params.id), lease}),
         admission_listener_(wakeup_),
-        sensing_listener_(wakeup_) {
+        sensing_listener_(wakeup_),
+        node_({domain, "swirl_agent_" + std::to_string(params.id), lease}) {
     announce_type_ = dds::TypeSupport(new swirl::msg::AnnouncementPubSubType());
     admission_type_ = dds::TypeSupport(new swirl::msg::AdmissionPubSubType());
     sensing_type_ = dds::TypeSupport(new swirl::msg::SensingSamplePubSubType());
@@ -159,10 +159,11 @@ class Agent {
   swirl::AgentParams params_;
   bool quiet_;
   std::uint64_t incarnation_;
-  swirl::wire::Node node_;
+  // The listeners outlive the node, whose destructor deletes the readers that call them.
   swirl::wire::Wakeup wakeup_;
   swirl::wire::SignallingListener admission_listener_;
   swirl::wire::SignallingListener sensing_listener_;
+  swirl::wire::Node node_;
   dds::TypeSupport announce_type_, admission_type_, sensing_type_, command_type_;
   dds::DataWriter* announce_ = nullptr;
   dds::DataReader* admission_ = nullptr;
@@ -174,14 +175,15 @@ class Agent {
 
 int main(int argc, char** argv) {
   CLI::App app{"swirl_agent: one agent of a distributed swirl run, in its own process"};
-  std::string scenario_path, start, goal, profile, velocity;
+  std::string scenario_path, start, goal, profile, velocity, spec;
   int id = -1, domain = 0, dimension = 2;
-  double lease = 0.5;
+  double lease = 1.0;
   std::optional<double> radius, delta, sensing_range, kg, prf_max_speed, kr, kt, max_speed;
   bool non_cooperative = false, no_circulation = false, quiet = false;
   app.add_option("--scenario,-s", scenario_path, "scenario file: this agent's parameters, or the defaults")
       ->check(CLI::ExistingFile);
-  app.add_option("--id", id, "agent id")->required()->check(CLI::NonNegativeNumber);
+  app.add_option("--id", id, "agent id (required unless --spec gives it)")->check(CLI::NonNegativeNumber);
+  app.add_option("--spec", spec, "this agent as a YAML mapping of scenario agent keys, over the scenario's defaults");
   app.add_option("--domain,-d", domain, "DDS domain id")->check(CLI::Range(0, 232))->envname("SWIRL_DOMAIN");
   app.add_option("--liveliness", lease, "liveliness lease of the command writer [s]")->check(CLI::Range(0.05, 60.0));
   app.add_option("--dimension", dimension, "2 or 3, without a scenario")->check(CLI::IsMember({2, 3}));
@@ -215,6 +217,13 @@ int main(int argc, char** argv) {
           listed = true;
         }
     }
+    if (!spec.empty()) {
+      p = swirl::parseAgentSpec(scenario, spec, "--spec");
+      if (id >= 0 && id != p.id) throw CLI::ValidationError("--id", "differs from the id in --spec");
+      id = p.id;
+      listed = true;
+    }
+    if (id < 0) throw CLI::ValidationError("--id", "is required");
     if (!listed && (start.empty() || goal.empty()))
       throw CLI::ValidationError("--start/--goal", "agent " + std::to_string(id) +
                                                        " is not in the scenario: give --start and --goal");

@@ -35,3 +35,19 @@ add_test(NAME cli.bad_input
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_input.py
     --sim $<TARGET_FILE:swirl_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/cli-runs)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli TIMEOUT 120)
+
+# Real world and agent processes over real Fast DDS on loopback, each test on its own DDS domain.
+add_executable(swirl_rogue tools/rogue.cpp)
+target_link_libraries(swirl_rogue PRIVATE swirl_wire CLI11::CLI11)
+set(SWIRL_PROCESS_TESTS
+  case1-three-processes lockstep-reproduces-sim case5-nine-processes kill-detected add-mid-run
+  agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime)
+set(domain 100)
+foreach(t IN LISTS SWIRL_PROCESS_TESTS)
+  add_test(NAME process.${t}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/process/run_process_test.py ${t}
+      --bin ${PROJECT_BINARY_DIR} --root ${PROJECT_SOURCE_DIR} --domain ${domain}
+      --work ${CMAKE_CURRENT_BINARY_DIR}/process-runs)
+  set_tests_properties(process.${t} PROPERTIES LABELS process TIMEOUT 300)
+  math(EXPR domain "${domain} + 1")
+endforeach()

@@ -43,6 +43,7 @@ std::shared_ptr<fcl::CollisionGeometryd> geometryOf(const Obstacle& o, fcl::Tran
   }
   const auto& h = std::get<HalfSpace>(o);
   // FCL's half-space is {x : n.x < d}, inside; ours is the obstacle side of the wall, the same set.
+  // (Not put in the broadphase tree: see the constructor.)
   return std::make_shared<fcl::Halfspaced>(h.normal, h.normal.dot(h.point));
 }
 
@@ -56,6 +57,7 @@ struct FclProximity::Impl {
   std::vector<std::unique_ptr<Object>> body_objects;
   fcl::DynamicAABBTreeCollisionManagerd bodies;
   std::vector<std::shared_ptr<fcl::Sphered>> shapes;
+  std::vector<int> walls;
 
   /// Puts every body in the tree as a sphere of its reach (radius + sensing range).
   void update(const std::vector<Body>& in) {
@@ -95,6 +97,12 @@ struct FclProximity::Impl {
 FclProximity::FclProximity(const std::vector<Obstacle>& obstacles) : impl_(std::make_unique<Impl>()) {
   std::vector<Object*> raw;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    // A wall's AABB is infinite, which FCL's tree cannot hold (it crashes building it); walls are candidates
+    // for every body instead, and the exact test decides.
+    if (std::holds_alternative<HalfSpace>(obstacles[k])) {
+      impl_->walls.push_back(static_cast<int>(k));
+      continue;
+    }
     fcl::Transform3d pose;
     auto geometry = geometryOf(obstacles[k], pose);
     impl_->obstacle_objects.push_back(std::make_unique<Object>(geometry, pose));
@@ -124,7 +132,7 @@ std::vector<std::pair<int, int>> FclProximity::pairsWithinReach(const std::vecto
 
 void FclProximity::obstaclesWithinReach(const std::vector<Body>& bodies, std::vector<std::vector<int>>& out) {
   impl_->update(bodies);
-  out.assign(bodies.size(), {});
+  out.assign(bodies.size(), impl_->walls);
   if (impl_->obstacle_objects.empty()) return;
   struct Hits {
     std::vector<std::vector<int>>* out;

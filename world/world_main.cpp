@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.05, 60.0));
   app.add_option("--failed", failed, "what a failed agent leaves: freeze (a frozen body) or remove")
       ->check(CLI::IsMember({"freeze", "remove"}));
+  app.add_option("--time-scale", o.time_scale, "realtime: simulated seconds per wall-clock second")
+      ->check(CLI::Range(0.01, 100.0));
   app.add_option("--hold", o.hold, "realtime: a command older than this decays [s]")->check(CLI::NonNegativeNumber);
   app.add_option("--decay", o.decay, "realtime: time for a stale command to decay to zero [s]")
       ->check(CLI::PositiveNumber);

@@ -51,9 +51,9 @@ class World {
         proximity_(scenario_.obstacles),
         world_(scenario_, &proximity_),
         recorder_(o.out_dir),
-        node_({o.domain, "swirl_world", o.liveliness_lease}),
         announce_listener_(wakeup_),
-        command_listener_(wakeup_) {
+        command_listener_(wakeup_),
+        node_({o.domain, "swirl_world", o.liveliness_lease}) {
     for (const std::string& w : scenario_.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     for (const AgentParams& a : scenario_.agents) expected_.push_back(a.id);
     announce_type_ = wire::dds::TypeSupport(new msg::AnnouncementPubSubType());
@@ -82,7 +82,8 @@ class World {
       serviceDiscovery();
       publishSensing();
       if (options_.realtime) {
-        tick += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(scenario_.run.dt));
+        tick += std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(scenario_.run.dt / options_.time_scale));
         collectUntil(tick, false);
       } else {
         collectUntil(after(options_.deadline), true);
@@ -223,8 +224,9 @@ class World {
   }
 
   // ---- commands ----------------------------------------------------------------------------------------
+  /// Logs the first ten refusals of each kind for each id, and counts them all.
   void refuse(int id, const std::string& why) {
-    if (++refusals_[id] <= 10) world_.note(id, "command_rejected", why);
+    if (++refusals_[{id, why.substr(0, why.find(" (got"))}] <= 10) world_.note(id, "command_rejected", why);
     ++refused_total_;
   }
 
@@ -382,10 +384,11 @@ class World {
   RunRecorder recorder_;
   std::vector<int> expected_;
 
-  wire::Node node_;
+  // The listeners outlive the node, whose destructor deletes the readers that call them.
   wire::Wakeup wakeup_;
   wire::SignallingListener announce_listener_;
   wire::SignallingListener command_listener_;
+  wire::Node node_;
   wire::dds::TypeSupport announce_type_, admission_type_, sensing_type_, command_type_, state_type_;
   DataReader* announce_reader_ = nullptr;
   DataReader* command_reader_ = nullptr;
@@ -396,7 +399,7 @@ class World {
   std::vector<std::pair<wire::Announced, std::string>> pending_;
   std::map<int, Link> links_;
   std::vector<Sensing> sensing_;
-  std::map<int, long> refusals_;
+  std::map<std::pair<int, std::string>, long> refusals_;
   long refused_total_ = 0;
   Clock::time_point next_progress_ = Clock::now();
 };

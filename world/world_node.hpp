@@ -14,8 +14,9 @@ struct WorldOptions {
   bool realtime = false;         ///< false: lockstep
   double deadline = 1.0;         ///< lockstep: longest wait for every live agent's command [s, wall]
   double start_timeout = 30.0;   ///< wait this long for the scenario's agents before starting without them [s]
-  double liveliness_lease = 0.5; ///< an agent whose command writer is silent this long has failed [s]
+  double liveliness_lease = 1.0; ///< an agent whose command writer is silent this long has failed [s]
   bool remove_failed = false;    ///< false: a failed agent stays as a frozen body
+  double time_scale = 1.0;       ///< realtime: simulated seconds per wall-clock second
   double hold = 0.1;             ///< realtime: a command older than this starts to decay [s]
   double decay = 0.2;            ///< realtime: and reaches zero this much later [s]
   double max_command_speed = 100.0;  ///< commands faster than this are refused as absurd [m/s]

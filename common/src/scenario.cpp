@@ -451,6 +451,36 @@ AgentParams agentFromDefaults(const Scenario& scenario, int id, const Vec3& star
   return a;
 }
 
+AgentParams parseAgentSpec(const Scenario& scenario, const std::string& text, const std::string& source) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source, e.mark.line + 1, "agent", "", "not valid YAML: " + e.msg);
+  }
+  const Reader r(source, scenario.dimension);
+  AgentParams a = scenario.agent_defaults;
+  bool has_range = scenario.defaults_set_sensing_range, has_target = scenario.defaults_set_target_radius;
+  readAgentKeys(r, node, "agent", a, true, has_range, has_target);
+  for (const char* key : {"id", "start", "goal"})
+    if (!node[key]) r.fail(node, std::string("agent.") + key, "is required");
+  completeAgent(a, has_range, has_target);
+  a.crf.axis = scenario.agent_defaults.crf.axis;
+  for (int k = 0; k < scenario.dimension; ++k) {
+    if (a.start[k] < scenario.workspace_min[k] || a.start[k] > scenario.workspace_max[k])
+      throw ScenarioError(source, Reader::line(node["start"]), "agent.start", showVec(a.start, scenario.dimension),
+                          "outside the workspace");
+    if (a.goal[k] < scenario.workspace_min[k] || a.goal[k] > scenario.workspace_max[k])
+      throw ScenarioError(source, Reader::line(node["goal"]), "agent.goal", showVec(a.goal, scenario.dimension),
+                          "outside the workspace");
+  }
+  for (std::size_t o = 0; o < scenario.obstacles.size(); ++o)
+    if (a.purpose.kind == PurposeKind::Attractor && ballHitsObstacle(scenario.obstacles[o], a.goal, a.radius))
+      throw ScenarioError(source, Reader::line(node["goal"]), "agent.goal", showVec(a.goal, scenario.dimension),
+                          "the goal is inside obstacles[" + std::to_string(o) + "]");
+  return a;
+}
+
 Scenario loadScenario(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ScenarioError(path, 0, "(file)", "", "cannot be opened");

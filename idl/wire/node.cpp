@@ -5,13 +5,20 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 
 namespace swirl::wire {
 
 void SignallingListener::on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& status) {
-  if (status.not_alive_count_change > 0) {
+  if (std::getenv("SWIRL_DEBUG"))
+    std::fprintf(stderr, "liveliness: alive %d (%+d) not alive %d (%+d) handle %s\n", status.alive_count,
+                 status.alive_count_change, status.not_alive_count, status.not_alive_count_change,
+                 status.last_publication_handle.isDefined() ? "set" : "unset");
+  // A killed process shows as lost liveliness, or as its writer being dropped when the participant's lease ends.
+  if (status.not_alive_count_change > 0 || status.alive_count_change < 0) {
     std::lock_guard<std::mutex> lock(mutex_);
     lost_.push_back(status.last_publication_handle);
   }
@@ -38,10 +45,10 @@ Node::Node(const NodeOptions& options) : options_(options) {
   // crosses hosts.
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
-  // A participant that vanishes is dropped after 2 s; its writers' liveliness is what notices a kill sooner.
-  qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(2.0);
+  // A participant that vanishes is dropped after the lease (the 20 s default is far too slow to notice a kill).
+  qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(options.liveliness_lease);
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
-      eprosima::fastrtps::Duration_t(0.5);
+      eprosima::fastrtps::Duration_t(options.liveliness_lease / 4.0);
   participant_ = factory->create_participant(options.domain, qos);
   if (!participant_) throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain));
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
@@ -132,7 +139,8 @@ dds::DataWriterQos Node::commandWriterQos() const {
 }
 
 dds::DataReaderQos Node::commandReaderQos() const {
-  dds::DataReaderQos q = stateReaderQos(false, 1);
+  // Several samples per agent id: a burst from another writer of the same key must not overwrite the agent's own.
+  dds::DataReaderQos q = stateReaderQos(false, 16);
   q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
   q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(options_.liveliness_lease);
   return q;

@@ -32,7 +32,8 @@ inline std::string sensingTopic(int id) { return "swirl/sensing/" + std::to_stri
 struct NodeOptions {
   int domain = 0;
   std::string name = "swirl";
-  double liveliness_lease = 0.5;  ///< command writers' liveliness lease [s]; a dead agent is noticed after it
+  double liveliness_lease = 1.0;  ///< participant lease and command writers' liveliness lease [s]: a killed
+                                  ///< process is noticed about this long after it dies
 };
 
 /// Wakes the main thread. Listeners only signal it; no controller code runs on a DDS thread.

@@ -67,6 +67,10 @@ AgentParams defaultAgentParams();
 /// start and goal, completed as the loader completes listed agents.
 AgentParams agentFromDefaults(const Scenario& scenario, int id, const Vec3& start, const Vec3& goal);
 
+/// One agent given as a YAML mapping with the agent keys (`{id: 9, start: [1, 2], goal: [3, 4]}`), on top of the
+/// scenario's agent_defaults; checked against the workspace and obstacles. Throws ScenarioError naming `source`.
+AgentParams parseAgentSpec(const Scenario& scenario, const std::string& text, const std::string& source);
+
 /// Fills what depends on other keys: sensing_range defaults to delta, target_radius to radius + sensing_range,
 /// and the exponential cut-off is the ring width.
 void completeAgent(AgentParams& agent, bool has_sensing_range, bool has_target_radius);

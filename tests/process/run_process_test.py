@@ -1,0 +1,215 @@
+#!/usr/bin/env python3
+"""The distributed runtime, tested with real world and agent processes over Fast DDS on loopback.
+
+Usage: run_process_test.py TEST --bin BUILD_DIR --root SOURCE_DIR --domain N --work DIR
+"""
+import argparse
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from harness import (Processes, check, events, exited, finish, launch, sim_time, statuses, summary,  # noqa: E402
+                     trajectories, wait_for)
+
+
+def scenario(args, name):
+    return os.path.join(args.root, "scenarios", "paper", name + ".yaml")
+
+
+def everyone_arrived(s, but=()):
+    st = {i: v for i, v in statuses(s).items() if i not in but}
+    check(all(v == "arrived" for v in st.values()), f"every agent arrived: {st}")
+    check(s["overlaps"] == 0, f"no overlap (pair-steps with overlap: {s['overlaps']})")
+
+
+def test_case1(args, work):
+    out = os.path.join(work, "run")
+    proc = launch(args.root, args.bin, args.domain, scenario(args, "case1-swap"), out)
+    check(proc.returncode == 0, f"the launcher exited {proc.returncode}")
+    check("agent-1 0" in proc.stdout and "agent-2 0" in proc.stdout and "world 0" in proc.stdout,
+          "the world and both agents exited 0")
+    everyone_arrived(summary(out))
+
+
+def compare(sim_out, dist_out, label):
+    a, b = trajectories(sim_out), trajectories(dist_out)
+    check(len(a) == len(b) and len(a) > 0, f"{label}: the same rows ({len(a)} in-process, {len(b)} distributed)")
+    worst = 0.0
+    for key, ra in a.items():
+        rb = b.get(key)
+        if rb is None:
+            worst = math.inf
+            break
+        worst = max(worst, max(abs(float(ra[c]) - float(rb[c])) for c in ("x", "y", "z")))
+    check(worst <= 1e-9, f"{label}: every position at every step within 1e-9 (largest difference {worst:.3g} m)")
+
+
+def test_reproduces(args, work):
+    sim = os.path.join(args.bin, "world", "swirl_sim")
+    for name in ("case1-swap", "case5-lanes"):
+        sim_out = os.path.join(work, name + "-sim")
+        subprocess.run([sim, scenario(args, name), "--out", sim_out, "--integrator", "euler", "-q"], check=True,
+                       timeout=120)
+        dist_out = os.path.join(work, name + "-dist")
+        proc = launch(args.root, args.bin, args.domain, scenario(args, name), dist_out)
+        check(proc.returncode == 0, f"{name}: the launcher exited {proc.returncode}")
+        compare(sim_out, dist_out, name)
+
+
+def test_case5(args, work):
+    out = os.path.join(work, "run")
+    proc = launch(args.root, args.bin, args.domain, scenario(args, "case5-lanes"), out)
+    check(proc.returncode == 0, f"the launcher exited {proc.returncode}")
+    check(proc.stdout.count(" 0,") + proc.stdout.count(" 0\n") >= 9, "all nine processes exited 0")
+    s = summary(out)
+    everyone_arrived(s)
+    y = {a["id"]: a["final_position"][1] for a in s["agents"]}
+    check(all(y[i] > 0 for i in (1, 2, 3, 4)) and all(y[i] < 0 for i in (5, 6, 7, 8)), f"two lanes: {y}")
+
+
+def test_kill(args, work):
+    out = os.path.join(work, "run")
+    name = scenario(args, "circle-8")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out)
+        agents = {i: ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i)) for i in range(8)}
+        if not wait_for(lambda: sim_time(out) >= 4.0, 60, "the run to reach t = 4 s"):
+            return
+        os.killpg(agents[3].pid, signal.SIGKILL)
+        killed_at = time.monotonic()
+        noticed = wait_for(lambda: any(e["event"] == "fail" and e["id"] == "3" for e in events(out)), 10,
+                           "the world to notice the kill")
+        latency = time.monotonic() - killed_at
+        check(noticed and latency < 2.0, f"kill -9 of agent 3 noticed after {latency:.2f} s (< 2 s)")
+        check(exited(world, 120), "the world finished")
+        check(world.returncode == 0, f"the world exited {world.returncode}")
+        for i, p in agents.items():
+            if i != 3:
+                check(exited(p, 10) and p.returncode == 0, f"agent {i} exited {p.returncode}")
+    s = summary(out)
+    check(statuses(s)[3] == "failed", f"agent 3 is failed ({statuses(s)[3]})")
+    everyone_arrived(s, but=(3,))
+    rows = trajectories(out)
+    fail_step = int(next(e["step"] for e in events(out) if e["event"] == "fail" and e["id"] == "3"))
+    frozen = [rows[k] for k in sorted(rows) if k[1] == 3 and k[0] >= fail_step]
+    check(len(frozen) > 10 and len({(r["x"], r["y"]) for r in frozen}) == 1,
+          f"agent 3's body stays frozen where it died for the {len(frozen)} steps after")
+    check(s["min_separation"] > 0, f"the others keep clear of it: min separation {s['min_separation']:.3f} m")
+
+
+def test_add(args, work):
+    out = os.path.join(work, "run")
+    proc = launch(args.root, args.bin, args.domain, scenario(args, "circle-8"), out, "--add", "20:-10,-10:10,10@3")
+    check(proc.returncode == 0, f"the launcher exited {proc.returncode}")
+    check("agent-20 0" in proc.stdout, "the added agent exited 0")
+    ev = events(out)
+    admit = [e for e in ev if e["event"] == "admit" and e["id"] == "20"]
+    check(bool(admit) and float(admit[0]["time"]) >= 3.0, f"agent 20 was admitted mid-run at t = {admit[0]['time'] if admit else '?'} s")
+    everyone_arrived(summary(out))
+
+
+def test_agent_first(args, work):
+    out = os.path.join(work, "run")
+    name = scenario(args, "case1-swap")
+    with Processes(args.bin, args.domain, work) as ps:
+        a1 = ps.agent("agent-1", "--scenario", name, "--id", "1")
+        a2 = ps.agent("agent-2", "--scenario", name, "--id", "2")
+        time.sleep(3.0)  # the scenario under test: agents up 3 s before the world
+        check(a1.poll() is None and a2.poll() is None, "the agents wait for the world")
+        world = ps.world(name, out)
+        check(exited(world, 120) and world.returncode == 0, f"the world finished ({world.returncode})")
+        check(exited(a1, 10) and a1.returncode == 0 and exited(a2, 10) and a2.returncode == 0,
+              f"both agents exited 0 ({a1.returncode}, {a2.returncode})")
+    everyone_arrived(summary(out))
+
+
+def test_rejections(args, work, duplicate):
+    # Case 6: D5 holds its place at (3, 0) until D8 comes by, long after the intruder has asked to join.
+    out = os.path.join(work, "run")
+    name = scenario(args, "case6-circulation")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out)
+        agents = [ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i)) for i in range(1, 9)]
+        wait_for(lambda: sum(e["event"] == "admit" for e in events(out)) >= 8, 30, "all agents admitted")
+        if duplicate:
+            extra = ps.agent("intruder", "--scenario", name, "--id", "5")
+            want = "duplicate id 5"
+        else:
+            extra = ps.agent("intruder", "--scenario", name, "--id", "9", "--start", "3.5,0.5", "--goal", "9,-8")
+            want = "start overlaps agent 5"
+        check(exited(extra, 30), "the refused agent exits")
+        log = ps.log_of(extra)
+        check(extra.returncode == 3, f"with status 3 ({extra.returncode})")
+        check(want in log, f"and says why: {log.strip()}")
+        check(any(e["event"] == "reject" and want in e["detail"] for e in events(out)), "events.csv records the refusal")
+        check(exited(world, 120) and world.returncode == 0, "the run completes")
+        check(all(exited(a, 10) and a.returncode == 0 for a in agents), "every admitted agent exited 0")
+    s = summary(out)
+    live = {a["id"]: a["status"] for a in s["agents"] if a["status"] != "rejected"}
+    check(sorted(live) == list(range(1, 9)) and all(v == "arrived" for v in live.values()),
+          f"the admitted agents arrived: {live}")
+
+
+def test_rogue(args, work):
+    out = os.path.join(work, "run")
+    name = scenario(args, "case5-lanes")
+    rogue = os.path.join(args.bin, "tests", "swirl_rogue")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out)
+        for i in range(1, 9):
+            ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i))
+        wait_for(lambda: sim_time(out) >= 0.5, 60, "the run to start")
+        r = ps.start("rogue", [rogue, "--domain", str(args.domain), "--victim", "3", "--duration", "3"])
+        check(exited(r, 30) and r.returncode == 0, "the rogue participant ran")
+        check(exited(world, 180) and world.returncode == 0, f"the world finished ({world.returncode})")
+    rejected = [e["detail"] for e in events(out) if e["event"] == "command_rejected"]
+    for what, needle in (("NaN", "nan"), ("Inf", "inf"), ("an absurd speed", "beyond"),
+                         ("an unknown id", "no admitted agent has id 999"),
+                         ("another agent's id", "another process than the admitted agent 3")):
+        check(any(needle in d for d in rejected), f"a command with {what} was refused and logged")
+    everyone_arrived(summary(out))
+
+
+def test_realtime(args, work):
+    out = os.path.join(work, "run")
+    proc = launch(args.root, args.bin, args.domain, scenario(args, "case1-swap"), out,
+                  "--world-arg=--mode=realtime", "--world-arg=--time-scale=3")
+    check(proc.returncode == 0, f"the launcher exited {proc.returncode}")
+    everyone_arrived(summary(out))
+
+
+TESTS = {
+    "case1-three-processes": test_case1,
+    "lockstep-reproduces-sim": test_reproduces,
+    "case5-nine-processes": test_case5,
+    "kill-detected": test_kill,
+    "add-mid-run": test_add,
+    "agent-before-world": test_agent_first,
+    "overlapping-start-rejected": lambda a, w: test_rejections(a, w, False),
+    "duplicate-id-refused": lambda a, w: test_rejections(a, w, True),
+    "rogue-commands": test_rogue,
+    "realtime": test_realtime,
+}
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("test", choices=sorted(TESTS))
+    p.add_argument("--bin", required=True)
+    p.add_argument("--root", required=True)
+    p.add_argument("--domain", type=int, required=True)
+    p.add_argument("--work", required=True)
+    args = p.parse_args()
+    work = os.path.join(args.work, args.test)
+    subprocess.run(["rm", "-rf", work])
+    os.makedirs(work)
+    TESTS[args.test](args, work)
+    finish(args.test)
+
+
+if __name__ == "__main__":
+    main()
