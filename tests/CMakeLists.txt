@@ -15,6 +15,11 @@ target_link_libraries(swirl_unit_tests PRIVATE swirl_core GTest::gtest_main swir
 target_compile_definitions(swirl_unit_tests PRIVATE SWIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swirl_unit_tests PROPERTIES LABELS unit)
 
+# The wire adapter, tested without any transport.
+add_executable(swirl_adapter_tests unit/test_adapter.cpp)
+target_link_libraries(swirl_adapter_tests PRIVATE swirl_wire GTest::gtest_main swirl_warnings)
+gtest_discover_tests(swirl_adapter_tests PROPERTIES LABELS unit)
+
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # The paper's experiments, run through swirl_sim and judged from the run directory.
@@ -33,7 +38,8 @@ endforeach()
 # Bad input through the command line: message and exit status 2.
 add_test(NAME cli.bad_input
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_input.py
-    --sim $<TARGET_FILE:swirl_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/cli-runs)
+    --sim $<TARGET_FILE:swirl_sim> --agent $<TARGET_FILE:swirl_agent> --world $<TARGET_FILE:swirl_world>
+    --work ${CMAKE_CURRENT_BINARY_DIR}/cli-runs)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli TIMEOUT 120)
 
 # Real world and agent processes over real Fast DDS on loopback, each test on its own DDS domain.
@@ -41,7 +47,7 @@ add_executable(swirl_rogue tools/rogue.cpp)
 target_link_libraries(swirl_rogue PRIVATE swirl_wire CLI11::CLI11)
 set(SWIRL_PROCESS_TESTS
   case1-three-processes lockstep-reproduces-sim case5-nine-processes kill-detected add-mid-run
-  agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime)
+  agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime launcher-interrupt)
 set(domain 100)
 foreach(t IN LISTS SWIRL_PROCESS_TESTS)
   add_test(NAME process.${t}

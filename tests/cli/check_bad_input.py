@@ -34,10 +34,40 @@ CASES = [
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--sim", required=True)
+    p.add_argument("--agent", required=True)
+    p.add_argument("--world", required=True)
     p.add_argument("--work", required=True)
     args = p.parse_args()
     os.makedirs(args.work, exist_ok=True)
     failures = 0
+    good = os.path.join(args.work, "good.yaml")
+    with open(good, "w") as f:
+        f.write(GOOD)
+    bad = os.path.join(args.work, "bad-agent-file.yaml")
+    with open(bad, "w") as f:
+        f.write(GOOD.replace("{id: 2,", "{id: 2, delta: -1,"))
+    # The processes: they must refuse before they join any DDS domain.
+    process_cases = [
+        ("agent-wrong-size", [args.agent, "-s", good, "--id", "5", "--start", "1,2,3", "--goal", "0,0"], ["--start", "1,2,3"]),
+        ("agent-not-a-number", [args.agent, "-s", good, "--id", "5", "--start", "1,x", "--goal", "0,0"], ["--start", "1,x"]),
+        ("agent-unlisted", [args.agent, "-s", good, "--id", "5"], ["--start", "agent 5"]),
+        ("agent-spec", [args.agent, "-s", good, "--spec", "{id: 3, start: [0, 6], goal: [0, -6], radius: -1}"],
+         ["--spec", "agent.radius", "-1"]),
+        ("agent-bad-scenario", [args.agent, "-s", bad, "--id", "1"], [":7:", "agents[1].delta", "-1"]),
+        ("agent-negative-radius-flag", [args.agent, "-s", good, "--id", "1", "--radius", "-2"], ["--radius"]),
+        ("world-bad-mode", [args.world, good, "--out", os.path.join(args.work, "w1"), "--mode", "fast"], ["--mode", "fast"]),
+        ("world-bad-scenario", [args.world, bad, "--out", os.path.join(args.work, "w2")], [":7:", "agents[1].delta"]),
+        ("world-bad-domain", [args.world, good, "--out", os.path.join(args.work, "w3"), "--domain", "999"], ["--domain", "999"]),
+    ]
+    for name, cmd, expected in process_cases:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=30)
+        message = (proc.stderr + proc.stdout).strip()
+        ok = proc.returncode == 2 and all(e in message for e in expected)
+        print(("ok   " if ok else "FAIL ") + f"{name}: exit {proc.returncode}: {message}")
+        failures += not ok
+    ok = not os.path.exists(os.path.join(args.work, "w2", "summary.json"))
+    print(("ok   " if ok else "FAIL ") + "a world refused for its scenario writes no run")
+    failures += not ok
     for name, text, extra, expected in CASES:
         path = os.path.join(args.work, name + ".yaml") if text is not None else os.path.join(args.work, "missing.yaml")
         if text is not None:
@@ -54,7 +84,7 @@ def main():
             ok = ok and not os.path.exists(os.path.join(out, "summary.json"))
         print(("ok   " if ok else "FAIL ") + f"{name}: exit {proc.returncode}: {message}")
         failures += not ok
-    print(f"{len(CASES) - failures} passed, {failures} failed")
+    print(f"{len(CASES) + len(process_cases) + 1 - failures} passed, {failures} failed")
     sys.exit(1 if failures else 0)
 
 

@@ -103,13 +103,18 @@ def test_kill(args, work):
 
 def test_add(args, work):
     out = os.path.join(work, "run")
-    proc = launch(args.root, args.bin, args.domain, scenario(args, "circle-8"), out, "--add", "20:-10,-10:10,10@3")
+    proc = launch(args.root, args.bin, args.domain, scenario(args, "circle-8"), out, "--add", "20:-10,-10:10,10@3",
+                  "--add", "{id: 21, start: [10, -10], goal: [-10, 10], radius: 0.8}@5")
     check(proc.returncode == 0, f"the launcher exited {proc.returncode}")
-    check("agent-20 0" in proc.stdout, "the added agent exited 0")
+    check("agent-20 0" in proc.stdout and "agent-21 0" in proc.stdout, "the added agents exited 0")
     ev = events(out)
-    admit = [e for e in ev if e["event"] == "admit" and e["id"] == "20"]
-    check(bool(admit) and float(admit[0]["time"]) >= 3.0, f"agent 20 was admitted mid-run at t = {admit[0]['time'] if admit else '?'} s")
-    everyone_arrived(summary(out))
+    for i, t in (("20", 3.0), ("21", 5.0)):
+        admit = [e for e in ev if e["event"] == "admit" and e["id"] == i]
+        check(bool(admit) and float(admit[0]["time"]) >= t,
+              f"agent {i} was admitted mid-run at t = {admit[0]['time'] if admit else '?'} s")
+    s = summary(out)
+    check(len(s["agents"]) == 10, f"ten agents in the summary ({len(s['agents'])})")
+    everyone_arrived(s)
 
 
 def test_agent_first(args, work):
@@ -182,7 +187,43 @@ def test_realtime(args, work):
     everyone_arrived(summary(out))
 
 
+def swirl_processes(domain):
+    """swirl processes on this test's domain still alive, from /proc."""
+    alive = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                cmd = f.read().split(b"\0")
+        except OSError:
+            continue
+        if any(c.endswith((b"swirl_world", b"swirl_agent")) for c in cmd) and str(domain).encode() in cmd:
+            alive.append(pid)
+    return alive
+
+
+def test_interrupt(args, work):
+    out = os.path.join(work, "run")
+    cmd = [sys.executable, os.path.join(args.root, "scripts", "launch"), scenario(args, "circle-16"), "--out", out,
+           "--domain", str(args.domain), "--bin", args.bin, "--world-arg=--mode=realtime"]
+    launcher = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        wait_for(lambda: sim_time(out) >= 1.0, 60, "the run to start")
+        check(len(swirl_processes(args.domain)) == 17, f"17 processes run ({len(swirl_processes(args.domain))})")
+        launcher.send_signal(signal.SIGINT)
+        check(exited(launcher, 30), "the launcher stops on Ctrl-C")
+        print(launcher.stdout.read()[-2000:])
+    finally:
+        if launcher.poll() is None:
+            launcher.kill()
+    check(swirl_processes(args.domain) == [], "no swirl process is left behind")
+    s = summary(out)
+    check(s["time"] > 1.0 and len(s["agents"]) == 16, f"the world wrote its summary at t = {s['time']:.2f} s")
+    check(all(v == "left" for v in statuses(s).values()), f"every agent left: {statuses(s)}")
+    check(sum(e["event"] == "leave" for e in events(out)) == 16, "events.csv records sixteen leaves")
+
+
 TESTS = {
+    "launcher-interrupt": test_interrupt,
     "case1-three-processes": test_case1,
     "lockstep-reproduces-sim": test_reproduces,
     "case5-nine-processes": test_case5,
