@@ -23,6 +23,7 @@ add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(world)
 add_subdirectory(agent)
+add_subdirectory(bench)
 
 if(SWIRL_BUILD_TESTS)
   enable_testing()

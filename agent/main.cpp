@@ -12,7 +12,7 @@
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
-#include <CLI/CLI.hpp>
+#include "cli_checks.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -23,6 +23,7 @@
 #include <optional>
 #include <random>
 #include <sstream>
+#include <thread>
 
 namespace {
 
@@ -71,8 +72,8 @@ class Agent {
     announce_ = node_.writer(node_.topic(swirl::wire::kAnnounceTopic, announce_type_), node_.stateWriterQos(true, 1));
     admission_ = node_.reader(node_.topic(swirl::wire::admissionTopic(params.id), admission_type_),
                               node_.stateReaderQos(true, 1), &admission_listener_);
-    sensing_ = node_.reader(node_.topic(swirl::wire::sensingTopic(params.id), sensing_type_),
-                            node_.stateReaderQos(true, 1), &sensing_listener_);
+    sensing_ = node_.reader(node_.topic(swirl::wire::sensingTopic(params.id), sensing_type_), node_.stepReaderQos(),
+                            &sensing_listener_);
     command_ = node_.writer(node_.topic(swirl::wire::kCommandTopic, command_type_), node_.commandWriterQos());
   }
 
@@ -148,9 +149,12 @@ class Agent {
 
   int leave(bool admitted) {
     if (admitted) {
+      // Commands are best-effort: say it a few times.
       swirl::msg::CommandSample out = swirl::wire::toMessage(params_.id, incarnation_, 0, swirl::Command{}, true);
-      command_->write(&out);
-      command_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
+      for (int k = 0; k < 5; ++k) {
+        command_->write(&out);
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
     }
     say("left");
     return 0;
@@ -182,23 +186,23 @@ int main(int argc, char** argv) {
   bool non_cooperative = false, no_circulation = false, quiet = false;
   app.add_option("--scenario,-s", scenario_path, "scenario file: this agent's parameters, or the defaults")
       ->check(CLI::ExistingFile);
-  app.add_option("--id", id, "agent id (required unless --spec gives it)")->check(CLI::NonNegativeNumber);
+  app.add_option("--id", id, "agent id (required unless --spec gives it)")->check(swirl::cli::nonNegative());
   app.add_option("--spec", spec, "this agent as a YAML mapping of scenario agent keys, over the scenario's defaults");
   app.add_option("--domain,-d", domain, "DDS domain id")->check(CLI::Range(0, 232))->envname("SWIRL_DOMAIN");
   app.add_option("--liveliness", lease, "liveliness lease of the command writer [s]")->check(CLI::Range(0.05, 60.0));
   app.add_option("--dimension", dimension, "2 or 3, without a scenario")->check(CLI::IsMember({2, 3}));
   app.add_option("--start", start, "start, x,y[,z] [m] (required unless the scenario lists the id)");
   app.add_option("--goal", goal, "goal, x,y[,z] [m] (required unless the scenario lists the id)");
-  app.add_option("--radius", radius, "rho [m]")->check(CLI::PositiveNumber);
-  app.add_option("--delta", delta, "interaction shell width [m]")->check(CLI::PositiveNumber);
-  app.add_option("--sensing-range", sensing_range, "ring width [m]")->check(CLI::PositiveNumber);
+  app.add_option("--radius", radius, "rho [m]")->check(swirl::cli::positive());
+  app.add_option("--delta", delta, "interaction shell width [m]")->check(swirl::cli::positive());
+  app.add_option("--sensing-range", sensing_range, "ring width [m]")->check(swirl::cli::positive());
   app.add_option("--profile", profile, "weight profile")->check(CLI::IsMember({"linear", "sinusoidal", "exponential"}));
-  app.add_option("--kg", kg, "attractor gain [1/s]")->check(CLI::PositiveNumber);
-  app.add_option("--prf-max-speed", prf_max_speed, "attractor saturation [m/s]")->check(CLI::PositiveNumber);
+  app.add_option("--kg", kg, "attractor gain [1/s]")->check(swirl::cli::positive());
+  app.add_option("--prf-max-speed", prf_max_speed, "attractor saturation [m/s]")->check(swirl::cli::positive());
   app.add_option("--velocity", velocity, "a constant purpose field instead of the attractor, x,y[,z] [m/s]");
-  app.add_option("--kr", kr, "radial CRF gain")->check(CLI::NonNegativeNumber);
-  app.add_option("--kt", kt, "tangential CRF gain")->check(CLI::NonNegativeNumber);
-  app.add_option("--max-speed", max_speed, "speed limit on u [m/s]")->check(CLI::PositiveNumber);
+  app.add_option("--kr", kr, "radial CRF gain")->check(swirl::cli::nonNegative());
+  app.add_option("--kt", kt, "tangential CRF gain")->check(swirl::cli::nonNegative());
+  app.add_option("--max-speed", max_speed, "speed limit on u [m/s]")->check(swirl::cli::positive());
   app.add_flag("--non-cooperative", non_cooperative, "ignore the CRF (a malfunctioning agent)");
   app.add_flag("--no-circulation", no_circulation, "no tangential CRF");
   app.add_flag("--quiet,-q", quiet, "print nothing but errors");

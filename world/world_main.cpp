@@ -5,7 +5,7 @@
 
 #include "swirl/scenario.hpp"
 
-#include <CLI/CLI.hpp>
+#include "cli_checks.hpp"
 
 #include <csignal>
 #include <iostream>
@@ -25,20 +25,21 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode, "lockstep (deterministic) or realtime (fixed rate)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--deadline", o.deadline, "lockstep: longest wait for the commands of a step [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(swirl::cli::positive());
   app.add_option("--start-timeout", o.start_timeout, "wait this long for the scenario's agents [s]")
-      ->check(CLI::NonNegativeNumber);
+      ->check(swirl::cli::nonNegative());
   app.add_option("--liveliness", o.liveliness_lease, "liveliness lease of agents' command writers [s]")
       ->check(CLI::Range(0.05, 60.0));
   app.add_option("--failed", failed, "what a failed agent leaves: freeze (a frozen body) or remove")
       ->check(CLI::IsMember({"freeze", "remove"}));
   app.add_option("--time-scale", o.time_scale, "realtime: simulated seconds per wall-clock second")
       ->check(CLI::Range(0.01, 100.0));
-  app.add_option("--hold", o.hold, "realtime: a command older than this decays [s]")->check(CLI::NonNegativeNumber);
+  app.add_option("--hold", o.hold, "realtime: a command older than this decays [s]")->check(swirl::cli::nonNegative());
   app.add_option("--decay", o.decay, "realtime: time for a stale command to decay to zero [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(swirl::cli::positive());
   app.add_option("--max-command-speed", o.max_command_speed, "refuse commands faster than this [m/s]")
-      ->check(CLI::PositiveNumber);
+      ->check(swirl::cli::positive());
+  app.add_option("--step-times", o.step_times, "write each step's wall time [s] to this CSV file (benchmarks)");
   app.add_flag("--quiet,-q", o.quiet, "print nothing but errors");
   try {
     app.parse(argc, argv);

@@ -78,7 +78,9 @@ class World {
     const long max_steps = std::lround(scenario_.run.duration / scenario_.run.dt);
     std::vector<Command> commands;
     Clock::time_point tick = Clock::now();
+    std::FILE* times = options_.step_times.empty() ? nullptr : std::fopen(options_.step_times.c_str(), "w");
     while (!stop_) {
+      const Clock::time_point step_began = Clock::now();
       serviceDiscovery();
       publishSensing();
       if (options_.realtime) {
@@ -96,7 +98,10 @@ class World {
       world_.step(velocity, scenario_.run.dt);
       flushEvents();
       progress();
+      if (times) std::fprintf(times, "%ld,%.9f\n", world_.stepIndex() - 1,
+                              std::chrono::duration<double>(Clock::now() - step_began).count());
     }
+    if (times) std::fclose(times);
     flushEvents();
     finish();
     return 0;
@@ -188,8 +193,7 @@ class World {
       link.slot = slot;
       link.incarnation = a.incarnation;
       link.participant = participant;
-      link.sensing = node_.writer(node_.topic(wire::sensingTopic(a.params.id), sensing_type_),
-                                  node_.stateWriterQos(true, 1));
+      link.sensing = node_.writer(node_.topic(wire::sensingTopic(a.params.id), sensing_type_), node_.stepWriterQos());
       links_[a.params.id] = link;
       answer(a.params.id, a.incarnation, msg::ADMITTED, "");
     }
@@ -219,6 +223,7 @@ class World {
   }
 
   void drop(std::map<int, Link>::iterator it) {
+    sent_.erase(it->first);
     node_.destroy(it->second.sensing);
     links_.erase(it);
   }
@@ -274,15 +279,25 @@ class World {
     return true;
   }
 
+  /// Collects commands until the deadline, or until every live agent has answered (lockstep). Sensing and
+  /// commands are best-effort, so in lockstep a silent agent gets its sensing again every `kResend`.
   void collectUntil(Clock::time_point deadline, bool until_all) {
+    constexpr double kResend = 0.02;  // [s]
     const auto step = static_cast<std::uint64_t>(world_.stepIndex());
+    Clock::time_point resend = std::min(deadline, after(kResend));
     while (!stop_) {
       const unsigned long seen = wakeup_.count();
       drainCommands(step);
       handleLostWriters();
       if (until_all && everyoneAnswered()) return;
-      if (Clock::now() >= deadline) return;
-      wakeup_.waitFor(seen, deadline);
+      const Clock::time_point now = Clock::now();
+      if (now >= deadline) return;
+      if (until_all && now >= resend) {
+        for (auto& [id, link] : links_)
+          if (world_.agents()[link.slot].moving() && !link.answer) link.sensing->write(&sent_[id]);
+        resend = std::min(deadline, after(kResend));
+      }
+      wakeup_.waitFor(seen, resend);
     }
   }
 
@@ -312,8 +327,8 @@ class World {
     for (auto& [id, link] : links_) {
       const AgentRecord& a = world_.agents()[link.slot];
       if (!a.moving()) continue;
-      msg::SensingSample m = wire::toMessage(id, step, world_.time(), a.position, sensing_[link.slot]);
-      link.sensing->write(&m);
+      sent_[id] = wire::toMessage(id, step, world_.time(), a.position, sensing_[link.slot]);
+      link.sensing->write(&sent_[id]);
     }
   }
 
@@ -399,6 +414,7 @@ class World {
   std::vector<std::pair<wire::Announced, std::string>> pending_;
   std::map<int, Link> links_;
   std::vector<Sensing> sensing_;
+  std::map<int, msg::SensingSample> sent_;  ///< this step's sensing, by id, for re-sends
   std::map<std::pair<int, std::string>, long> refusals_;
   long refused_total_ = 0;
   Clock::time_point next_progress_ = Clock::now();

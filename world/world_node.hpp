@@ -20,6 +20,7 @@ struct WorldOptions {
   double hold = 0.1;             ///< realtime: a command older than this starts to decay [s]
   double decay = 0.2;            ///< realtime: and reaches zero this much later [s]
   double max_command_speed = 100.0;  ///< commands faster than this are refused as absurd [m/s]
+  std::string step_times;       ///< if set, each step's wall time is appended here as "step,seconds"
   bool quiet = false;
 };
 

@@ -130,8 +130,20 @@ dds::DataReaderQos Node::stateReaderQos(bool transient_local, int depth) const {
   return q;
 }
 
-dds::DataWriterQos Node::commandWriterQos() const {
+dds::DataWriterQos Node::stepWriterQos() const {
   dds::DataWriterQos q = stateWriterQos(false, 1);
+  q.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
+  return q;
+}
+
+dds::DataReaderQos Node::stepReaderQos() const {
+  dds::DataReaderQos q = stateReaderQos(false, 1);
+  q.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
+  return q;
+}
+
+dds::DataWriterQos Node::commandWriterQos() const {
+  dds::DataWriterQos q = stepWriterQos();
   q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
   q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(options_.liveliness_lease);
   q.liveliness().announcement_period = eprosima::fastrtps::Duration_t(options_.liveliness_lease / 4.0);
@@ -141,6 +153,7 @@ dds::DataWriterQos Node::commandWriterQos() const {
 dds::DataReaderQos Node::commandReaderQos() const {
   // Several samples per agent id: a burst from another writer of the same key must not overwrite the agent's own.
   dds::DataReaderQos q = stateReaderQos(false, 16);
+  q.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
   q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
   q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(options_.liveliness_lease);
   return q;

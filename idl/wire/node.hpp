@@ -97,6 +97,10 @@ class Node {
   /// QoS of each kind of endpoint (docs/interface.md).
   dds::DataWriterQos stateWriterQos(bool transient_local, int depth) const;
   dds::DataReaderQos stateReaderQos(bool transient_local, int depth) const;
+  /// Per-step traffic (sensing and commands) is best-effort: the world re-sends a step's sensing to an agent that
+  /// has not answered, so a lost sample costs one re-send instead of reliable delivery's CPU on every sample.
+  dds::DataWriterQos stepWriterQos() const;
+  dds::DataReaderQos stepReaderQos() const;
   dds::DataWriterQos commandWriterQos() const;
   dds::DataReaderQos commandReaderQos() const;
 

@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""One lockstep step with N agent processes, against a raw Fast DDS round trip measured in the same run.
+
+Prints the median and p99 of both, and their ratio (the issue's goal: a step within 5 round trips).
+Usage: bench/lockstep_step.py [--agents 10] [--bin build] [--domain 90]
+"""
+import argparse
+import math
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def circle(n, path):
+    r = max(8.0, 5.0 * n / (2 * math.pi) * 1.1)
+    lines = [f"name: bench-circle-{n}", "dimension: 2",
+             f"workspace: {{min: [{-r - 3}, {-r - 3}], max: [{r + 3}, {r + 3}]}}",
+             "run: {dt: 0.01, duration: 60, integrator: euler}", "agents:"]
+    for i in range(n):
+        a = 2 * math.pi * i / n
+        x, y = r * math.cos(a), r * math.sin(a)
+        lines.append(f"  - {{id: {i}, start: [{x:.6f}, {y:.6f}], goal: [{-x:.6f}, {-y:.6f}]}}")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def pingpong(bin_dir, domain, count):
+    exe = os.path.join(bin_dir, "bench", "swirl_pingpong")
+    pong = subprocess.Popen([exe, "--role", "pong", "--domain", str(domain)])
+    try:
+        out = subprocess.run([exe, "--role", "ping", "--domain", str(domain), "--count", str(count)],
+                             capture_output=True, text=True, timeout=120, check=True).stdout
+    finally:
+        try:
+            pong.wait(timeout=2)
+        except subprocess.TimeoutExpired:
+            pong.kill()
+            pong.wait()
+    return [float(v) / 1e6 for v in out.split()]
+
+
+def quantile(values, q):
+    s = sorted(values)
+    return s[min(len(s) - 1, int(q * len(s)))]
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--agents", type=int, default=10)
+    p.add_argument("--bin", default=os.path.join(ROOT, "build"))
+    p.add_argument("--domain", type=int, default=90)
+    p.add_argument("--count", type=int, default=2000)
+    args = p.parse_args()
+    work = tempfile.mkdtemp(prefix="swirl-bench-")
+    scenario = os.path.join(work, "circle.yaml")
+    circle(args.agents, scenario)
+
+    trips = pingpong(args.bin, args.domain, args.count)
+    times = os.path.join(work, "steps.csv")
+    subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "launch"), scenario, "--out", os.path.join(work, "run"),
+                    "--domain", str(args.domain), "--bin", args.bin, "--quiet", f"--world-arg=--step-times={times}"],
+                   check=True, capture_output=True, timeout=600)
+    trips += pingpong(args.bin, args.domain, args.count)
+    with open(times) as f:
+        steps = [float(line.split(",")[1]) for line in f if line.strip()][50:]  # past the start-up
+    step_med, trip_med = statistics.median(steps), statistics.median(trips)
+    print(f"lockstep step, {args.agents} agent processes: median {step_med * 1e6:.0f} us, "
+          f"p99 {quantile(steps, 0.99) * 1e6:.0f} us over {len(steps)} steps ({1 / step_med:.0f} steps/s)")
+    print(f"raw Fast DDS round trip (same node, QoS and types): median {trip_med * 1e6:.0f} us, "
+          f"p99 {quantile(trips, 0.99) * 1e6:.0f} us over {len(trips)} trips")
+    print(f"ratio step / round trip (medians): {step_med / trip_med:.2f}  (goal: <= 5)")
+
+
+if __name__ == "__main__":
+    main()
