@@ -101,6 +101,31 @@ def test_kill(args, work):
     check(s["min_separation"] > 0, f"the others keep clear of it: min separation {s['min_separation']:.3f} m")
 
 
+def test_leave(args, work):
+    out = os.path.join(work, "run")
+    name = scenario(args, "circle-8")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out)
+        agents = {i: ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i)) for i in range(8)}
+        if not wait_for(lambda: sim_time(out) >= 4.0, 60, "the run to reach t = 4 s"):
+            return
+        agents[2].send_signal(signal.SIGTERM)
+        check(exited(agents[2], 10) and agents[2].returncode == 0, f"agent 2 left and exited 0 ({agents[2].returncode})")
+        check(exited(world, 120) and world.returncode == 0, "the world finished")
+        for i, p in agents.items():
+            if i != 2:
+                check(exited(p, 10) and p.returncode == 0, f"agent {i} exited {p.returncode}")
+    s = summary(out)
+    check(statuses(s)[2] == "left", f"agent 2 is left ({statuses(s)[2]})")
+    leave = [e for e in events(out) if e["event"] == "leave" and e["id"] == "2"]
+    check(len(leave) == 1, "events.csv records one leave")
+    rows = trajectories(out)
+    if leave:
+        after = [k for k in rows if k[1] == 2 and k[0] > int(leave[0]["step"])]
+        check(not after, "its body is gone from the world after it left")
+    everyone_arrived(s, but=(2,))
+
+
 def test_add(args, work):
     out = os.path.join(work, "run")
     proc = launch(args.root, args.bin, args.domain, scenario(args, "circle-8"), out, "--add", "20:-10,-10:10,10@3",
@@ -229,6 +254,7 @@ TESTS = {
     "case5-nine-processes": test_case5,
     "kill-detected": test_kill,
     "add-mid-run": test_add,
+    "agent-leaves": test_leave,
     "agent-before-world": test_agent_first,
     "overlapping-start-rejected": lambda a, w: test_rejections(a, w, False),
     "duplicate-id-refused": lambda a, w: test_rejections(a, w, True),
