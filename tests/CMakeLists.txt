@@ -57,3 +57,9 @@ foreach(t IN LISTS SWIRL_PROCESS_TESTS)
   set_tests_properties(process.${t} PROPERTIES LABELS process TIMEOUT 300)
   math(EXPR domain "${domain} + 1")
 endforeach()
+
+# The pictures (scripts/plot, Debian's matplotlib).
+add_test(NAME pictures.frames_and_plots
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/check_pictures.py --sim $<TARGET_FILE:swirl_sim>
+    --root ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/picture-runs)
+set_tests_properties(pictures.frames_and_plots PROPERTIES LABELS pictures TIMEOUT 300)

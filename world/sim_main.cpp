@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
     for (const std::string& w : scenario.warnings) std::cerr << "warning: " << w << "\n";
 
     swirl::RunRecorder recorder(out_dir);
+    recorder.copyScenario(scenario_path);
     swirl::Simulator sim(scenario);
     sim.run(&recorder);
     recorder.writeSummary(sim.world());

@@ -55,6 +55,7 @@ class World {
         command_listener_(wakeup_),
         node_({o.domain, "swirl_world", o.liveliness_lease}) {
     for (const std::string& w : scenario_.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    recorder_.copyScenario(o.scenario_path);
     for (const AgentParams& a : scenario_.agents) expected_.push_back(a.id);
     announce_type_ = wire::dds::TypeSupport(new msg::AnnouncementPubSubType());
     admission_type_ = wire::dds::TypeSupport(new msg::AdmissionPubSubType());

@@ -22,6 +22,12 @@ std::FILE* openFile(const std::string& path, const char* header) {
 
 void put(std::FILE* f, const Vec3& v) { std::fprintf(f, ",%.17g,%.17g,%.17g", v.x(), v.y(), v.z()); }
 
+/// Zero for a point goal; the unit flow direction for a constant PRF, whose goal is a finish plane.
+nlohmann::json finishDirection(const AgentParams& p) {
+  const Vec3 d = p.purpose.kind == PurposeKind::Constant ? Vec3(p.purpose.velocity.normalized()) : Vec3(Vec3::Zero());
+  return {d.x(), d.y(), d.z()};
+}
+
 nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 }  // namespace
@@ -38,6 +44,12 @@ RunRecorder::RunRecorder(const std::string& directory) : directory_(directory) {
 RunRecorder::~RunRecorder() {
   if (trajectories_) std::fclose(trajectories_);
   if (events_) std::fclose(events_);
+}
+
+void RunRecorder::copyScenario(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::copy_file(path, directory_ + "/scenario.yaml", std::filesystem::copy_options::overwrite_existing, ec);
+  if (ec) throw std::runtime_error(directory_ + "/scenario.yaml: cannot be written: " + ec.message());
 }
 
 void RunRecorder::onStep(const WorldModel& world, const std::vector<Command>& commands_by_slot) {
@@ -73,6 +85,12 @@ void RunRecorder::writeSummary(const WorldModel& world) {
   for (const AgentRecord& a : world.agents()) {
     agents.push_back({{"id", a.params.id},
                       {"status", toString(a.status)},
+                      {"radius", a.params.radius},
+                      {"sensing_range", a.params.sensing_range},
+                      {"target_radius", a.params.target_radius},
+                      {"start", {a.params.start.x(), a.params.start.y(), a.params.start.z()}},
+                      {"goal", {a.params.goal.x(), a.params.goal.y(), a.params.goal.z()}},
+                      {"finish_direction", finishDirection(a.params)},
                       {"arrival_time", numberOrNull(a.arrival_time)},
                       {"path_length", a.path_length},
                       {"max_curvature", a.max_curvature},

@@ -20,6 +20,9 @@ class RunRecorder : public StepObserver {
   void onStep(const WorldModel& world, const std::vector<Command>& commands_by_slot) override;
   void onEvents(const std::vector<Event>& events) override;
 
+  /// Copies the scenario file into the run directory as scenario.yaml, so the run is self-contained.
+  void copyScenario(const std::string& path);
+
   /// Writes summary.json for the world as it is now.
   void writeSummary(const WorldModel& world);
 
