@@ -8,32 +8,28 @@
 
 namespace swirl::cli {
 
-inline CLI::Validator positive() {
+/// A finite number for which `ok` holds; the message says what was wanted and what came.
+template <class Predicate>
+CLI::Validator number(Predicate ok, const std::string& wanted) {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [ok, wanted](std::string& text) -> std::string {
         try {
           std::size_t used = 0;
           const double v = std::stod(text, &used);
-          if (used == text.size() && std::isfinite(v) && v > 0.0) return "";
+          if (used == text.size() && std::isfinite(v) && ok(v)) return "";
         } catch (const std::exception&) {
         }
-        return "must be a number > 0, got '" + text + "'";
+        return "must be a number " + wanted + ", got '" + text + "'";
       },
-      "> 0");
+      wanted);
+}
+
+inline CLI::Validator positive() {
+  return number([](double v) { return v > 0.0; }, "> 0");
 }
 
 inline CLI::Validator nonNegative() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        try {
-          std::size_t used = 0;
-          const double v = std::stod(text, &used);
-          if (used == text.size() && std::isfinite(v) && v >= 0.0) return "";
-        } catch (const std::exception&) {
-        }
-        return "must be a number >= 0, got '" + text + "'";
-      },
-      ">= 0");
+  return number([](double v) { return v >= 0.0; }, ">= 0");
 }
 
 }  // namespace swirl::cli

@@ -71,13 +71,21 @@ def test_case5(args, work):
     check(all(y[i] > 0 for i in (1, 2, 3, 4)) and all(y[i] < 0 for i in (5, 6, 7, 8)), f"two lanes: {y}")
 
 
+def circle8_until(args, ps, out, t):
+    """Starts the world and the eight agents of circle-8, and waits until the run reaches time t."""
+    name = scenario(args, "circle-8")
+    world = ps.world(name, out)
+    agents = {i: ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i)) for i in range(8)}
+    if not wait_for(lambda: sim_time(out) >= t, 60, f"the run to reach t = {t} s"):
+        return None, agents
+    return world, agents
+
+
 def test_kill(args, work):
     out = os.path.join(work, "run")
-    name = scenario(args, "circle-8")
     with Processes(args.bin, args.domain, work) as ps:
-        world = ps.world(name, out)
-        agents = {i: ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i)) for i in range(8)}
-        if not wait_for(lambda: sim_time(out) >= 4.0, 60, "the run to reach t = 4 s"):
+        world, agents = circle8_until(args, ps, out, 4.0)
+        if world is None:
             return
         os.killpg(agents[3].pid, signal.SIGKILL)
         killed_at = time.monotonic()
@@ -103,11 +111,9 @@ def test_kill(args, work):
 
 def test_leave(args, work):
     out = os.path.join(work, "run")
-    name = scenario(args, "circle-8")
     with Processes(args.bin, args.domain, work) as ps:
-        world = ps.world(name, out)
-        agents = {i: ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i)) for i in range(8)}
-        if not wait_for(lambda: sim_time(out) >= 4.0, 60, "the run to reach t = 4 s"):
+        world, agents = circle8_until(args, ps, out, 4.0)
+        if world is None:
             return
         agents[2].send_signal(signal.SIGTERM)
         check(exited(agents[2], 10) and agents[2].returncode == 0, f"agent 2 left and exited 0 ({agents[2].returncode})")

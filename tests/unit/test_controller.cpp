@@ -71,20 +71,24 @@ Eigen::Matrix3d rotationZ(double angle) {
   return Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
 }
 
+/// The command for the scene of scene() and agent(), with every position, offset and normal mapped by T.
+Command commandInMappedScene(const Eigen::Matrix3d& T, const Vec3& x) {
+  AgentParams a = agent();
+  a.goal = T * a.goal;
+  Sensing s = scene();
+  for (auto& n : s.neighbours) n.offset = T * n.offset;
+  for (auto& b : s.boundary) {
+    b.offset = T * b.offset;
+    b.normal = T * b.normal;
+  }
+  return computeCommand(a, T * x, s);
+}
+
 TEST(Controller, RotatingTheSceneRotatesTheAnswer) {
   const Eigen::Matrix3d R = rotationZ(0.7);
-  AgentParams a = agent();
   const Vec3 x(0.3, -0.2, 0);
-  const Command c = computeCommand(a, x, scene());
-  AgentParams ar = a;
-  ar.goal = R * a.goal;
-  Sensing sr = scene();
-  for (auto& n : sr.neighbours) n.offset = R * n.offset;
-  for (auto& b : sr.boundary) {
-    b.offset = R * b.offset;
-    b.normal = R * b.normal;
-  }
-  const Command cr = computeCommand(ar, R * x, sr);
+  const Command c = computeCommand(agent(), x, scene());
+  const Command cr = commandInMappedScene(R, x);
   EXPECT_TRUE(cr.u.isApprox(R * c.u, 1e-12));
   EXPECT_TRUE(cr.uct.isApprox(R * c.uct, 1e-12));
 }
@@ -93,18 +97,9 @@ TEST(Controller, MirroringTheSceneMirrorsAllButTheCirculationWhichReverses) {
   // A reflection turns counter-clockwise into clockwise, so uct comes back mirrored and negated:
   // the common circulation sense (figure 10) is a chirality, not a symmetry.
   const Eigen::Matrix3d M = Eigen::Vector3d(1, -1, 1).asDiagonal();
-  AgentParams a = agent();
   const Vec3 x(0.3, -0.2, 0);
-  const Command c = computeCommand(a, x, scene());
-  AgentParams am = a;
-  am.goal = M * a.goal;
-  Sensing sm = scene();
-  for (auto& n : sm.neighbours) n.offset = M * n.offset;
-  for (auto& b : sm.boundary) {
-    b.offset = M * b.offset;
-    b.normal = M * b.normal;
-  }
-  const Command cm = computeCommand(am, M * x, sm);
+  const Command c = computeCommand(agent(), x, scene());
+  const Command cm = commandInMappedScene(M, x);
   EXPECT_TRUE(cm.ug.isApprox(M * c.ug, 1e-12));
   EXPECT_TRUE(cm.ucr.isApprox(M * c.ucr, 1e-12));
   EXPECT_TRUE(cm.uo.isApprox(M * c.uo, 1e-12));
