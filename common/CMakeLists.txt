@@ -8,6 +8,7 @@ add_library(swirl_core
   src/sensing.cpp
   src/world_model.cpp
   src/simulator.cpp
+  src/harmonic.cpp
 )
 target_include_directories(swirl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -10,6 +10,7 @@ add_executable(swirl_unit_tests
   unit/test_scenario.cpp
   unit/test_world_model.cpp
   unit/test_simulator.cpp
+  unit/test_harmonic.cpp
 )
 target_link_libraries(swirl_unit_tests PRIVATE swirl_core GTest::gtest_main swirl_warnings)
 target_compile_definitions(swirl_unit_tests PRIVATE SWIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,86 @@
+#pragma once
+// The harmonic purpose field of eq. 13 on a grid: Laplace's equation with V = 1 on the known obstacle boundary
+// Gamma'_i and on the workspace's outer boundary, and V = 0 at the goal C_i.
+//
+// Numerics: far from the goal in a corridor 1 - V decays like exp(-pi L / w) and underflows when V is stored, so we
+// solve for u = 1 - V (u = 1 at the goal, 0 on the boundary). The matrix of the free cells is a symmetric M-matrix;
+// Eigen's SimplicialLDLT (AMD ordering) factorizes it, and its triangular solves add only non-negative terms, so u
+// stays accurate relative to its own size down to about 1e-300. The sparsity pattern is that of the whole grid,
+// with decoupled cells kept as explicit zeros, so after a discovery only the numeric factorization is redone.
+
+#include "swirl/geometry.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace swirl {
+
+/// A regular grid of cells over a box. 2-D grids have nz = 1 and live in the z = 0 plane.
+struct GridSpec {
+  Vec3 origin = Vec3::Zero();  ///< the lower corner [m]
+  double cell = 0.1;           ///< cell size [m]
+  int nx = 1, ny = 1, nz = 1;
+
+  /// The grid over [min, max] with cells of `cell` metres (2-D when min.z() == max.z()).
+  static GridSpec over(const Vec3& min, const Vec3& max, double cell, int dimension);
+  std::int64_t cells() const { return static_cast<std::int64_t>(nx) * ny * nz; }
+  int dimension() const { return nz > 1 ? 3 : 2; }
+};
+
+/// How the obstacle boundary enters eq. 13 (the proof allows both, eq. 29-30).
+enum class ObstacleCondition {
+  Dirichlet,  ///< V = 1 on obstacles (u = 0)
+  Neumann,    ///< dV/dn = 0 on obstacles: they reflect the field; the outer boundary stays at V = 1
+};
+
+class HarmonicField {
+ public:
+  HarmonicField(const GridSpec& grid, const Vec3& goal, ObstacleCondition condition = ObstacleCondition::Dirichlet);
+  ~HarmonicField();
+  HarmonicField(HarmonicField&&) noexcept;
+  HarmonicField& operator=(HarmonicField&&) noexcept;
+
+  /// Marks the cell containing `point` as known obstacle (Gamma'_i grows, eq. 5). Returns true if it was new.
+  /// Points outside the grid, or in the goal cell, are ignored.
+  bool markObstacle(const Vec3& point);
+  /// Marks every cell whose centre lies in one of the obstacles (the known-map mode). Returns how many were new.
+  int markObstacles(const std::vector<Obstacle>& obstacles);
+
+  /// Solves eq. 13 for u = 1 - V with the boundary known now. The first call analyses the pattern; later calls
+  /// only refactorize.
+  void solve();
+
+  /// u at a cell (0 for obstacle cells and cells no path joins to the goal).
+  double u(int ix, int iy, int iz = 0) const;
+  bool isObstacle(int ix, int iy, int iz = 0) const;
+  /// The unit direction of steepest descent of V (ascent of u) at x, from the bilinear (2-D) or trilinear (3-D)
+  /// interpolant of u; where that gradient vanishes, towards the neighbouring cell with the largest u.
+  /// Zero where no path leads to the goal.
+  Vec3 direction(const Vec3& x) const;
+
+  const GridSpec& grid() const { return grid_; }
+  const Vec3& goal() const { return goal_; }
+  int solves() const { return solves_; }
+  std::int64_t obstacleCells() const { return obstacle_count_; }
+  /// Bytes held for the map, the matrix and its factor.
+  std::size_t memoryBytes() const;
+
+  /// The cell containing x, clamped to the grid.
+  void cellOf(const Vec3& x, int& ix, int& iy, int& iz) const;
+  std::int64_t index(int ix, int iy, int iz) const { return (static_cast<std::int64_t>(iz) * grid_.ny + iy) * grid_.nx + ix; }
+
+ private:
+  struct Solver;
+  GridSpec grid_;
+  Vec3 goal_;
+  ObstacleCondition condition_;
+  std::int64_t goal_cell_;
+  std::vector<std::uint8_t> obstacle_;
+  std::vector<double> u_;
+  std::unique_ptr<Solver> solver_;
+  std::int64_t obstacle_count_ = 0;
+  int solves_ = 0;
+};
+
+}  // namespace swirl

@@ -1,0 +1,256 @@
+// The harmonic purpose field (eq. 13): no traps anywhere on mazes and rooms, symmetry, and re-solves.
+#include "swirl/harmonic.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <random>
+#include <string>
+
+namespace swirl {
+namespace {
+
+/// A map drawn as text, one character a cell: '#' obstacle, 'G' goal, anything else free. Row 0 is the top.
+struct Map {
+  std::vector<std::string> rows;
+  int width() const { return static_cast<int>(rows[0].size()); }
+  int height() const { return static_cast<int>(rows.size()); }
+  bool wall(int x, int y) const { return rows[height() - 1 - y][x] == '#'; }
+};
+
+/// A maze by a seeded depth-first carve: corridors `w` cells wide, walls one cell thick.
+Map maze(int cells_x, int cells_y, int w, unsigned seed) {
+  const int W = cells_x * (w + 1) + 1, H = cells_y * (w + 1) + 1;
+  Map m{std::vector<std::string>(H, std::string(W, '#'))};
+  std::vector<char> seen(cells_x * cells_y, 0);
+  std::mt19937 rng(seed);
+  const auto open = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) m.rows[y][x] = '.';
+  };
+  std::function<void(int, int)> carve = [&](int cx, int cy) {
+    seen[cy * cells_x + cx] = 1;
+    open(cx * (w + 1) + 1, cy * (w + 1) + 1, cx * (w + 1) + w, cy * (w + 1) + w);
+    int dirs[4] = {0, 1, 2, 3};
+    std::shuffle(dirs, dirs + 4, rng);
+    for (int d : dirs) {
+      const int nx = cx + (d == 0) - (d == 1), ny = cy + (d == 2) - (d == 3);
+      if (nx < 0 || ny < 0 || nx >= cells_x || ny >= cells_y || seen[ny * cells_x + nx]) continue;
+      // Knock down the wall between the two cells.
+      const int x0 = std::min(cx, nx) * (w + 1) + 1, y0 = std::min(cy, ny) * (w + 1) + 1;
+      if (nx != cx) open(x0 + w, y0, x0 + w, y0 + w - 1);
+      else open(x0, y0 + w, x0 + w - 1, y0 + w);
+      carve(nx, ny);
+    }
+  };
+  carve(0, 0);
+  m.rows[H - 2][W - 2] = 'G';
+  return m;
+}
+
+/// Rooms on a grid, each joined to its neighbours by a door of `door` cells.
+Map rooms(int rx, int ry, int size, int door) {
+  const int W = rx * (size + 1) + 1, H = ry * (size + 1) + 1;
+  Map m{std::vector<std::string>(H, std::string(W, '.'))};
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if (x % (size + 1) == 0 || y % (size + 1) == 0) m.rows[y][x] = '#';
+  for (int j = 0; j < ry; ++j)
+    for (int i = 0; i < rx; ++i) {
+      const int x0 = i * (size + 1), y0 = j * (size + 1), mid = size / 2 - door / 2;
+      if (i + 1 < rx)
+        for (int d = 0; d < door; ++d) m.rows[y0 + 1 + mid + d][x0 + size + 1] = '.';
+      if (j + 1 < ry && (i + j) % 2 == 0)
+        for (int d = 0; d < door; ++d) m.rows[y0 + size + 1][x0 + 1 + mid + d] = '.';
+    }
+  m.rows[1][1] = 'G';
+  return m;
+}
+
+/// A serpentine corridor `w` cells wide, `turns` lengths of `length` cells: the far end is some 150 corridor widths
+/// from the goal, where u is below 1e-150 (stored as V = 1 - u it would be exactly 1 there: no direction at all).
+Map serpentine(int length, int turns, int w) {
+  const int W = length + 2, H = turns * (w + 1) + 1;
+  Map m{std::vector<std::string>(H, std::string(W, '#'))};
+  for (int t = 0; t < turns; ++t) {
+    const int y0 = t * (w + 1) + 1;
+    for (int y = y0; y < y0 + w; ++y)
+      for (int x = 1; x <= length; ++x) m.rows[y][x] = '.';
+    if (t + 1 < turns) {  // the gap to the next corridor, at alternating ends
+      const int gx = t % 2 == 0 ? length - w + 1 : 1;
+      for (int x = gx; x < gx + w; ++x) m.rows[y0 + w][x] = '.';
+    }
+  }
+  m.rows[1][1] = 'G';
+  return m;
+}
+
+HarmonicField fieldOf(const Map& m, ObstacleCondition condition = ObstacleCondition::Dirichlet) {
+  GridSpec g;
+  g.nx = m.width();
+  g.ny = m.height();
+  g.cell = 1.0;
+  g.origin = Vec3(0, 0, -0.5);
+  Vec3 goal = Vec3::Zero();
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < m.width(); ++x)
+      if (m.rows[m.height() - 1 - y][x] == 'G') goal = Vec3(x + 0.5, y + 0.5, 0);
+  HarmonicField f(g, goal, condition);
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < m.width(); ++x)
+      if (m.wall(x, y)) f.markObstacle(Vec3(x + 0.5, y + 0.5, 0));
+  f.solve();
+  return f;
+}
+
+/// The no-trap property: from every free cell joined to the goal, greedy ascent on u never stalls (every cell but
+/// the goal has a 4-neighbour with strictly larger u, so no minimum of V and no plateau), and u never underflows.
+double expectNoTraps(const HarmonicField& f, const Map& m, const std::string& name) {
+  int ix, iy, iz;
+  f.cellOf(f.goal(), ix, iy, iz);
+  long free_cells = 0, trapped = 0, flat = 0;
+  double smallest = 1.0;
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < m.width(); ++x) {
+      if (m.wall(x, y) || (x == ix && y == iy)) continue;
+      ++free_cells;
+      const double here = f.u(x, y);
+      if (here <= 0.0) {
+        ++flat;
+        continue;
+      }
+      smallest = std::min(smallest, here);
+      bool up = false;
+      const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (const auto& s : d) {
+        const int nx = x + s[0], ny = y + s[1];
+        if (nx >= 0 && ny >= 0 && nx < m.width() && ny < m.height() && f.u(nx, ny) > here) up = true;
+      }
+      trapped += !up;
+    }
+  EXPECT_EQ(trapped, 0) << name << ": cells with no way up";
+  EXPECT_EQ(flat, 0) << name << ": free cells where u underflowed to 0";
+  EXPECT_GT(free_cells, 100) << name;
+  std::printf("%s: %ld free cells, smallest u %.3g\n", name.c_str(), free_cells, smallest);
+  return smallest;
+}
+
+/// Follows direction() from many free points; each must reach the goal's cell without entering an obstacle.
+void expectDescentReachesTheGoal(const HarmonicField& f, const Map& m, const std::string& name, int starts) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> px(0, m.width() - 1), py(0, m.height() - 1);
+  int gx, gy, gz;
+  f.cellOf(f.goal(), gx, gy, gz);
+  int tried = 0, reached = 0;
+  while (tried < starts) {
+    const int x = px(rng), y = py(rng);
+    if (m.wall(x, y)) continue;
+    ++tried;
+    Vec3 p(x + 0.5, y + 0.5, 0);
+    bool hit = false;
+    for (int step = 0; step < 200 * (m.width() + m.height()); ++step) {
+      int cx, cy, cz;
+      f.cellOf(p, cx, cy, cz);
+      if (m.wall(cx, cy)) hit = true;
+      if (hit || (cx == gx && cy == gy)) break;
+      p += 0.25 * f.direction(p);
+    }
+    int cx, cy, cz;
+    f.cellOf(p, cx, cy, cz);
+    reached += !hit && cx == gx && cy == gy;
+  }
+  EXPECT_EQ(reached, tried) << name << ": descents that reached the goal";
+}
+
+TEST(Harmonic, NoTrapsInAMaze) {
+  const Map m = maze(12, 12, 3, 5);
+  const HarmonicField f = fieldOf(m);
+  expectNoTraps(f, m, "maze 12x12, corridors 3 wide");
+  expectDescentReachesTheGoal(f, m, "maze", 60);
+}
+
+TEST(Harmonic, NoTrapsInRoomsWithDoors) {
+  const Map m = rooms(5, 4, 12, 2);
+  const HarmonicField f = fieldOf(m);
+  expectNoTraps(f, m, "rooms 5x4 with doors");
+  expectDescentReachesTheGoal(f, m, "rooms", 60);
+}
+
+TEST(Harmonic, NoTrapsAlongALongCorridorWhereUIsTiny) {
+  const Map m = serpentine(60, 12, 4);
+  const HarmonicField f = fieldOf(m);
+  // The far end: tiny, yet positive and ordered.
+  EXPECT_LT(expectNoTraps(f, m, "serpentine 62x61, corridor 4 wide"), 1e-100);
+  expectDescentReachesTheGoal(f, m, "serpentine", 10);
+}
+
+TEST(Harmonic, NoTrapsWithNeumannObstacles) {
+  // Reflecting walls inside, and an open outer edge where V = 1 (with every boundary reflecting, V is constant).
+  Map m = rooms(4, 3, 10, 2);
+  for (auto& row : m.rows) row.front() = row.back() = '.';
+  for (char& c : m.rows.front()) c = '.';
+  for (char& c : m.rows.back()) c = '.';
+  const HarmonicField f = fieldOf(m, ObstacleCondition::Neumann);
+  expectNoTraps(f, m, "rooms, Neumann");
+  expectDescentReachesTheGoal(f, m, "rooms, Neumann", 40);
+}
+
+TEST(Harmonic, ASymmetricMapGivesASymmetricField) {
+  Map m{std::vector<std::string>(21, std::string(21, '.'))};
+  m.rows[10][10] = 'G';
+  for (int k = 4; k < 17; ++k) m.rows[4][k] = m.rows[k][4] = '#';  // symmetric about the diagonal
+  const HarmonicField f = fieldOf(m);
+  for (int y = 0; y < 21; ++y)
+    for (int x = 0; x < 21; ++x) EXPECT_NEAR(f.u(x, y), f.u(20 - y, 20 - x), 1e-13 * f.u(x, y));  // rows and columns swap
+  EXPECT_DOUBLE_EQ(f.u(10, 10), 1.0);
+  EXPECT_EQ(f.u(4, 10), 0.0);
+}
+
+TEST(Harmonic, ReSolvingAfterADiscoveryMatchesAFreshSolve) {
+  Map m = rooms(3, 3, 10, 2);
+  HarmonicField f = fieldOf(m);
+  const int before = f.solves();
+  // Discover a few new boundary cells, as a sensing ring would.
+  for (int x = 15; x < 19; ++x) {
+    m.rows[m.height() - 1 - 5][x] = '#';
+    EXPECT_TRUE(f.markObstacle(Vec3(x + 0.5, 5.5, 0)));
+  }
+  EXPECT_FALSE(f.markObstacle(Vec3(15.5, 5.5, 0)));  // known already: Q_i stays 0
+  f.solve();
+  EXPECT_EQ(f.solves(), before + 1);
+  const HarmonicField fresh = fieldOf(m);
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < m.width(); ++x) EXPECT_NEAR(f.u(x, y), fresh.u(x, y), 1e-13 * std::max(1e-300, fresh.u(x, y)));
+}
+
+TEST(Harmonic, ThreeDGridHasNoTrapsAroundBoxes) {
+  GridSpec g = GridSpec::over(Vec3(-6, -6, -6), Vec3(6, 6, 6), 0.5, 3);
+  HarmonicField f(g, Vec3(5, 5, 5));
+  std::vector<Obstacle> boxes = {Box{Vec3(-2, -6, -6), Vec3(0, 3, 6)}, Box{Vec3(2, -3, -6), Vec3(4, 6, 6)}};
+  EXPECT_GT(f.markObstacles(boxes), 0);
+  f.solve();
+  long trapped = 0, cells = 0;
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        if (f.isObstacle(x, y, z) || f.u(x, y, z) == 1.0) continue;
+        ++cells;
+        bool up = false;
+        const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        for (const auto& s : d) {
+          const int nx = x + s[0], ny = y + s[1], nz = z + s[2];
+          if (nx >= 0 && ny >= 0 && nz >= 0 && nx < g.nx && ny < g.ny && nz < g.nz && f.u(nx, ny, nz) > f.u(x, y, z))
+            up = true;
+        }
+        trapped += !up || f.u(x, y, z) <= 0.0;
+      }
+  EXPECT_GT(cells, 5000);
+  EXPECT_EQ(trapped, 0);
+  // Trilinear descent from the far corner gets around both boxes.
+  Vec3 p(-5.5, -5.5, 0.0);
+  for (int k = 0; k < 4000 && (p - f.goal()).norm() > 0.5; ++k) p += 0.05 * f.direction(p);
+  EXPECT_LT((p - f.goal()).norm(), 0.5);
+}
+
+}  // namespace
+}  // namespace swirl
