@@ -8,6 +8,7 @@
 #include "wire/node.hpp"
 
 #include "swirl/controller.hpp"
+#include "swirl/planner.hpp"
 #include "swirl/scenario.hpp"
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -20,6 +21,7 @@
 #include <cstdio>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -58,7 +60,7 @@ Vec3 parseVector(const std::string& flag, const std::string& text, int dimension
 
 class Agent {
  public:
-  Agent(const swirl::AgentParams& params, int domain, double lease, bool quiet)
+  Agent(const swirl::AgentParams& params, const swirl::Scenario& scenario, int domain, double lease, bool quiet)
       : params_(params),
         quiet_(quiet),
         incarnation_(std::random_device{}() * 4294967296ULL + std::random_device{}()),
@@ -75,6 +77,9 @@ class Agent {
     sensing_ = node_.reader(node_.topic(swirl::wire::sensingTopic(params.id), sensing_type_), node_.stepReaderQos(),
                             &sensing_listener_);
     command_ = node_.writer(node_.topic(swirl::wire::kCommandTopic, command_type_), node_.commandWriterQos());
+    if (params.purpose.kind == swirl::PurposeKind::Harmonic)
+      planner_ = std::make_unique<swirl::HarmonicPlanner>(params, scenario.workspace_min, scenario.workspace_max,
+                                                          scenario.dimension, scenario.obstacles);
   }
 
   int run() {
@@ -141,7 +146,11 @@ class Agent {
         continue;
       }
       if (in.id != params_.id) continue;
-      const swirl::Command c = swirl::computeCommand(params_, in.position, in.sensing);
+      // The EHPC: what the ring sees joins the map first, and a discovery re-plans (Q_i = 1).
+      if (planner_ && planner_->observe(in.position, in.sensing))
+        say("re-planned (" + std::to_string(planner_->replans()) + ") at step " + std::to_string(in.step));
+      swirl::Command c = swirl::computeCommand(params_, in.position, in.sensing, planner_.get());
+      if (planner_) c.replans = planner_->replans();
       swirl::msg::CommandSample out = swirl::wire::toMessage(params_.id, incarnation_, in.step, c, false);
       command_->write(&out);
     }
@@ -173,6 +182,7 @@ class Agent {
   dds::DataReader* admission_ = nullptr;
   dds::DataReader* sensing_ = nullptr;
   dds::DataWriter* command_ = nullptr;
+  std::unique_ptr<swirl::HarmonicPlanner> planner_;
 };
 
 }  // namespace
@@ -208,9 +218,9 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet,-q", quiet, "print nothing but errors");
 
   swirl::AgentParams p;
+  swirl::Scenario scenario;  // without --scenario: the default workspace, no obstacles
   try {
     app.parse(argc, argv);
-    swirl::Scenario scenario;
     bool listed = false;
     if (!scenario_path.empty()) {
       scenario = swirl::loadScenario(scenario_path);
@@ -266,7 +276,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   try {
-    Agent agent(p, domain, lease, quiet);
+    Agent agent(p, scenario, domain, lease, quiet);
     return agent.run();
   } catch (const std::exception& e) {
     std::cerr << "swirl_agent " << id << ": error: " << e.what() << "\n";

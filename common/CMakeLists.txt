@@ -9,6 +9,7 @@ add_library(swirl_core
   src/world_model.cpp
   src/simulator.cpp
   src/harmonic.cpp
+  src/planner.cpp
 )
 target_include_directories(swirl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -51,7 +51,7 @@ Vec3 purposeField(const PurposeParams& params, const Vec3& x, const Vec3& goal) 
     case PurposeKind::Constant:
       return params.velocity;
     case PurposeKind::Harmonic:
-      break;  // served by a PurposeField object, never by this function
+      break;  // served by a HarmonicPlanner (planner.hpp), passed to computeCommand as the override
   }
   return Vec3::Zero();
 }

@@ -58,6 +58,7 @@ void RunRecorder::onStep(const WorldModel& world, const std::vector<Command>& co
     const AgentRecord& a = agents[s];
     if (!a.present()) continue;
     const Command c = s < commands_by_slot.size() && a.moving() ? commands_by_slot[s] : Command{};
+    if (c.replans > 0) replans_[a.params.id] = c.replans;
     std::fprintf(trajectories_, "%ld,%.17g,%d,%s", world.stepIndex(), world.time(), a.params.id, toString(a.status));
     put(trajectories_, a.position);
     put(trajectories_, c.u);
@@ -93,6 +94,7 @@ void RunRecorder::writeSummary(const WorldModel& world) {
                       {"finish_direction", finishDirection(a.params)},
                       {"arrival_time", numberOrNull(a.arrival_time)},
                       {"path_length", a.path_length},
+                      {"replans", replans_.count(a.params.id) ? replans_.at(a.params.id) : 0},
                       {"max_curvature", a.max_curvature},
                       {"final_position", {a.position.x(), a.position.y(), a.position.z()}}});
   }

@@ -193,13 +193,17 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
     if (crf["kt"]) a.crf.kt = r.nonNegative(crf["kt"], f("crf.kt"));
   }
   if (const YAML::Node prf = node["prf"]) {
-    r.requireMap(prf, f("prf"), {"kind", "kg", "max_speed", "velocity"});
+    r.requireMap(prf, f("prf"), {"kind", "kg", "max_speed", "velocity", "cell", "map", "boundary"});
     if (prf["kind"]) {
       const std::string k = r.word(prf["kind"], f("prf.kind"), {"attractor", "constant", "harmonic"});
-      if (k == "harmonic")
-        r.fail(prf["kind"], f("prf.kind"), "the harmonic purpose field (eq. 13) is not available yet; use attractor");
-      a.purpose.kind = k == "attractor" ? PurposeKind::Attractor : PurposeKind::Constant;
+      a.purpose.kind = k == "attractor" ? PurposeKind::Attractor
+                       : k == "constant" ? PurposeKind::Constant
+                                         : PurposeKind::Harmonic;
     }
+    if (prf["cell"]) a.purpose.cell = r.positive(prf["cell"], f("prf.cell"));
+    if (prf["map"]) a.purpose.known_map = r.word(prf["map"], f("prf.map"), {"unknown", "known"}) == "known";
+    if (prf["boundary"])
+      a.purpose.neumann = r.word(prf["boundary"], f("prf.boundary"), {"dirichlet", "neumann"}) == "neumann";
     if (prf["kg"]) a.purpose.kg = r.positive(prf["kg"], f("prf.kg"));
     if (prf["max_speed"]) a.purpose.max_speed = r.limit(prf["max_speed"], f("prf.max_speed"));
     if (prf["velocity"]) a.purpose.velocity = r.vec(prf["velocity"], f("prf.velocity"));
@@ -296,7 +300,15 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
       throw ScenarioError(r.source(), agentLine(agents, i, "prf"), field + ".prf.velocity", "0",
                           "a constant purpose field needs a non-zero velocity");
     const double ring = a.radius + a.sensing_range;
-    if (a.purpose.kind == PurposeKind::Attractor && a.target_radius < ring - 1e-12)
+    const bool point_goal = a.purpose.kind != PurposeKind::Constant;
+    if (a.purpose.kind == PurposeKind::Harmonic) {
+      double cells = 1.0;
+      for (int k = 0; k < dim; ++k) cells *= std::ceil((s.workspace_max[k] - s.workspace_min[k]) / a.purpose.cell);
+      if (cells > 4e6)
+        throw ScenarioError(r.source(), agentLine(agents, i, "prf"), field + ".prf.cell", showNumber(a.purpose.cell),
+                            "the workspace would need " + showNumber(cells) + " cells; at most 4e6 per agent");
+    }
+    if (point_goal && a.target_radius < ring - 1e-12)
       throw ScenarioError(r.source(), agentLine(agents, i, "target_radius"), field + ".target_radius",
                           showNumber(a.target_radius),
                           "the target zone T_i must contain the ring D'_i (eq. 3): needs >= radius + sensing_range = " +
@@ -306,7 +318,7 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
       if (ballHitsObstacle(ob, a.start, a.radius))
         throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
                             "the agent's disc at its start overlaps obstacles[" + std::to_string(o) + "]");
-      if (a.purpose.kind == PurposeKind::Attractor) {
+      if (point_goal) {
         if (ballHitsObstacle(ob, a.goal, a.radius))
           throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
                               "the goal is inside obstacles[" + std::to_string(o) + "] (eq. 3: O and T_i disjoint)");
@@ -322,7 +334,7 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
       if (gap < 0.0)
         throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
                             "the disc overlaps agent " + std::to_string(b.id) + "'s start by " + showNumber(-gap));
-      if (a.purpose.kind == PurposeKind::Attractor && b.purpose.kind == PurposeKind::Attractor) {
+      if (point_goal && b.purpose.kind != PurposeKind::Constant) {
         const double zone_gap = (a.goal - b.goal).norm() - a.target_radius - b.target_radius;
         if (zone_gap < 0.0)
           throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
@@ -475,7 +487,7 @@ AgentParams parseAgentSpec(const Scenario& scenario, const std::string& text, co
                           "outside the workspace");
   }
   for (std::size_t o = 0; o < scenario.obstacles.size(); ++o)
-    if (a.purpose.kind == PurposeKind::Attractor && ballHitsObstacle(scenario.obstacles[o], a.goal, a.radius))
+    if (a.purpose.kind != PurposeKind::Constant && ballHitsObstacle(scenario.obstacles[o], a.goal, a.radius))
       throw ScenarioError(source, Reader::line(node["goal"]), "agent.goal", showVec(a.goal, scenario.dimension),
                           "the goal is inside obstacles[" + std::to_string(o) + "]");
   return a;

@@ -68,13 +68,33 @@ void GridProximity::obstaclesWithinReach(const std::vector<Body>& bodies, std::v
     for (std::size_t o = 0; o < obstacle_count_; ++o) list.push_back(static_cast<int>(o));
 }
 
+void senseSurface(const Body& body, const Obstacle& obstacle, int dimension, std::vector<Vec3>& out) {
+  // A lattice over the ring's bounding box; each lattice point within half a spacing of the boundary contributes
+  // the boundary point nearest to it, if that lies in the ring.
+  const double h = body.surface_spacing;
+  const double reach = body.radius + body.sensing_range;
+  const int n = static_cast<int>(std::ceil(reach / h));
+  const double shell = 0.5 * h * std::sqrt(static_cast<double>(dimension));
+  const int nz = dimension == 3 ? n : 0;
+  for (int k = -nz; k <= nz; ++k)
+    for (int j = -n; j <= n; ++j)
+      for (int i = -n; i <= n; ++i) {
+        const Vec3 c = body.position + h * Vec3(i, j, k);
+        const BoundaryQuery q = nearestBoundary(obstacle, c);
+        if (std::abs(q.signed_distance) > shell) continue;
+        const Vec3 offset = q.point - body.position;
+        if (offset.squaredNorm() < reach * reach) out.push_back(offset);
+      }
+}
+
 void senseFromPairs(const std::vector<Body>& bodies, const std::vector<std::pair<int, int>>& pairs,
                     const std::vector<Obstacle>& obstacles, const std::vector<std::vector<int>>& obstacle_candidates,
-                    std::vector<Sensing>& out) {
+                    std::vector<Sensing>& out, int dimension) {
   out.resize(bodies.size());
   for (Sensing& s : out) {
     s.neighbours.clear();
     s.boundary.clear();
+    s.surface.clear();
   }
   // Pairs are sorted by (i, j): appending in this order lists i's neighbours j > i in order, and j's neighbour i
   // in order of i. Sorting each list by neighbour index afterwards keeps the sum order independent of the finder.
@@ -93,7 +113,9 @@ void senseFromPairs(const std::vector<Body>& bodies, const std::vector<std::pair
     if (bodies[i].sensing_range <= 0.0) continue;
     for (int o : obstacle_candidates[i]) {
       BoundaryObservation obs;
-      if (senseObstacle(bodies[i], obstacles[o], obs)) out[i].boundary.push_back(obs);
+      if (!senseObstacle(bodies[i], obstacles[o], obs)) continue;
+      out[i].boundary.push_back(obs);
+      if (bodies[i].surface_spacing > 0.0) senseSurface(bodies[i], obstacles[o], dimension, out[i].surface);
     }
   }
 }

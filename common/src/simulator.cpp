@@ -5,7 +5,13 @@
 namespace swirl {
 
 Simulator::Simulator(const Scenario& scenario) : world_(scenario) {
-  for (const AgentParams& a : scenario.agents) world_.addAgent(a);
+  for (const AgentParams& a : scenario.agents) {
+    world_.addAgent(a);
+    planners_.push_back(a.purpose.kind == PurposeKind::Harmonic
+                            ? std::make_unique<HarmonicPlanner>(a, scenario.workspace_min, scenario.workspace_max,
+                                                                scenario.dimension, scenario.obstacles)
+                            : nullptr);
+  }
 }
 
 void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector<Command>& out) const {
@@ -16,11 +22,25 @@ void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector
   for (std::size_t s = 0; s < agents.size(); ++s) {
     if (!agents[s].moving()) continue;
     const Vec3& x = positions_by_slot ? (*positions_by_slot)[s] : agents[s].position;
-    out[s] = computeCommand(agents[s].params, x, sensing[s]);
+    const HarmonicPlanner* planner = planners_[s].get();
+    out[s] = computeCommand(agents[s].params, x, sensing[s], planner);
+    if (planner) out[s].replans = planner->replans();
   }
 }
 
-void Simulator::commands(std::vector<Command>& by_slot) const { evaluate(nullptr, by_slot); }
+void Simulator::commands(std::vector<Command>& by_slot) {
+  std::vector<Sensing> sensing;
+  world_.senseAll(sensing);
+  const auto& agents = world_.agents();
+  by_slot.assign(agents.size(), Command{});
+  for (std::size_t s = 0; s < agents.size(); ++s) {
+    if (!agents[s].moving()) continue;
+    HarmonicPlanner* planner = planners_[s].get();
+    if (planner) planner->observe(agents[s].position, sensing[s]);
+    by_slot[s] = computeCommand(agents[s].params, agents[s].position, sensing[s], planner);
+    if (planner) by_slot[s].replans = planner->replans();
+  }
+}
 
 void Simulator::step(const std::vector<Command>* first_stage) {
   const RunSettings& run = world_.scenario().run;
@@ -29,7 +49,7 @@ void Simulator::step(const std::vector<Command>* first_stage) {
   if (first_stage) {
     k1 = *first_stage;
   } else {
-    evaluate(nullptr, k1);
+    commands(k1);
   }
   const auto& agents = world_.agents();
   const std::size_t n = agents.size();

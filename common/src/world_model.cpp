@@ -73,7 +73,10 @@ void WorldModel::bodies(std::vector<Body>& out, std::vector<int>& slots,
   for (std::size_t s = 0; s < agents_.size(); ++s) {
     const AgentRecord& a = agents_[s];
     if (!a.present()) continue;
-    out.push_back({positions_by_slot ? (*positions_by_slot)[s] : a.position, a.params.radius, a.moving() ? a.params.sensing_range : 0.0});
+    // Agents that map what they see (harmonic PRF, unknown map) also get samples of the boundary in their ring.
+    const bool maps = a.moving() && a.params.purpose.kind == PurposeKind::Harmonic && !a.params.purpose.known_map;
+    out.push_back({positions_by_slot ? (*positions_by_slot)[s] : a.position, a.params.radius,
+                   a.moving() ? a.params.sensing_range : 0.0, maps ? 0.5 * a.params.purpose.cell : 0.0});
     slots.push_back(static_cast<int>(s));
   }
 }
@@ -85,7 +88,7 @@ void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>
   std::vector<Sensing> sensed;
   std::vector<std::vector<int>> near;
   proximity_->obstaclesWithinReach(b, near);
-  senseFromPairs(b, proximity_->pairsWithinReach(b), scenario_.obstacles, near, sensed);
+  senseFromPairs(b, proximity_->pairsWithinReach(b), scenario_.obstacles, near, sensed, scenario_.dimension);
   by_slot.assign(agents_.size(), Sensing{});
   for (std::size_t k = 0; k < slots.size(); ++k) by_slot[slots[k]] = std::move(sensed[k]);
 }

@@ -69,6 +69,8 @@ msg::Announcement toMessage(const AgentParams& p, std::uint64_t incarnation) {
   m.finish_direction(toMessage(p.purpose.kind == PurposeKind::Constant ? Vec3(p.purpose.velocity.normalized())
                                                                        : Vec3(Vec3::Zero())));
   m.cooperative(p.cooperative);
+  const bool maps = p.purpose.kind == PurposeKind::Harmonic && !p.purpose.known_map;
+  m.surface_spacing(maps ? 0.5 * p.purpose.cell : 0.0);
   return m;
 }
 
@@ -91,6 +93,14 @@ Announced fromMessage(const msg::Announcement& m, const Limits& limits) {
   }
   p.cooperative = m.cooperative();
   p.target_radius = p.radius + p.sensing_range;
+  if (m.surface_spacing() != 0.0) {
+    const double h = length(m.surface_spacing(), "Announcement.surface_spacing", limits.max_length);
+    if (h < 1e-3) refuse("Announcement.surface_spacing", show(h), "below 0.001");
+    if (p.purpose.kind == PurposeKind::Constant)
+      refuse("Announcement.surface_spacing", show(h), "a constant purpose field does not map");
+    p.purpose.kind = PurposeKind::Harmonic;  // it maps what it senses
+    p.purpose.cell = 2.0 * h;
+  }
   return a;
 }
 
@@ -125,6 +135,9 @@ msg::SensingSample toMessage(int id, std::uint64_t step, double time, const Vec3
     mb.normal(toMessage(b.normal));
     m.boundary().push_back(mb);
   }
+  const std::size_t samples = std::min(s.surface.size(), kMaxSurface);
+  m.surface().reserve(samples);
+  for (std::size_t k = 0; k < samples; ++k) m.surface().push_back(toMessage(s.surface[k]));
   return m;
 }
 
@@ -150,6 +163,10 @@ SensingIn fromMessage(const msg::SensingSample& m, const Limits& limits) {
     const auto& b = m.boundary()[k];
     s.sensing.boundary.push_back({point(b.offset(), f + ".offset", limits.max_coordinate), unit(b.normal(), f + ".normal")});
   }
+  if (m.surface().size() > kMaxSurface) refuse("SensingSample.surface", std::to_string(m.surface().size()), "too many");
+  s.sensing.surface.reserve(m.surface().size());
+  for (std::size_t k = 0; k < m.surface().size(); ++k)
+    s.sensing.surface.push_back(point(m.surface()[k], "SensingSample.surface[" + std::to_string(k) + "]", limits.max_length));
   return s;
 }
 
@@ -159,6 +176,7 @@ msg::CommandSample toMessage(int id, std::uint64_t incarnation, std::uint64_t st
   m.incarnation(incarnation);
   m.step(step);
   m.leaving(leaving);
+  m.replans(static_cast<std::uint32_t>(std::max(0, c.replans)));
   m.u(toMessage(c.u));
   m.ug(toMessage(c.ug));
   m.ucr(toMessage(c.ucr));
@@ -173,6 +191,7 @@ CommandIn fromMessage(const msg::CommandSample& m, const Limits& limits) {
   c.incarnation = m.incarnation();
   c.step = m.step();
   c.leaving = m.leaving();
+  c.command.replans = static_cast<int>(std::min<std::uint32_t>(m.replans(), 1u << 30));
   c.command.u = point(m.u(), "CommandSample.u", limits.max_speed);
   c.command.ug = point(m.ug(), "CommandSample.ug", limits.max_speed);
   c.command.ucr = point(m.ucr(), "CommandSample.ucr", limits.max_speed);

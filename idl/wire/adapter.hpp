@@ -50,6 +50,7 @@ struct CommandIn {
 };
 
 inline constexpr std::size_t kMaxObservations = 256;  ///< the IDL bound on neighbours and boundary points
+inline constexpr std::size_t kMaxSurface = 8192;      ///< the IDL bound on boundary samples
 
 msg::Announcement toMessage(const AgentParams& params, std::uint64_t incarnation);
 Announced fromMessage(const msg::Announcement& sample, const Limits& limits = {});

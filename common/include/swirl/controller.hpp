@@ -44,6 +44,9 @@ struct BoundaryObservation {
 struct Sensing {
   std::vector<NeighbourObservation> neighbours;
   std::vector<BoundaryObservation> boundary;
+  /// Samples of the obstacle boundary inside the ring (S_i intersect Gamma, eq. 4) as offsets p - x_i [m], for
+  /// agents that map what they see (the harmonic PRF). Empty for the others.
+  std::vector<Vec3> surface;
 };
 
 /// The control and the four terms it is made of, for recording. `u` is after the speed limit; the terms are before.
@@ -53,6 +56,7 @@ struct Command {
   Vec3 ucr = Vec3::Zero();  ///< radial CRF, eq. 15
   Vec3 uct = Vec3::Zero();  ///< tangential CRF, eq. 16
   Vec3 uo = Vec3::Zero();   ///< obstacle guard, eq. 28
+  int replans = 0;          ///< how often the agent's purpose field has been solved so far (EHPC, Q_i = 1)
 };
 
 /// A purpose field computed elsewhere (the harmonic field of eq. 13, issue 4). It replaces ug when given.

@@ -71,6 +71,10 @@ struct PurposeParams {
   double kg = 0.4;                     ///< attractor gain [1/s]
   double max_speed = 1.0;              ///< attractor saturation |ug| <= max_speed [m/s]; infinity for none
   Vec3 velocity = Vec3::Zero();        ///< constant field (Case 5) [m/s]
+  // The harmonic field (eq. 13): ug = min(max_speed, kg |C - x|) times the descent direction of V.
+  double cell = 0.25;                  ///< grid cell [m]
+  bool known_map = false;              ///< true: the obstacles are given up front; false: Gamma'_i grows by sensing
+  bool neumann = false;                ///< obstacles as dV/dn = 0 (eq. 29) instead of V = 1
 };
 
 /// ug for the Attractor and Constant kinds: Kg (C - x), saturated, or the constant velocity.

@@ -5,6 +5,7 @@
 #include "swirl/simulator.hpp"
 
 #include <cstdio>
+#include <map>
 #include <string>
 
 namespace swirl {
@@ -32,6 +33,7 @@ class RunRecorder : public StepObserver {
   std::string directory_;
   std::FILE* trajectories_ = nullptr;
   std::FILE* events_ = nullptr;
+  std::map<int, int> replans_;  ///< the latest re-plan count each agent reported
 };
 
 }  // namespace swirl

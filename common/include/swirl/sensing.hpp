@@ -15,7 +15,12 @@ struct Body {
   Vec3 position;
   double radius;         ///< rho [m]
   double sensing_range;  ///< ring width beyond the body [m]; 0 for a body that senses nothing
+  double surface_spacing = 0.0;  ///< > 0: also sample the obstacle boundary in the ring at about this spacing [m]
 };
+
+/// Samples of the boundary of `obstacle` inside the ring of `body` (within radius + sensing_range of its centre),
+/// about `body.surface_spacing` apart, appended to `out` as offsets from the body's centre. `dimension` is 2 or 3.
+void senseSurface(const Body& body, const Obstacle& obstacle, int dimension, std::vector<Vec3>& out);
 
 /// Pairs (i, j), i < j, whose centres are closer than `reach(i) + reach(j)`, with
 /// reach = radius + sensing_range, sorted. A uniform grid makes it linear in the number of bodies.
@@ -56,7 +61,7 @@ class GridProximity : public ProximityEngine {
 /// candidate obstacle whose boundary comes within the ring, its nearest boundary point (eq. 4).
 void senseFromPairs(const std::vector<Body>& bodies, const std::vector<std::pair<int, int>>& pairs,
                     const std::vector<Obstacle>& obstacles, const std::vector<std::vector<int>>& obstacle_candidates,
-                    std::vector<Sensing>& out);
+                    std::vector<Sensing>& out, int dimension = 2);
 
 /// The boundary observation of one obstacle for one body, if it lies within the ring.
 bool senseObstacle(const Body& body, const Obstacle& obstacle, BoundaryObservation& out);

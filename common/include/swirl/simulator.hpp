@@ -1,7 +1,10 @@
 #pragma once
 // The in-process simulator: every agent's controller called directly, on the shared WorldModel.
 
+#include "swirl/planner.hpp"
 #include "swirl/world_model.hpp"
+
+#include <memory>
 
 #include <vector>
 
@@ -23,8 +26,9 @@ class Simulator {
   WorldModel& world() { return world_; }
   const WorldModel& world() const { return world_; }
 
-  /// u_i of every moving agent at the current state, by slot.
-  void commands(std::vector<Command>& by_slot) const;
+  /// u_i of every moving agent at the current state, by slot. Agents with a harmonic PRF first add what their
+  /// ring sees to their map (and re-plan if it is new).
+  void commands(std::vector<Command>& by_slot);
 
   /// One step of run.dt with run.integrator. `first_stage`, if given, is the command at the current state.
   void step(const std::vector<Command>* first_stage = nullptr);
@@ -36,6 +40,7 @@ class Simulator {
   void evaluate(const std::vector<Vec3>* positions_by_slot, std::vector<Command>& out) const;
 
   WorldModel world_;
+  std::vector<std::unique_ptr<HarmonicPlanner>> planners_;  ///< by slot; null for the other PRF kinds
 };
 
 }  // namespace swirl
