@@ -27,7 +27,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(SWIRL_PAPER_CASES
   case1-swap case2-profiles case2-delta case3-swap-3d case4-triangle-all-cooperative
   case4-triangle-d2-non-cooperative case5-lanes case6-no-circulation case6-circulation
-  circle-8 circle-16 circle-32 integrators)
+  circle-8 circle-16 circle-32 integrators
+  fig8-unknown-clutter case7-swap-unknown-clutter case8-tight-passage case3d-swap-boxes)
 foreach(case IN LISTS SWIRL_PAPER_CASES)
   add_test(NAME paper.${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/paper/check_paper_case.py ${case}
@@ -48,7 +49,7 @@ add_executable(swirl_rogue tools/rogue.cpp)
 target_link_libraries(swirl_rogue PRIVATE swirl_wire CLI11::CLI11)
 set(SWIRL_PROCESS_TESTS
   case1-three-processes lockstep-reproduces-sim case5-nine-processes kill-detected add-mid-run
-  agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime launcher-interrupt agent-leaves)
+  agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime launcher-interrupt agent-leaves case7-processes)
 set(domain 100)
 foreach(t IN LISTS SWIRL_PROCESS_TESTS)
   add_test(NAME process.${t}

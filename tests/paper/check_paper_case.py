@@ -64,8 +64,9 @@ def all_arrived_without_contact(summary):
     statuses = {a["id"]: a["status"] for a in summary["agents"]}
     check(all(s == "arrived" for s in statuses.values()), f"every agent arrived: {statuses}")
     check(summary["overlaps"] == 0, f"no overlap (pair-steps with overlap: {summary['overlaps']})")
-    check(summary["min_separation"] is not None and summary["min_separation"] > 0,
-          f"min separation {summary['min_separation']} > 0")
+    if len(statuses) > 1:
+        check(summary["min_separation"] is not None and summary["min_separation"] > 0,
+              f"min separation {summary['min_separation']} > 0")
 
 
 def variant(scenario_path, work, name, substitutions):
@@ -219,7 +220,61 @@ def integrators(args, work):
     return {"euler_max_curvature": k_euler, "rk4_max_curvature": k_rk4}
 
 
+def no_obstacle_contact(s):
+    check(s["obstacle_overlaps"] == 0, f"no contact with an obstacle (agent-obstacle pair-steps: {s['obstacle_overlaps']})")
+
+
+def fig8(args, work):
+    path = os.path.join(args.scenarios, "fig8-unknown-clutter.yaml")
+    s = simulate(args, path, os.path.join(work, "harmonic"))
+    all_arrived_without_contact(s)
+    no_obstacle_contact(s)
+    replans = s["agents"][0]["replans"]
+    check(replans >= 1, f"it re-planned as it discovered the obstacles: {replans} re-plans")
+    # The same scene with the attractor instead: it walks into the U and stays there.
+    trap = variant(path, work, "attractor", [("kind: harmonic, map: unknown, cell: 0.25, kg: 0.5, max_speed: 1",
+                                             "kind: attractor, kg: 0.5, max_speed: 1")])
+    t = simulate(args, trap, os.path.join(work, "attractor"))
+    check(t["agents"][0]["status"] == "deadlocked", f"an attractor in its place is trapped ({t['agents'][0]['status']})")
+    return {"time": s["time"], "replans": replans, "path_length": s["agents"][0]["path_length"],
+            "min_obstacle_clearance": s["min_obstacle_clearance"], "attractor": t["agents"][0]["status"]}
+
+
+def case7(args, work):
+    s = simulate(args, os.path.join(args.scenarios, "case7-swap-unknown-clutter.yaml"), work)
+    all_arrived_without_contact(s)
+    no_obstacle_contact(s)
+    replans = {a["id"]: a["replans"] for a in s["agents"]}
+    check(all(r >= 1 for r in replans.values()), f"each built its field from its own sensing: re-plans {replans}")
+    return {"time": s["time"], "replans": replans, "min_separation": s["min_separation"]}
+
+
+def case8(args, work):
+    name = "case8-tight-passage"
+    s = simulate(args, os.path.join(args.scenarios, name + ".yaml"), work)
+    st = {a["id"]: a["status"] for a in s["agents"]}
+    check(all(v == "deadlocked" for v in st.values()), f"both robots are reported deadlocked: {st}")
+    with open(os.path.join(args.scenarios, name + ".yaml")) as f:
+        duration = float(re.search(r"duration: ([0-9.]+)", f.read()).group(1))
+    check(s["time"] < duration, f"said so at t = {s['time']:.1f} s, long before the {duration:.0f} s time-out")
+    check(sum(e["event"] == "deadlock" for e in events(work)) >= 2, "events.csv records both deadlocks")
+    check(s["overlaps"] == 0, "and they never collided")
+    return {"time": s["time"], "statuses": st}
+
+
+def case3d(args, work):
+    s = simulate(args, os.path.join(args.scenarios, "case3d-swap-boxes.yaml"), work)
+    all_arrived_without_contact(s)
+    no_obstacle_contact(s)
+    check(s["dimension"] == 3, "the run is 3-D")
+    return {"time": s["time"], "min_separation": s["min_separation"], "min_obstacle_clearance": s["min_obstacle_clearance"]}
+
+
 CASES = {
+    "fig8-unknown-clutter": fig8,
+    "case7-swap-unknown-clutter": case7,
+    "case8-tight-passage": case8,
+    "case3d-swap-boxes": case3d,
     "case1-swap": case1,
     "case2-profiles": case2_profiles,
     "case2-delta": case2_delta,

@@ -50,7 +50,7 @@ def compare(sim_out, dist_out, label):
 
 def test_reproduces(args, work):
     sim = os.path.join(args.bin, "world", "swirl_sim")
-    for name in ("case1-swap", "case5-lanes"):
+    for name in ("case1-swap", "case5-lanes", "case7-swap-unknown-clutter"):
         sim_out = os.path.join(work, name + "-sim")
         subprocess.run([sim, scenario(args, name), "--out", sim_out, "--integrator", "euler", "-q"], check=True,
                        timeout=120)
@@ -58,6 +58,18 @@ def test_reproduces(args, work):
         proc = launch(args.root, args.bin, args.domain, scenario(args, name), dist_out)
         check(proc.returncode == 0, f"{name}: the launcher exited {proc.returncode}")
         compare(sim_out, dist_out, name)
+
+
+def test_case7(args, work):
+    out = os.path.join(work, "run")
+    proc = launch(args.root, args.bin, args.domain, scenario(args, "case7-swap-unknown-clutter"), out)
+    check(proc.returncode == 0, f"the launcher exited {proc.returncode}")
+    check("agent-1 0" in proc.stdout and "agent-2 0" in proc.stdout, "both agent processes exited 0")
+    s = summary(out)
+    everyone_arrived(s)
+    check(s["obstacle_overlaps"] == 0, f"no contact with an obstacle ({s['obstacle_overlaps']})")
+    replans = {a["id"]: a["replans"] for a in s["agents"]}
+    check(all(r >= 1 for r in replans.values()), f"each agent process re-planned from its own sensing: {replans}")
 
 
 def test_case5(args, work):
@@ -258,6 +270,7 @@ TESTS = {
     "case1-three-processes": test_case1,
     "lockstep-reproduces-sim": test_reproduces,
     "case5-nine-processes": test_case5,
+    "case7-processes": test_case7,
     "kill-detected": test_kill,
     "add-mid-run": test_add,
     "agent-leaves": test_leave,
