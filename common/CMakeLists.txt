@@ -14,7 +14,10 @@ add_library(swirl_core
 target_include_directories(swirl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(swirl_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp swirl_warnings)
+find_library(METIS_LIBRARY metis REQUIRED)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+target_include_directories(swirl_core PRIVATE ${METIS_INCLUDE_DIR})
+target_link_libraries(swirl_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ${METIS_LIBRARY} swirl_warnings)
 add_library(swirl::core ALIAS swirl_core)
 
 # swirl_run: the run directory (trajectories.csv, summary.json). File output only.

@@ -1,5 +1,7 @@
 #include "swirl/harmonic.hpp"
 
+#include <iostream>  // Eigen's MetisSupport uses std::cerr without including it
+#include <Eigen/MetisSupport>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -24,7 +26,9 @@ GridSpec GridSpec::over(const Vec3& min, const Vec3& max, double cell, int dimen
 
 struct HarmonicField::Solver {
   Eigen::SparseMatrix<double> matrix;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  // Nested dissection (METIS) orders a grid graph with far less fill than AMD: 2.4 times faster numeric
+  // factorizations at 512^2 (docs/performance.md).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> ldlt;
   bool analysed = false;
 };
 
