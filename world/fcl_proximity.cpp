@@ -3,7 +3,6 @@
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/convex.h>
-#include <fcl/geometry/shape/halfspace.h>
 #include <fcl/geometry/shape/sphere.h>
 
 #include <algorithm>
@@ -41,10 +40,7 @@ std::shared_ptr<fcl::CollisionGeometryd> geometryOf(const Obstacle& o, fcl::Tran
     for (int k = 0; k < n; ++k) faces->push_back(n + k);
     return std::make_shared<fcl::Convexd>(vertices, 2 + n, faces);
   }
-  const auto& h = std::get<HalfSpace>(o);
-  // FCL's half-space is {x : n.x < d}, inside; ours is the obstacle side of the wall, the same set.
-  // (Not put in the broadphase tree: see the constructor.)
-  return std::make_shared<fcl::Halfspaced>(h.normal, h.normal.dot(h.point));
+  return nullptr;  // walls never enter the tree (see the constructor)
 }
 
 std::intptr_t indexOf(const Object* o) { return reinterpret_cast<std::intptr_t>(o->getUserData()); }

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <thread>
 
@@ -31,23 +32,29 @@ int main(int argc, char** argv) {
   const double inf = std::numeric_limits<double>::infinity();
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
   std::uint64_t step = 0;
+  long failed_writes = 0;
+  const auto send = [&](swirl::msg::CommandSample& m) { failed_writes += !w->write(&m); };
   while (std::chrono::steady_clock::now() < end) {
     for (const swirl::Vec3& u : {swirl::Vec3(nan, 0, 0), swirl::Vec3(0, inf, 0), swirl::Vec3(1e9, 0, 0)}) {
       swirl::Command c;
       c.u = u;
       swirl::msg::CommandSample m = swirl::wire::toMessage(victim, 0, step, c, false);
-      w->write(&m);
+      send(m);
     }
     swirl::Command push;
     push.u = swirl::Vec3(5, 5, 0);
     swirl::msg::CommandSample stranger = swirl::wire::toMessage(unknown, 0, step, push, false);
-    w->write(&stranger);
+    send(stranger);
     swirl::msg::CommandSample impostor = swirl::wire::toMessage(victim, 0, step, push, false);
-    w->write(&impostor);
+    send(impostor);
     swirl::msg::CommandSample leave = swirl::wire::toMessage(victim, 0, step, push, true);
-    w->write(&leave);  // a forged "leaving" for the victim
+    send(leave);  // a forged "leaving" for the victim
     ++step;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (failed_writes > 0) {  // the test would then prove nothing: say so
+    std::fprintf(stderr, "swirl_rogue: fail: %ld of its writes did not go out\n", failed_writes);
+    return 1;
   }
   return 0;
 }
