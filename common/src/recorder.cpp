@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -20,7 +21,21 @@ std::FILE* openFile(const std::string& path, const char* header) {
   return f;
 }
 
-void put(std::FILE* f, const Vec3& v) { std::fprintf(f, ",%.17g,%.17g,%.17g", v.x(), v.y(), v.z()); }
+/// Appends ",x,y,z" in the shortest form that reads back to the same doubles (std::to_chars: exact, and several
+/// times faster than printf's %.17g, which was a good part of a lockstep step).
+void put(std::string& line, const Vec3& v) {
+  char buffer[32];
+  for (int i = 0; i < 3; ++i) {
+    line.push_back(',');
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v[i]).ptr;
+    line.append(buffer, end);
+  }
+}
+
+void put(std::string& line, double v) {
+  char buffer[32];
+  line.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
+}
 
 /// Zero for a point goal; the unit flow direction for a constant PRF, whose goal is a finish plane.
 nlohmann::json finishDirection(const AgentParams& p) {
@@ -59,14 +74,14 @@ void RunRecorder::onStep(const WorldModel& world, const std::vector<Command>& co
     if (!a.present()) continue;
     const Command c = s < commands_by_slot.size() && a.moving() ? commands_by_slot[s] : Command{};
     if (c.replans > 0) replans_[a.params.id] = c.replans;
-    std::fprintf(trajectories_, "%ld,%.17g,%d,%s", world.stepIndex(), world.time(), a.params.id, toString(a.status));
-    put(trajectories_, a.position);
-    put(trajectories_, c.u);
-    put(trajectories_, c.ug);
-    put(trajectories_, c.ucr);
-    put(trajectories_, c.uct);
-    put(trajectories_, c.uo);
-    std::fputc('\n', trajectories_);
+    line_.clear();
+    line_ += std::to_string(world.stepIndex());
+    line_.push_back(',');
+    put(line_, world.time());
+    line_ += "," + std::to_string(a.params.id) + "," + toString(a.status);
+    for (const Vec3* v : {&a.position, &c.u, &c.ug, &c.ucr, &c.uct, &c.uo}) put(line_, *v);
+    line_.push_back('\n');
+    std::fwrite(line_.data(), 1, line_.size(), trajectories_);
   }
   std::fflush(trajectories_);
 }

@@ -34,6 +34,7 @@ class RunRecorder : public StepObserver {
   std::FILE* trajectories_ = nullptr;
   std::FILE* events_ = nullptr;
   std::map<int, int> replans_;  ///< the latest re-plan count each agent reported
+  std::string line_;            ///< one row of trajectories.csv, reused
 };
 
 }  // namespace swirl
