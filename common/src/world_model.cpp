@@ -125,10 +125,21 @@ void WorldModel::evaluateContacts() {
   bodies(b, slots);
   // Contacts are measured on the bodies' own discs: the reach used for the broadphase covers them.
   for (Body& body : b) body.sensing_range = std::max(body.sensing_range, 1e-9);
+  std::set<std::pair<int, int>> now;
+  const auto contact = [&](int slot, int other, const std::string& what, double depth) {
+    const std::pair<int, int> key{agents_[slot].params.id, other};
+    now.insert(key);
+    if (!contacts_.count(key)) emit(key.first, "contact", what + ", overlap " + std::to_string(depth) + " m");
+  };
   for (const auto& [i, j] : proximity_->pairsWithinReach(b)) {
     const double sep = (b[i].position - b[j].position).norm() - b[i].radius - b[j].radius;
     min_separation_ = std::min(min_separation_, sep);
-    if (sep < 0.0) ++overlaps_;
+    if (sep < 0.0) {
+      ++overlaps_;
+      const int a = agents_[slots[i]].params.id, c = agents_[slots[j]].params.id;
+      contact(slots[i], c, "agent " + std::to_string(c), -sep);
+      contact(slots[j], a, "agent " + std::to_string(a), -sep);
+    }
   }
   std::vector<std::vector<int>> near;
   proximity_->obstaclesWithinReach(b, near);
@@ -137,9 +148,13 @@ void WorldModel::evaluateContacts() {
       const double clearance = nearestBoundary(scenario_.obstacles[o], b[k].position).signed_distance - b[k].radius;
       if (clearance >= b[k].sensing_range) continue;  // out of reach: every engine may leave it out
       min_obstacle_clearance_ = std::min(min_obstacle_clearance_, clearance);
-      if (clearance < 0.0) ++obstacle_overlaps_;
+      if (clearance < 0.0) {
+        ++obstacle_overlaps_;
+        contact(slots[k], -1 - o, "obstacle " + std::to_string(o), -clearance);
+      }
     }
   }
+  contacts_.swap(now);
 }
 
 double WorldModel::distanceToGoal(const AgentRecord& a) const {

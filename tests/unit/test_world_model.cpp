@@ -91,9 +91,16 @@ TEST(WorldModel, CountsOverlapsAndTheSmallestSeparation) {
   w.addAgent(agentAt(1, Vec3(0, 0, 0), Vec3(-5, 0, 0)));
   w.addAgent(agentAt(2, Vec3(2.5, 0, 0), Vec3(5, 0, 0)));
   EXPECT_NEAR(w.minSeparation(), 0.5, 1e-12);
+  w.takeEvents();
   w.step({Vec3(1, 0, 0), Vec3(0, 0, 0)}, 1.0);  // now 1.5 apart: 0.5 overlap
   EXPECT_NEAR(w.minSeparation(), -0.5, 1e-12);
   EXPECT_EQ(w.overlaps(), 1);
+  w.step({Vec3(0, 0, 0), Vec3(0, 0, 0)}, 1.0);  // still in contact: counted again, logged once
+  EXPECT_EQ(w.overlaps(), 2);
+  const auto events = w.takeEvents();
+  ASSERT_EQ(events.size(), 2u);  // one for each agent of the pair
+  EXPECT_EQ(events[0].kind, "contact");
+  EXPECT_EQ(events[0].detail, "agent 2, overlap 0.500000 m");
 }
 
 }  // namespace

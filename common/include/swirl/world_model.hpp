@@ -8,6 +8,7 @@
 
 #include <limits>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,9 @@ class WorldModel {
   long overlaps_ = 0;
   double min_obstacle_clearance_ = std::numeric_limits<double>::infinity();
   long obstacle_overlaps_ = 0;
+  /// Contacts in force at the last evaluation, (id, other id) for agents and (id, -1 - obstacle) for obstacles:
+  /// each new one is logged as a "contact" event.
+  std::set<std::pair<int, int>> contacts_;
 };
 
 }  // namespace swirl
