@@ -18,6 +18,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <cmath>
 #include <iostream>
@@ -277,7 +278,11 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   try {
     Agent agent(p, scenario, domain, lease, quiet);
-    return agent.run();
+    const int code = agent.run();
+    // Leave without tearing the participant down (see world/world_main.cpp): the world already knows, from our
+    // leave or from the end of the run, and notices the rest through our lease.
+    std::fflush(nullptr);
+    std::_Exit(code);
   } catch (const std::exception& e) {
     std::cerr << "swirl_agent " << id << ": error: " << e.what() << "\n";
     return 1;

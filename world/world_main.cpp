@@ -8,6 +8,8 @@
 #include "cli_checks.hpp"
 
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 namespace {
@@ -53,7 +55,13 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   try {
-    return swirl::runWorld(o, g_stop);
+    const int code = swirl::runWorld(o, g_stop);
+    // Everything is recorded. Leave without tearing the DDS participant down: Fast DDS 2.9.1 (Debian's build keeps
+    // its assertions) can abort in PDP::check_remote_participant_liveliness when a graceful participant removal
+    // races a lease check, which we saw at the end of runs. The OS closes the sockets; with UDP only, nothing is
+    // left behind, and peers notice us through our lease as they would a crash.
+    std::fflush(nullptr);
+    std::_Exit(code);
   } catch (const swirl::ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <thread>
 
@@ -56,5 +57,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "swirl_rogue: fail: %ld of its writes did not go out\n", failed_writes);
     return 1;
   }
-  return 0;
+  std::_Exit(0);  // no graceful participant removal (see world/world_main.cpp)
 }
