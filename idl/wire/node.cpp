@@ -5,18 +5,12 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 
 namespace swirl::wire {
 
 void SignallingListener::on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& status) {
-  if (std::getenv("SWIRL_DEBUG"))
-    std::fprintf(stderr, "liveliness: alive %d (%+d) not alive %d (%+d) handle %s\n", status.alive_count,
-                 status.alive_count_change, status.not_alive_count, status.not_alive_count_change,
-                 status.last_publication_handle.isDefined() ? "set" : "unset");
   // A killed process shows as lost liveliness, or as its writer being dropped when the participant's lease ends.
   if (status.not_alive_count_change > 0 || status.alive_count_change < 0) {
     std::lock_guard<std::mutex> lock(mutex_);
