@@ -99,6 +99,10 @@ class World {
       world_.step(velocity, scenario_.run.dt);
       flushEvents();
       progress();
+      if (Clock::now() >= next_summary_) {  // a world killed with SIGKILL still leaves a recent summary
+        recorder_.writeSummary(world_, false);
+        next_summary_ = after(1.0);
+      }
       if (times) std::fprintf(times, "%ld,%.9f\n", world_.stepIndex() - 1,
                               std::chrono::duration<double>(Clock::now() - step_began).count());
     }
@@ -419,6 +423,7 @@ class World {
   std::map<std::pair<int, std::string>, long> refusals_;
   long refused_total_ = 0;
   Clock::time_point next_progress_ = Clock::now();
+  Clock::time_point next_summary_ = Clock::now();
 };
 
 }  // namespace

@@ -96,7 +96,7 @@ void RunRecorder::onEvents(const std::vector<Event>& events) {
   std::fflush(events_);
 }
 
-void RunRecorder::writeSummary(const WorldModel& world) {
+void RunRecorder::writeSummary(const WorldModel& world, bool complete) {
   nlohmann::json agents = nlohmann::json::array();
   for (const AgentRecord& a : world.agents()) {
     agents.push_back({{"id", a.params.id},
@@ -116,6 +116,7 @@ void RunRecorder::writeSummary(const WorldModel& world) {
   const Scenario& sc = world.scenario();
   nlohmann::json summary = {
       {"scenario", sc.name},
+      {"complete", complete},
       {"dimension", sc.dimension},
       {"integrator", sc.run.integrator == Integrator::Euler ? "euler" : "rk4"},
       {"dt", sc.run.dt},

@@ -144,6 +144,28 @@ def test_leave(args, work):
     everyone_arrived(s, but=(2,))
 
 
+def test_world_killed(args, work):
+    out = os.path.join(work, "run")
+    with Processes(args.bin, args.domain, work) as ps:
+        world, agents = circle8_until(args, ps, out, 2.0)
+        if world is None:
+            return
+        wait_for(lambda: os.path.exists(os.path.join(out, "summary.json")), 10, "a first summary")
+        os.killpg(world.pid, signal.SIGKILL)
+        world.wait()
+    s = summary(out)
+    check(s["complete"] is False, "the summary left behind says the run did not complete")
+    with open(os.path.join(out, "trajectories.csv")) as f:
+        lines = f.read().split("\n")
+    header = lines[0].split(",")
+    rows = [line for line in lines[1:] if line]
+    complete = [r for r in rows if len(r.split(",")) == len(header)]
+    check(len(rows) - len(complete) <= 1, f"at most the last row is cut ({len(rows) - len(complete)} cut)")
+    last_step = int(complete[-1].split(",")[0])
+    check(0 <= last_step - s["steps"] <= 2000, f"the summary is recent: step {s['steps']}, last row step {last_step}")
+    check(len(s["agents"]) == 8, "and names every agent")
+
+
 def test_add(args, work):
     out = os.path.join(work, "run")
     proc = launch(args.root, args.bin, args.domain, scenario(args, "circle-8"), out, "--add", "20:-10,-10:10,10@3",
@@ -274,6 +296,7 @@ TESTS = {
     "kill-detected": test_kill,
     "add-mid-run": test_add,
     "agent-leaves": test_leave,
+    "world-killed": test_world_killed,
     "agent-before-world": test_agent_first,
     "overlapping-start-rejected": lambda a, w: test_rejections(a, w, False),
     "duplicate-id-refused": lambda a, w: test_rejections(a, w, True),

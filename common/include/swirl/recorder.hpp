@@ -24,8 +24,9 @@ class RunRecorder : public StepObserver {
   /// Copies the scenario file into the run directory as scenario.yaml, so the run is self-contained.
   void copyScenario(const std::string& path);
 
-  /// Writes summary.json for the world as it is now.
-  void writeSummary(const WorldModel& world);
+  /// Writes summary.json for the world as it is now; `complete` says whether the run has ended. It is replaced
+  /// atomically, so a reader (or a run killed with SIGKILL) never sees half of it.
+  void writeSummary(const WorldModel& world, bool complete = true);
 
   const std::string& directory() const { return directory_; }
 
