@@ -1,9 +1,14 @@
 #pragma once
-// Command-line checks with messages that name the flag and the value (CLI11's own print the whole double range).
+// What swirl's command-line programs share: checks with messages that name the flag and the value (CLI11's own
+// print the whole double range), and the mapping of failures to exit statuses.
+
+#include "swirl/scenario.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <iostream>
+#include <optional>
 #include <string>
 
 namespace swirl::cli {
@@ -30,6 +35,32 @@ inline CLI::Validator positive() {
 
 inline CLI::Validator nonNegative() {
   return number([](double v) { return v >= 0.0; }, ">= 0");
+}
+
+/// Parses the command line. Returns the exit status when the program must stop now: 0 after --help, 2 for a bad
+/// command line (CLI11 has printed why).
+inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  return std::nullopt;
+}
+
+/// Runs a program's work and maps what escapes it to the exit statuses: 2 for bad input (the message names the
+/// file, line, field and value), 1 for any other failure.
+template <class Work>
+int exitStatusOf(Work&& work) {
+  try {
+    return work();
+  } catch (const ScenarioError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
 }
 
 }  // namespace swirl::cli

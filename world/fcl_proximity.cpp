@@ -113,9 +113,10 @@ FclProximity::FclProximity(const std::vector<Obstacle>& obstacles) : impl_(std::
 
 FclProximity::~FclProximity() = default;
 
-std::vector<std::pair<int, int>> FclProximity::pairsWithinReach(const std::vector<Body>& bodies) {
+void FclProximity::query(const std::vector<Body>& bodies, ProximityAnswer& out) {
   impl_->update(bodies);
-  std::vector<std::pair<int, int>> pairs;
+  auto& pairs = out.pairs;
+  pairs.clear();
   impl_->bodies.collide(&pairs, [](Object* a, Object* b, void* data) {
     auto i = static_cast<int>(indexOf(a)), j = static_cast<int>(indexOf(b));
     static_cast<std::vector<std::pair<int, int>>*>(data)->emplace_back(std::min(i, j), std::max(i, j));
@@ -123,25 +124,18 @@ std::vector<std::pair<int, int>> FclProximity::pairsWithinReach(const std::vecto
   });
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  return pairs;
-}
 
-void FclProximity::obstaclesWithinReach(const std::vector<Body>& bodies, std::vector<std::vector<int>>& out) {
-  impl_->update(bodies);
-  out.assign(bodies.size(), impl_->walls);
+  out.obstacles.assign(bodies.size(), impl_->walls);
   if (impl_->obstacle_objects.empty()) return;
-  struct Hits {
-    std::vector<std::vector<int>>* out;
-  } hits{&out};
-  impl_->bodies.collide(&impl_->obstacles, &hits, [](Object* a, Object* b, void* data) {
-    auto* h = static_cast<Hits*>(data);
+  impl_->bodies.collide(&impl_->obstacles, &out.obstacles, [](Object* a, Object* b, void* data) {
     std::intptr_t body = indexOf(a), obstacle = indexOf(b);
     if (body < 0) std::swap(body, obstacle);
     if (body < 0 || obstacle >= 0) return false;  // not a body-obstacle pair
-    (*h->out)[static_cast<std::size_t>(body)].push_back(static_cast<int>(-obstacle - 1));
+    (*static_cast<std::vector<std::vector<int>>*>(data))[static_cast<std::size_t>(body)].push_back(
+        static_cast<int>(-obstacle - 1));
     return false;
   });
-  for (auto& list : out) std::sort(list.begin(), list.end());
+  for (auto& list : out.obstacles) std::sort(list.begin(), list.end());
 }
 
 }  // namespace swirl

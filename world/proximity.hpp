@@ -18,8 +18,8 @@ class FclProximity : public ProximityEngine {
   FclProximity(const FclProximity&) = delete;
   FclProximity& operator=(const FclProximity&) = delete;
 
-  std::vector<std::pair<int, int>> pairsWithinReach(const std::vector<Body>& bodies) override;
-  void obstaclesWithinReach(const std::vector<Body>& bodies, std::vector<std::vector<int>>& out) override;
+  /// One refit of the body tree, then the body-body and body-obstacle candidates.
+  void query(const std::vector<Body>& bodies, ProximityAnswer& out) override;
 
  private:
   struct Impl;

@@ -5,7 +5,7 @@
 #include "swirl/scenario.hpp"
 #include "swirl/simulator.hpp"
 
-#include <CLI/CLI.hpp>
+#include "cli_checks.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -21,14 +21,9 @@ int main(int argc, char** argv) {
   app.add_option("--out,-o", out_dir, "run directory to write")->required();
   app.add_option("--integrator", integrator, "override run.integrator")->check(CLI::IsMember({"euler", "rk4"}));
   app.add_flag("--quiet,-q", quiet, "print nothing but errors");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
+  if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;
 
-  try {
+  return swirl::cli::exitStatusOf([&] {
     swirl::Scenario scenario = swirl::loadScenario(scenario_path);
     if (integrator == "euler") scenario.run.integrator = swirl::Integrator::Euler;
     if (integrator == "rk4") scenario.run.integrator = swirl::Integrator::RK4;
@@ -49,11 +44,5 @@ int main(int argc, char** argv) {
                   sim.world().overlaps(), out_dir.c_str());
     }
     return 0;
-  } catch (const swirl::ScenarioError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -43,30 +43,17 @@ int main(int argc, char** argv) {
       ->check(swirl::cli::positive());
   app.add_option("--step-times", o.step_times, "write each step's wall time [s] to this CSV file (benchmarks)");
   app.add_flag("--quiet,-q", o.quiet, "print nothing but errors");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
+  if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;
   o.realtime = mode == "realtime";
   o.remove_failed = failed == "remove";
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  try {
-    const int code = swirl::runWorld(o, g_stop);
-    // Everything is recorded. Leave without tearing the DDS participant down: Fast DDS 2.9.1 (Debian's build keeps
-    // its assertions) can abort in PDP::check_remote_participant_liveliness when a graceful participant removal
-    // races a lease check, which we saw at the end of runs. The OS closes the sockets; with UDP only, nothing is
-    // left behind, and peers notice us through our lease as they would a crash.
-    std::fflush(nullptr);
-    std::_Exit(code);
-  } catch (const swirl::ScenarioError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  const int code = swirl::cli::exitStatusOf([&] { return swirl::runWorld(o, g_stop); });
+  // Everything is recorded. Leave without tearing the DDS participant down: Fast DDS 2.9.1 (Debian's build keeps
+  // its assertions) can abort in PDP::check_remote_participant_liveliness when a graceful participant removal
+  // races a lease check, which we saw at the end of runs. The OS closes the sockets; with UDP only, nothing is
+  // left behind, and peers notice us through our lease as they would a crash.
+  std::fflush(nullptr);
+  std::_Exit(code);
 }

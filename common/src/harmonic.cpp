@@ -65,14 +65,14 @@ bool HarmonicField::markObstacle(const Vec3& point) {
   return true;
 }
 
-int HarmonicField::markObstacles(const std::vector<Obstacle>& obstacles) {
+int HarmonicField::markObstacles(const std::vector<Obstacle>& obstacles, double clearance) {
   int added = 0;
   for (int iz = 0; iz < grid_.nz; ++iz)
     for (int iy = 0; iy < grid_.ny; ++iy)
       for (int ix = 0; ix < grid_.nx; ++ix) {
         const Vec3 c = grid_.origin + grid_.cell * Vec3(ix + 0.5, iy + 0.5, iz + 0.5);
         for (const Obstacle& o : obstacles)
-          if (nearestBoundary(o, c).signed_distance <= 0.0) {
+          if (nearestBoundary(o, c).signed_distance <= clearance) {
             added += markObstacle(c);
             break;
           }

@@ -9,19 +9,7 @@ HarmonicPlanner::HarmonicPlanner(const AgentParams& params, const Vec3& workspac
     : params_(params),
       field_(GridSpec::over(workspace_min, workspace_max, params.purpose.cell, dimension), params.goal,
              params.purpose.neumann ? ObstacleCondition::Neumann : ObstacleCondition::Dirichlet) {
-  if (params.purpose.known_map) {
-    const GridSpec& g = field_.grid();
-    for (int iz = 0; iz < g.nz; ++iz)
-      for (int iy = 0; iy < g.ny; ++iy)
-        for (int ix = 0; ix < g.nx; ++ix) {
-          const Vec3 c = g.origin + g.cell * Vec3(ix + 0.5, iy + 0.5, iz + 0.5);
-          for (const Obstacle& o : known_obstacles)
-            if (nearestBoundary(o, c).signed_distance < params.radius) {
-              field_.markObstacle(c);
-              break;
-            }
-        }
-  }
+  if (params.purpose.known_map) field_.markObstacles(known_obstacles, params.radius);
   field_.solve();
 }
 

@@ -37,11 +37,7 @@ void put(std::string& line, double v) {
   line.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
 }
 
-/// Zero for a point goal; the unit flow direction for a constant PRF, whose goal is a finish plane.
-nlohmann::json finishDirection(const AgentParams& p) {
-  const Vec3 d = p.purpose.kind == PurposeKind::Constant ? Vec3(p.purpose.velocity.normalized()) : Vec3(Vec3::Zero());
-  return {d.x(), d.y(), d.z()};
-}
+nlohmann::json triple(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -104,14 +100,14 @@ void RunRecorder::writeSummary(const WorldModel& world, bool complete) {
                       {"radius", a.params.radius},
                       {"sensing_range", a.params.sensing_range},
                       {"target_radius", a.params.target_radius},
-                      {"start", {a.params.start.x(), a.params.start.y(), a.params.start.z()}},
-                      {"goal", {a.params.goal.x(), a.params.goal.y(), a.params.goal.z()}},
-                      {"finish_direction", finishDirection(a.params)},
+                      {"start", triple(a.params.start)},
+                      {"goal", triple(a.params.goal)},
+                      {"finish_direction", triple(finishDirection(a.params))},
                       {"arrival_time", numberOrNull(a.arrival_time)},
                       {"path_length", a.path_length},
                       {"replans", replans_.count(a.params.id) ? replans_.at(a.params.id) : 0},
                       {"max_curvature", a.max_curvature},
-                      {"final_position", {a.position.x(), a.position.y(), a.position.z()}}});
+                      {"final_position", triple(a.position)}});
   }
   const Scenario& sc = world.scenario();
   nlohmann::json summary = {

@@ -62,10 +62,11 @@ bool senseObstacle(const Body& body, const Obstacle& obstacle, BoundaryObservati
   return true;
 }
 
-void GridProximity::obstaclesWithinReach(const std::vector<Body>& bodies, std::vector<std::vector<int>>& out) {
-  out.assign(bodies.size(), {});
-  for (auto& list : out)
-    for (std::size_t o = 0; o < obstacle_count_; ++o) list.push_back(static_cast<int>(o));
+void GridProximity::query(const std::vector<Body>& bodies, ProximityAnswer& out) {
+  out.pairs = candidatePairs(bodies);
+  std::vector<int> all(obstacle_count_);
+  for (std::size_t o = 0; o < obstacle_count_; ++o) all[o] = static_cast<int>(o);
+  out.obstacles.assign(bodies.size(), all);
 }
 
 void senseSurface(const Body& body, const Obstacle& obstacle, int dimension, std::vector<Vec3>& out) {
@@ -87,9 +88,8 @@ void senseSurface(const Body& body, const Obstacle& obstacle, int dimension, std
       }
 }
 
-void senseFromPairs(const std::vector<Body>& bodies, const std::vector<std::pair<int, int>>& pairs,
-                    const std::vector<Obstacle>& obstacles, const std::vector<std::vector<int>>& obstacle_candidates,
-                    std::vector<Sensing>& out, int dimension) {
+void senseFromCandidates(const std::vector<Body>& bodies, const ProximityAnswer& candidates,
+                         const std::vector<Obstacle>& obstacles, std::vector<Sensing>& out, int dimension) {
   out.resize(bodies.size());
   for (Sensing& s : out) {
     s.neighbours.clear();
@@ -99,7 +99,7 @@ void senseFromPairs(const std::vector<Body>& bodies, const std::vector<std::pair
   // Pairs are sorted by (i, j): appending in this order lists i's neighbours j > i in order, and j's neighbour i
   // in order of i. Sorting each list by neighbour index afterwards keeps the sum order independent of the finder.
   std::vector<std::vector<std::pair<int, NeighbourObservation>>> lists(bodies.size());
-  for (const auto& [i, j] : pairs) {
+  for (const auto& [i, j] : candidates.pairs) {
     const Body& a = bodies[i];
     const Body& b = bodies[j];
     if (inRing(a, b)) lists[i].push_back({j, {b.position - a.position, b.radius}});
@@ -111,7 +111,7 @@ void senseFromPairs(const std::vector<Body>& bodies, const std::vector<std::pair
     out[i].neighbours.reserve(l.size());
     for (const auto& e : l) out[i].neighbours.push_back(e.second);
     if (bodies[i].sensing_range <= 0.0) continue;
-    for (int o : obstacle_candidates[i]) {
+    for (int o : candidates.obstacles[i]) {
       BoundaryObservation obs;
       if (!senseObstacle(bodies[i], obstacles[o], obs)) continue;
       out[i].boundary.push_back(obs);

@@ -74,7 +74,7 @@ void WorldModel::bodies(std::vector<Body>& out, std::vector<int>& slots,
     const AgentRecord& a = agents_[s];
     if (!a.present()) continue;
     // Agents that map what they see (harmonic PRF, unknown map) also get samples of the boundary in their ring.
-    const bool maps = a.moving() && a.params.purpose.kind == PurposeKind::Harmonic && !a.params.purpose.known_map;
+    const bool maps = a.moving() && mapsWhatItSenses(a.params);
     out.push_back({positions_by_slot ? (*positions_by_slot)[s] : a.position, a.params.radius,
                    a.moving() ? a.params.sensing_range : 0.0, maps ? 0.5 * a.params.purpose.cell : 0.0});
     slots.push_back(static_cast<int>(s));
@@ -86,9 +86,9 @@ void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>
   std::vector<int> slots;
   bodies(b, slots, positions_by_slot);
   std::vector<Sensing> sensed;
-  std::vector<std::vector<int>> near;
-  proximity_->obstaclesWithinReach(b, near);
-  senseFromPairs(b, proximity_->pairsWithinReach(b), scenario_.obstacles, near, sensed, scenario_.dimension);
+  ProximityAnswer candidates;
+  proximity_->query(b, candidates);
+  senseFromCandidates(b, candidates, scenario_.obstacles, sensed, scenario_.dimension);
   by_slot.assign(agents_.size(), Sensing{});
   for (std::size_t k = 0; k < slots.size(); ++k) by_slot[slots[k]] = std::move(sensed[k]);
 }
@@ -123,15 +123,16 @@ void WorldModel::evaluateContacts() {
   std::vector<Body> b;
   std::vector<int> slots;
   bodies(b, slots);
-  // Contacts are measured on the bodies' own discs: the reach used for the broadphase covers them.
-  for (Body& body : b) body.sensing_range = std::max(body.sensing_range, 1e-9);
+  // Contacts are measured on the bodies' own discs, which the broadphase reach (radius + range) always covers.
   std::set<std::pair<int, int>> now;
   const auto contact = [&](int slot, int other, const std::string& what, double depth) {
     const std::pair<int, int> key{agents_[slot].params.id, other};
     now.insert(key);
     if (!contacts_.count(key)) emit(key.first, "contact", what + ", overlap " + std::to_string(depth) + " m");
   };
-  for (const auto& [i, j] : proximity_->pairsWithinReach(b)) {
+  ProximityAnswer candidates;
+  proximity_->query(b, candidates);
+  for (const auto& [i, j] : candidates.pairs) {
     const double sep = (b[i].position - b[j].position).norm() - b[i].radius - b[j].radius;
     min_separation_ = std::min(min_separation_, sep);
     if (sep < 0.0) {
@@ -141,10 +142,8 @@ void WorldModel::evaluateContacts() {
       contact(slots[j], a, "agent " + std::to_string(a), -sep);
     }
   }
-  std::vector<std::vector<int>> near;
-  proximity_->obstaclesWithinReach(b, near);
   for (std::size_t k = 0; k < b.size(); ++k) {
-    for (int o : near[k]) {
+    for (int o : candidates.obstacles[k]) {
       const double clearance = nearestBoundary(scenario_.obstacles[o], b[k].position).signed_distance - b[k].radius;
       if (clearance >= b[k].sensing_range) continue;  // out of reach: every engine may leave it out
       min_obstacle_clearance_ = std::min(min_obstacle_clearance_, clearance);
@@ -158,11 +157,8 @@ void WorldModel::evaluateContacts() {
 }
 
 double WorldModel::distanceToGoal(const AgentRecord& a) const {
-  if (a.params.purpose.kind == PurposeKind::Constant) {
-    // The finish plane through C normal to the flow: the distance still to go along the flow.
-    const Vec3 flow = a.params.purpose.velocity.normalized();
-    return std::max(0.0, (a.params.goal - a.position).dot(flow));
-  }
+  const Vec3 flow = finishDirection(a.params);
+  if (flow != Vec3::Zero()) return std::max(0.0, (a.params.goal - a.position).dot(flow));  // to the finish plane
   return (a.params.goal - a.position).norm();
 }
 

@@ -66,11 +66,9 @@ msg::Announcement toMessage(const AgentParams& p, std::uint64_t incarnation) {
   m.sensing_range(p.sensing_range);
   m.start(toMessage(p.start));
   m.goal(toMessage(p.goal));
-  m.finish_direction(toMessage(p.purpose.kind == PurposeKind::Constant ? Vec3(p.purpose.velocity.normalized())
-                                                                       : Vec3(Vec3::Zero())));
+  m.finish_direction(toMessage(finishDirection(p)));
   m.cooperative(p.cooperative);
-  const bool maps = p.purpose.kind == PurposeKind::Harmonic && !p.purpose.known_map;
-  m.surface_spacing(maps ? 0.5 * p.purpose.cell : 0.0);
+  m.surface_spacing(mapsWhatItSenses(p) ? 0.5 * p.purpose.cell : 0.0);
   return m;
 }
 

@@ -93,6 +93,14 @@ def circle8_until(args, ps, out, t):
     return world, agents
 
 
+def the_rest_finish(world, agents, but):
+    """The world completes the run and exits 0, and so does every agent but `but`."""
+    check(exited(world, 120) and world.returncode == 0, f"the world finished and exited {world.returncode}")
+    for i, p in agents.items():
+        if i != but:
+            check(exited(p, 10) and p.returncode == 0, f"agent {i} exited {p.returncode}")
+
+
 def test_kill(args, work):
     out = os.path.join(work, "run")
     with Processes(args.bin, args.domain, work) as ps:
@@ -105,11 +113,7 @@ def test_kill(args, work):
                            "the world to notice the kill")
         latency = time.monotonic() - killed_at
         check(noticed and latency < 2.0, f"kill -9 of agent 3 noticed after {latency:.2f} s (< 2 s)")
-        check(exited(world, 120), "the world finished")
-        check(world.returncode == 0, f"the world exited {world.returncode}")
-        for i, p in agents.items():
-            if i != 3:
-                check(exited(p, 10) and p.returncode == 0, f"agent {i} exited {p.returncode}")
+        the_rest_finish(world, agents, but=3)
     s = summary(out)
     check(statuses(s)[3] == "failed", f"agent 3 is failed ({statuses(s)[3]})")
     everyone_arrived(s, but=(3,))
@@ -129,10 +133,7 @@ def test_leave(args, work):
             return
         agents[2].send_signal(signal.SIGTERM)
         check(exited(agents[2], 10) and agents[2].returncode == 0, f"agent 2 left and exited 0 ({agents[2].returncode})")
-        check(exited(world, 120) and world.returncode == 0, "the world finished")
-        for i, p in agents.items():
-            if i != 2:
-                check(exited(p, 10) and p.returncode == 0, f"agent {i} exited {p.returncode}")
+        the_rest_finish(world, agents, but=2)
     s = summary(out)
     check(statuses(s)[2] == "left", f"agent 2 is left ({statuses(s)[2]})")
     leave = [e for e in events(out) if e["event"] == "leave" and e["id"] == "2"]

@@ -35,9 +35,9 @@ TEST(Sensing, EachAgentSeesOnlyItsOwnRingAndTheObstaclesInIt) {
   const std::vector<Body> bodies = {{Vec3(0, 0, 0), 1.0, 1.5}, {Vec3(3, 0, 0), 1.0, 0.5}, {Vec3(20, 0, 0), 1.0, 1.5}};
   const std::vector<Obstacle> obstacles = {HalfSpace{Vec3(0, 2.2, 0), Vec3(0, -1, 0)}};
   std::vector<Sensing> out;
-  std::vector<std::vector<int>> near;
-  GridProximity(obstacles.size()).obstaclesWithinReach(bodies, near);
-  senseFromPairs(bodies, candidatePairs(bodies), obstacles, near, out);
+  ProximityAnswer candidates;
+  GridProximity(obstacles.size()).query(bodies, candidates);
+  senseFromCandidates(bodies, candidates, obstacles, out);
   ASSERT_EQ(out.size(), 3u);
   ASSERT_EQ(out[0].neighbours.size(), 1u);                      // sees body 1 (gap 1 < 1.5)
   EXPECT_TRUE(out[0].neighbours[0].offset.isApprox(Vec3(3, 0, 0)));

@@ -28,6 +28,17 @@ struct AgentParams {
   double max_speed = kUnlimited;  ///< |u| limit, applied last, after the sum of eq. 18 [m/s]
 };
 
+/// Zero for a point goal; for a constant PRF, the unit flow direction: its goal is the finish plane through C
+/// normal to it.
+inline Vec3 finishDirection(const AgentParams& p) {
+  return p.purpose.kind == PurposeKind::Constant ? Vec3(p.purpose.velocity.normalized()) : Vec3(Vec3::Zero());
+}
+
+/// True for an agent that maps what its ring sees (harmonic PRF, unknown map): it needs boundary samples.
+inline bool mapsWhatItSenses(const AgentParams& p) {
+  return p.purpose.kind == PurposeKind::Harmonic && !p.purpose.known_map;
+}
+
 /// A neighbour seen in the ring (eq. 6): where it is relative to me and how big it is.
 struct NeighbourObservation {
   Vec3 offset;    ///< x_j - x_i, world frame [m]

@@ -44,8 +44,9 @@ class HarmonicField {
   /// Marks the cell containing `point` as known obstacle (Gamma'_i grows, eq. 5). Returns true if it was new.
   /// Points outside the grid, or in the goal cell, are ignored.
   bool markObstacle(const Vec3& point);
-  /// Marks every cell whose centre lies in one of the obstacles (the known-map mode). Returns how many were new.
-  int markObstacles(const std::vector<Obstacle>& obstacles);
+  /// Marks every cell whose centre lies in one of the obstacles or within `clearance` of one (the known-map mode;
+  /// the clearance grows the obstacles by a body's radius). Returns how many were new.
+  int markObstacles(const std::vector<Obstacle>& obstacles, double clearance = 0.0);
 
   /// Solves eq. 13 for u = 1 - V with the boundary known now. The first call analyses the pattern; later calls
   /// only refactorize.

@@ -32,36 +32,38 @@ inline bool inRing(const Body& i, const Body& j) {
   return (j.position - i.position).squaredNorm() < reach * reach;
 }
 
+/// The broadphase answers for one set of bodies.
+struct ProximityAnswer {
+  /// Pairs (i, j), i < j, sorted: a superset of those within reach (the contract of candidatePairs()).
+  std::vector<std::pair<int, int>> pairs;
+  /// For every body, the indices of the obstacles that may come within its reach, sorted.
+  std::vector<std::vector<int>> obstacles;
+};
+
 /// Answers the broadphase questions of a step: which bodies may see each other, and which obstacles may come
-/// within a body's reach (radius + sensing_range). The exact tests that follow are shared (inRing, senseObstacle),
-/// so every engine gives the same sensing. The world process uses FCL (world/proximity.hpp); GridProximity is pure.
+/// within a body's reach (radius + sensing_range). Both come from one update of the engine. The exact tests that
+/// follow are shared (inRing, senseObstacle), so every engine gives the same sensing. The world process uses FCL
+/// (world/proximity.hpp); GridProximity is pure.
 class ProximityEngine {
  public:
   virtual ~ProximityEngine() = default;
-  /// The same contract as candidatePairs(): pairs (i, j), i < j, sorted, a superset of those within reach.
-  virtual std::vector<std::pair<int, int>> pairsWithinReach(const std::vector<Body>& bodies) = 0;
-  /// For every body, the indices of the obstacles that may come within its reach, sorted.
-  virtual void obstaclesWithinReach(const std::vector<Body>& bodies, std::vector<std::vector<int>>& out) = 0;
+  virtual void query(const std::vector<Body>& bodies, ProximityAnswer& out) = 0;
 };
 
 /// The pure engine: a uniform grid for the pairs; every obstacle is a candidate for every body.
 class GridProximity : public ProximityEngine {
  public:
   explicit GridProximity(std::size_t obstacle_count) : obstacle_count_(obstacle_count) {}
-  std::vector<std::pair<int, int>> pairsWithinReach(const std::vector<Body>& bodies) override {
-    return candidatePairs(bodies);
-  }
-  void obstaclesWithinReach(const std::vector<Body>& bodies, std::vector<std::vector<int>>& out) override;
+  void query(const std::vector<Body>& bodies, ProximityAnswer& out) override;
 
  private:
   std::size_t obstacle_count_;
 };
 
-/// The ring sensing of every body: neighbours from `pairs` (each list in increasing index order) and, for every
-/// candidate obstacle whose boundary comes within the ring, its nearest boundary point (eq. 4).
-void senseFromPairs(const std::vector<Body>& bodies, const std::vector<std::pair<int, int>>& pairs,
-                    const std::vector<Obstacle>& obstacles, const std::vector<std::vector<int>>& obstacle_candidates,
-                    std::vector<Sensing>& out, int dimension = 2);
+/// The ring sensing of every body: neighbours from the candidate pairs (each list in increasing index order) and,
+/// for every candidate obstacle whose boundary comes within the ring, its nearest boundary point (eq. 4).
+void senseFromCandidates(const std::vector<Body>& bodies, const ProximityAnswer& candidates,
+                         const std::vector<Obstacle>& obstacles, std::vector<Sensing>& out, int dimension = 2);
 
 /// The boundary observation of one obstacle for one body, if it lies within the ring.
 bool senseObstacle(const Body& body, const Obstacle& obstacle, BoundaryObservation& out);
