@@ -65,3 +65,17 @@ add_test(NAME pictures.frames_and_plots
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/check_pictures.py --sim $<TARGET_FILE:swirl_sim>
     --root ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/picture-runs)
 set_tests_properties(pictures.frames_and_plots PROPERTIES LABELS pictures TIMEOUT 300)
+
+# The ROS 2 mirror, read across vendors: world --ros2 (Fast DDS) against a Cyclone DDS reader of the same IDL.
+find_package(CycloneDDS REQUIRED)
+enable_language(C)
+idlc_generate(TARGET swirl_ros2_idl_c FILES ${PROJECT_SOURCE_DIR}/idl/ros2/ros2_mirror.idl
+  WARNINGS no-implicit-extensibility)
+add_executable(swirl_ros2_echo ros2/ros2_echo.c)
+target_link_libraries(swirl_ros2_echo PRIVATE swirl_ros2_idl_c CycloneDDS::ddsc)
+add_test(NAME ros2.mirror_cross_vendor
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ros2/check_ros2_mirror.py
+    --bin ${PROJECT_BINARY_DIR} --echo $<TARGET_FILE:swirl_ros2_echo> --root ${PROJECT_SOURCE_DIR}
+    --domain ${domain} --work ${CMAKE_CURRENT_BINARY_DIR}/ros2-runs)
+set_tests_properties(ros2.mirror_cross_vendor PROPERTIES LABELS ros2 TIMEOUT 180)
+math(EXPR domain "${domain} + 1")

@@ -67,6 +67,13 @@ class World {
     command_reader_ = node_.reader(node_.topic(wire::kCommandTopic, command_type_), node_.commandReaderQos(),
                                    &command_listener_);
     state_writer_ = node_.writer(node_.topic(wire::kWorldStateTopic, state_type_), node_.stateWriterQos(false, 1));
+    if (o.ros2) {  // ROS 2's default publisher QoS: reliable, volatile, keep last 10
+      poses_type_ = wire::dds::TypeSupport(new wire::ros2::PoseArrayType());
+      markers_type_ = wire::dds::TypeSupport(new wire::ros2::MarkerArrayType());
+      poses_writer_ = node_.writer(node_.topic(wire::ros2::kPosesTopic, poses_type_), node_.stateWriterQos(false, 10));
+      markers_writer_ =
+          node_.writer(node_.topic(wire::ros2::kMarkersTopic, markers_type_), node_.stateWriterQos(false, 10));
+    }
   }
 
   int run() {
@@ -93,6 +100,7 @@ class World {
       }
       chooseCommands(commands);
       recorder_.onStep(world_, commands);
+      mirror(commands, false);
       if (world_.settled() || world_.stepIndex() >= max_steps) break;
       std::vector<Vec3> velocity(commands.size());
       for (std::size_t s = 0; s < commands.size(); ++s) velocity[s] = commands[s].u;
@@ -108,6 +116,7 @@ class World {
     }
     if (times) std::fclose(times);
     flushEvents();
+    mirror(commands, true);
     finish();
     return 0;
   }
@@ -325,6 +334,34 @@ class World {
     }
   }
 
+  // ---- the ROS 2 mirror ----------------------------------------------------------------------------------
+  /// Publishes the present bodies as a PoseArray and a MarkerArray, at most ros2_rate times a second (always
+  /// when `last`).
+  void mirror(const std::vector<Command>& commands, bool last) {
+    if (!poses_writer_) return;
+    const Clock::time_point now = Clock::now();
+    if (!last && now < next_mirror_) return;
+    next_mirror_ = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options_.ros2_rate));
+    std::vector<wire::MirroredBody> bodies;
+    for (std::size_t s = 0; s < world_.agents().size(); ++s) {
+      const AgentRecord& a = world_.agents()[s];
+      if (!a.present()) continue;
+      wire::MirroredBody b;
+      b.id = a.params.id;
+      b.position = a.position;
+      if (s < commands.size()) b.velocity = commands[s].u;
+      b.radius = a.params.radius;
+      b.ring_radius = a.params.radius + a.params.sensing_range;
+      b.status = toString(a.status);
+      bodies.push_back(b);
+    }
+    wire::ros2::PoseArray poses = wire::toPoseArray(world_.time(), bodies);
+    poses_writer_->write(&poses);
+    wire::ros2::MarkerArray markers = wire::toMarkerArray(world_.time(), scenario_.dimension, scenario_.workspace_min,
+                                                          scenario_.workspace_max, scenario_.obstacles, bodies);
+    markers_writer_->write(&markers);
+  }
+
   // ---- sensing and state ---------------------------------------------------------------------------------
   void publishSensing() {
     world_.senseAll(sensing_);
@@ -414,6 +451,10 @@ class World {
   DataReader* command_reader_ = nullptr;
   DataWriter* state_writer_ = nullptr;
   std::map<int, DataWriter*> admission_writers_;
+  wire::dds::TypeSupport poses_type_, markers_type_;
+  DataWriter* poses_writer_ = nullptr;    ///< null unless --ros2
+  DataWriter* markers_writer_ = nullptr;
+  Clock::time_point next_mirror_ = Clock::now();
 
   std::set<std::pair<int, std::uint64_t>> seen_;
   std::vector<std::pair<wire::Announced, std::string>> pending_;

@@ -20,6 +20,8 @@ struct WorldOptions {
   double hold = 0.1;             ///< realtime: a command older than this starts to decay [s]
   double decay = 0.2;            ///< realtime: and reaches zero this much later [s]
   double max_command_speed = 100.0;  ///< commands faster than this are refused as absurd [m/s]
+  bool ros2 = false;             ///< also publish /swirl/poses and /swirl/markers for ROS 2 tools (docs/ros2.md)
+  double ros2_rate = 20.0;       ///< at most this many mirror updates per wall-clock second [Hz]
   std::string step_times;       ///< if set, each step's wall time is appended here as "step,seconds"
   bool quiet = false;
 };

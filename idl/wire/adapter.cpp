@@ -199,3 +199,165 @@ CommandIn fromMessage(const msg::CommandSample& m, const Limits& limits) {
 }
 
 }  // namespace swirl::wire
+
+// ---- The ROS 2 mirror ----------------------------------------------------------------------------------------
+namespace swirl::wire {
+namespace {
+
+namespace rb = builtin_interfaces::msg::dds_;
+namespace rs = std_msgs::msg::dds_;
+namespace rg = geometry_msgs::msg::dds_;
+namespace rv = visualization_msgs::msg::dds_;
+
+// visualization_msgs/Marker constants.
+constexpr std::int32_t kCube = 1, kSphere = 2, kCylinder = 3, kLineStrip = 4, kText = 9;
+constexpr std::int32_t kAdd = 0, kDeleteAll = 3;
+
+rs::Header_ header(double time) {
+  rs::Header_ h;
+  const double t = std::max(0.0, time);
+  double whole = std::floor(t);
+  auto nanosec = static_cast<std::uint32_t>(std::llround((t - whole) * 1e9));
+  if (nanosec >= 1000000000u) {  // rounding reached the next second
+    nanosec -= 1000000000u;
+    whole += 1.0;
+  }
+  h.stamp().sec(static_cast<std::int32_t>(whole));
+  h.stamp().nanosec(nanosec);
+  h.frame_id(ros2::kFrame);
+  return h;
+}
+
+rg::Point_ rosPoint(const Vec3& p) {
+  rg::Point_ q;
+  q.x(p.x());
+  q.y(p.y());
+  q.z(p.z());
+  return q;
+}
+
+rs::ColorRGBA_ colour(float r, float g, float b, float a) {
+  rs::ColorRGBA_ c;
+  c.r(r);
+  c.g(g);
+  c.b(b);
+  c.a(a);
+  return c;
+}
+
+rs::ColorRGBA_ statusColour(const std::string& status) {
+  if (status == "arrived") return colour(0.2f, 0.7f, 0.3f, 1.0f);
+  if (status == "failed") return colour(0.5f, 0.5f, 0.5f, 1.0f);
+  if (status == "deadlocked") return colour(0.9f, 0.3f, 0.1f, 1.0f);
+  return colour(0.2f, 0.4f, 0.9f, 1.0f);
+}
+
+rv::Marker_ marker(double time, const char* ns, std::int32_t id, std::int32_t type, const Vec3& at,
+                   const Vec3& scale, const rs::ColorRGBA_& c) {
+  rv::Marker_ m;
+  m.header(header(time));
+  m.ns(ns);
+  m.id(id);
+  m.type(type);
+  m.action(kAdd);
+  m.pose().position(rosPoint(at));
+  m.pose().orientation().w(1.0);
+  m.scale().x(scale.x());
+  m.scale().y(scale.y());
+  m.scale().z(scale.z());
+  m.color(c);
+  return m;
+}
+
+/// A closed polyline through `points` (LINE_STRIP), `width` wide [m].
+rv::Marker_ outline(double time, const char* ns, std::int32_t id, const std::vector<Vec3>& points, double width,
+                    const rs::ColorRGBA_& c) {
+  rv::Marker_ m = marker(time, ns, id, kLineStrip, Vec3::Zero(), Vec3(width, 0.0, 0.0), c);
+  for (const Vec3& p : points) m.points().push_back(rosPoint(p));
+  if (!points.empty()) m.points().push_back(rosPoint(points.front()));
+  return m;
+}
+
+std::vector<Vec3> circle(const Vec3& centre, double radius) {
+  constexpr int kSegments = 48;
+  std::vector<Vec3> points;
+  for (int k = 0; k < kSegments; ++k) {
+    const double a = 2.0 * M_PI * k / kSegments;
+    points.push_back(centre + radius * Vec3(std::cos(a), std::sin(a), 0.0));
+  }
+  return points;
+}
+
+}  // namespace
+
+ros2::PoseArray toPoseArray(double time, const std::vector<MirroredBody>& bodies) {
+  ros2::PoseArray out;
+  out.header(header(time));
+  for (const MirroredBody& b : bodies) {
+    rg::Pose_ pose;
+    pose.position(rosPoint(b.position));
+    // Yaw along the applied velocity (x-y plane); identity when still.
+    const double speed = std::hypot(b.velocity.x(), b.velocity.y());
+    const double yaw = speed > 1e-9 ? std::atan2(b.velocity.y(), b.velocity.x()) : 0.0;
+    pose.orientation().z(std::sin(yaw / 2.0));
+    pose.orientation().w(std::cos(yaw / 2.0));
+    out.poses().push_back(pose);
+  }
+  return out;
+}
+
+ros2::MarkerArray toMarkerArray(double time, int dimension, const Vec3& workspace_min, const Vec3& workspace_max,
+                                const std::vector<Obstacle>& obstacles, const std::vector<MirroredBody>& bodies) {
+  ros2::MarkerArray out;
+  rv::Marker_ clear;
+  clear.header(header(time));
+  clear.action(kDeleteAll);
+  out.markers().push_back(clear);
+
+  const rs::ColorRGBA_ grey = colour(0.35f, 0.35f, 0.35f, 1.0f);
+  const bool planar = dimension == 2;
+  std::vector<Vec3> box{{workspace_min.x(), workspace_min.y(), 0.0}, {workspace_max.x(), workspace_min.y(), 0.0},
+                        {workspace_max.x(), workspace_max.y(), 0.0}, {workspace_min.x(), workspace_max.y(), 0.0}};
+  out.markers().push_back(outline(time, "workspace", 0, box, 0.05, grey));
+
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const auto id = static_cast<std::int32_t>(k);
+    if (const auto* s = std::get_if<Sphere>(&obstacles[k])) {
+      const double d = 2.0 * s->radius;
+      out.markers().push_back(marker(time, "obstacles", id, planar ? kCylinder : kSphere, s->center,
+                                     Vec3(d, d, planar ? 0.1 : d), grey));
+    } else if (const auto* b = std::get_if<Box>(&obstacles[k])) {
+      Vec3 size = b->max - b->min;
+      Vec3 centre = 0.5 * (b->max + b->min);
+      if (planar) {
+        size.z() = 0.1;
+        centre.z() = 0.0;
+      }
+      out.markers().push_back(marker(time, "obstacles", id, kCube, centre, size, grey));
+    } else if (const auto* p = std::get_if<ConvexPolygon>(&obstacles[k])) {
+      out.markers().push_back(outline(time, "obstacles", id, p->vertices, 0.08, grey));
+    }  // half-spaces: the workspace outline shows them
+  }
+
+  for (const MirroredBody& b : bodies) {
+    const double d = 2.0 * b.radius;
+    const rs::ColorRGBA_ c = statusColour(b.status);
+    out.markers().push_back(marker(time, "agents", b.id, planar ? kCylinder : kSphere, b.position,
+                                   Vec3(d, d, planar ? 0.2 : d), c));
+    if (planar) {
+      out.markers().push_back(outline(time, "rings", b.id, circle(b.position, b.ring_radius), 0.03, c));
+    } else {
+      const double r = 2.0 * b.ring_radius;
+      rs::ColorRGBA_ faint = c;
+      faint.a(0.15f);
+      out.markers().push_back(marker(time, "rings", b.id, kSphere, b.position, Vec3(r, r, r), faint));
+    }
+    rv::Marker_ label = marker(time, "labels", b.id, kText, b.position + Vec3(0.0, 0.0, b.radius + 0.3),
+                               Vec3(0.0, 0.0, 0.5), colour(1.0f, 1.0f, 1.0f, 1.0f));
+    label.text(std::to_string(b.id) + " " + b.status);
+    out.markers().push_back(label);
+  }
+  return out;
+}
+
+}  // namespace swirl::wire

@@ -3,13 +3,17 @@
 // here before anything else sees it: sizes, finiteness, ranges. Tested without any transport.
 
 #include "swirl/controller.hpp"
+#include "swirl/geometry.hpp"
 
 #include "swirlPubSubTypes.h"
 #include "swirl.h"
+#include "ros2_mirrorPubSubTypes.h"
+#include "ros2_mirror.h"
 
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace swirl::wire {
 
@@ -62,6 +66,37 @@ SensingIn fromMessage(const msg::SensingSample& sample, const Limits& limits = {
 msg::CommandSample toMessage(int id, std::uint64_t incarnation, std::uint64_t step, const Command& command,
                              bool leaving);
 CommandIn fromMessage(const msg::CommandSample& sample, const Limits& limits = {});
+
+// ---- The ROS 2 mirror (world --ros2, docs/ros2.md): outgoing only, never read back. ----
+
+/// One body as the mirror shows it.
+struct MirroredBody {
+  int id = 0;
+  Vec3 position = Vec3::Zero();  ///< world frame [m]
+  Vec3 velocity = Vec3::Zero();  ///< the applied control [m/s]; its heading is the pose's yaw
+  double radius = 1.0;           ///< rho_i [m]
+  double ring_radius = 2.0;      ///< rho'_i, the outer edge of the sensing ring [m]
+  std::string status;            ///< active, arrived, failed, ...
+};
+
+namespace ros2 {
+using PoseArray = geometry_msgs::msg::dds_::PoseArray_;
+using MarkerArray = visualization_msgs::msg::dds_::MarkerArray_;
+using PoseArrayType = geometry_msgs::msg::dds_::PoseArray_PubSubType;
+using MarkerArrayType = visualization_msgs::msg::dds_::MarkerArray_PubSubType;
+inline const char* const kPosesTopic = "rt/swirl/poses";      ///< ROS 2 name /swirl/poses
+inline const char* const kMarkersTopic = "rt/swirl/markers";  ///< ROS 2 name /swirl/markers
+inline const char* const kFrame = "world";
+}  // namespace ros2
+
+/// geometry_msgs/PoseArray: one pose per body, in the order given; the stamp is the simulation time.
+ros2::PoseArray toPoseArray(double time, const std::vector<MirroredBody>& bodies);
+
+/// visualization_msgs/MarkerArray: DELETEALL, then the obstacles (ns "obstacles", id = index in the scenario),
+/// the bodies (ns "agents", id = agent id, coloured by status), their sensing rings (ns "rings") and id labels
+/// (ns "labels"). Walls (half-spaces) are drawn as the workspace outline (ns "workspace").
+ros2::MarkerArray toMarkerArray(double time, int dimension, const Vec3& workspace_min, const Vec3& workspace_max,
+                                const std::vector<Obstacle>& obstacles, const std::vector<MirroredBody>& bodies);
 
 Vec3 fromMessage(const msg::Vec3& v);
 msg::Vec3 toMessage(const Vec3& v);
