@@ -10,6 +10,8 @@ add_library(swirl_core
   src/simulator.cpp
   src/harmonic.cpp
   src/planner.cpp
+  src/validation.cpp
+  src/generators.cpp
 )
 target_include_directories(swirl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

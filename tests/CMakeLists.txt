@@ -11,6 +11,7 @@ add_executable(swirl_unit_tests
   unit/test_world_model.cpp
   unit/test_simulator.cpp
   unit/test_harmonic.cpp
+  unit/test_generators.cpp
 )
 target_link_libraries(swirl_unit_tests PRIVATE swirl_core GTest::gtest_main swirl_warnings)
 target_compile_definitions(swirl_unit_tests PRIVATE SWIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -41,6 +42,7 @@ endforeach()
 add_test(NAME cli.bad_input
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_input.py
     --sim $<TARGET_FILE:swirl_sim> --agent $<TARGET_FILE:swirl_agent> --world $<TARGET_FILE:swirl_world>
+    --scenario $<TARGET_FILE:swirl_scenario>
     --work ${CMAKE_CURRENT_BINARY_DIR}/cli-runs)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli TIMEOUT 120)
 

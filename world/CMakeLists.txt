@@ -11,3 +11,7 @@ target_link_libraries(swirl_proximity PUBLIC swirl_core PRIVATE fcl swirl_warnin
 # swirl_world: the world process over Fast DDS.
 add_executable(swirl_world world_main.cpp world_node.cpp)
 target_link_libraries(swirl_world PRIVATE swirl_proximity swirl_wire swirl_run CLI11::CLI11 swirl_warnings)
+
+# swirl_scenario: the scene generators and the checks of the paper's conditions.
+add_executable(swirl_scenario scenario_main.cpp)
+target_link_libraries(swirl_scenario PRIVATE swirl_core CLI11::CLI11 swirl_warnings)

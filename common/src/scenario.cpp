@@ -1,4 +1,5 @@
 #include "swirl/scenario.hpp"
+#include "swirl/validation.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -323,9 +324,10 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
           throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
                               "the goal is inside obstacles[" + std::to_string(o) + "] (eq. 3: O and T_i disjoint)");
         if (ballHitsObstacle(ob, a.goal, a.target_radius))
-          throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
-                              "the target zone T_i (radius " + showNumber(a.target_radius) + ") meets obstacles[" +
-                                  std::to_string(o) + "] (eq. 3: O and T_i disjoint)");
+          s.warnings.push_back(r.source() + ":" + std::to_string(agentLine(agents, i, "goal")) + ": " + field +
+                               ".goal: " + showVec(a.goal, dim) + ": the target zone T_i (radius " +
+                               showNumber(a.target_radius) + ") meets obstacles[" + std::to_string(o) +
+                               "]; eq. 3 needs O and T_i disjoint, so the convergence guarantee does not hold");
       }
     }
     for (std::size_t j = 0; j < i; ++j) {
@@ -337,10 +339,10 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
       if (point_goal && b.purpose.kind != PurposeKind::Constant) {
         const double zone_gap = (a.goal - b.goal).norm() - a.target_radius - b.target_radius;
         if (zone_gap < 0.0)
-          throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
-                              "the target zone T_i meets agent " + std::to_string(b.id) +
-                                  "'s (eq. 3: target zones must be disjoint; they overlap by " +
-                                  showNumber(-zone_gap) + ")");
+          s.warnings.push_back(r.source() + ":" + std::to_string(agentLine(agents, i, "goal")) + ": " + field +
+                               ".goal: " + showVec(a.goal, dim) + ": the target zone T_i meets agent " +
+                               std::to_string(b.id) + "'s by " + showNumber(-zone_gap) +
+                               " m; eq. 3 needs disjoint target zones, so the convergence guarantee does not hold");
       }
     }
     // Design notes, section 3: a step of v*dt must stay well below delta/10 or discs stride over the shell.
@@ -445,6 +447,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     s.agents.push_back(a);
   }
   validate(r, root, s);
+  for (std::string& w : passageWarnings(s)) s.warnings.push_back(std::move(w));
   return s;
 }
 

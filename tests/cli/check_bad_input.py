@@ -23,7 +23,6 @@ CASES = [
     ("goal-in-obstacle", GOOD.replace("agents:", "obstacles: [{type: circle, center: [4, 0], radius: 1}]\nagents:"),
      [], [":7:", "agents[0].goal", "[4, 0]", "obstacles[0]"]),
     ("overlapping-starts", GOOD.replace("start: [4, 0]", "start: [-3, 0.5]"), [], [":7:", "agents[1].start", "[-3, 0.5]"]),
-    ("overlapping-target-zones", GOOD.replace("goal: [-4, 0]", "goal: [2, 1]"), [], [":7:", "agents[1].goal", "eq. 3"]),
     ("not-yaml", "agents: [\n", [], ["not valid YAML"]),
     ("missing-file", None, [], ["missing.yaml"]),
     ("bad-option", GOOD, ["--integrator", "leapfrog"], ["leapfrog"]),
@@ -36,6 +35,7 @@ def main():
     p.add_argument("--sim", required=True)
     p.add_argument("--agent", required=True)
     p.add_argument("--world", required=True)
+    p.add_argument("--scenario", required=True)
     p.add_argument("--work", required=True)
     args = p.parse_args()
     os.makedirs(args.work, exist_ok=True)
@@ -57,6 +57,14 @@ def main():
         ("agent-negative-radius-flag", [args.agent, "-s", good, "--id", "1", "--radius", "-2"], ["--radius"]),
         ("world-bad-mode", [args.world, good, "--out", os.path.join(args.work, "w1"), "--mode", "fast"], ["--mode", "fast"]),
         ("world-bad-scenario", [args.world, bad, "--out", os.path.join(args.work, "w2")], [":7:", "agents[1].delta"]),
+        ("scenario-unknown-kind", [args.scenario, "generate", "spiral"], ["kind", "spiral"]),
+        ("scenario-no-agents", [args.scenario, "generate", "circle", "--agents", "0"], ["--agents", "0"]),
+        ("scenario-negative-radius", [args.scenario, "generate", "maze", "--radius", "-1"], ["--radius", "-1"]),
+        ("scenario-too-many-for-the-maze", [args.scenario, "generate", "maze", "--agents", "500", "--cells", "2"],
+         ["agents: 500", "--cells"]),
+        ("scenario-harmonic-grid-too-big", [args.scenario, "generate", "rooms", "--agents", "3000", "--cells", "64"],
+         ["prf.cell", "4e6"]),
+        ("scenario-check-bad-file", [args.scenario, "check", bad], [":7:", "agents[1].delta", "-1"]),
         ("world-bad-domain", [args.world, good, "--out", os.path.join(args.work, "w3"), "--domain", "999"], ["--domain", "999"]),
     ]
     for name, cmd, expected in process_cases:
@@ -67,6 +75,22 @@ def main():
         failures += not ok
     ok = not os.path.exists(os.path.join(args.work, "w2", "summary.json"))
     print(("ok   " if ok else "FAIL ") + "a world refused for its scenario writes no run")
+    failures += not ok
+    # Broken conditions of the paper are warnings: the run goes on, and the user is told the guarantee is void.
+    zones = os.path.join(args.work, "overlapping-target-zones.yaml")
+    with open(zones, "w") as f:
+        f.write(GOOD.replace("goal: [-4, 0]", "goal: [2, 1]"))
+    proc = subprocess.run([args.sim, zones, "--out", os.path.join(args.work, "zones-run")], capture_output=True,
+                          text=True, timeout=60)
+    ok = proc.returncode == 0 and all(e in proc.stderr for e in
+                                      ["warning:", ":7:", "agents[1].goal", "eq. 3", "convergence guarantee"])
+    print(("ok   " if ok else "FAIL ") + f"overlapping target zones warn and run: exit {proc.returncode}: "
+          f"{proc.stderr.strip()}")
+    failures += not ok
+    proc = subprocess.run([args.scenario, "check", zones], capture_output=True, text=True, timeout=30)
+    ok = proc.returncode == 0 and "eq. 3" in proc.stdout and "1 warning(s)" in proc.stdout
+    print(("ok   " if ok else "FAIL ") + f"swirl_scenario check prints the warning: exit {proc.returncode}: "
+          f"{proc.stdout.strip()}")
     failures += not ok
     for name, text, extra, expected in CASES:
         path = os.path.join(args.work, name + ".yaml") if text is not None else os.path.join(args.work, "missing.yaml")
@@ -84,7 +108,7 @@ def main():
             ok = ok and not os.path.exists(os.path.join(out, "summary.json"))
         print(("ok   " if ok else "FAIL ") + f"{name}: exit {proc.returncode}: {message}")
         failures += not ok
-    print(f"{len(CASES) + len(process_cases) + 1 - failures} passed, {failures} failed")
+    print(f"{len(CASES) + len(process_cases) + 3 - failures} passed, {failures} failed")
     sys.exit(1 if failures else 0)
 
 

@@ -8,9 +8,10 @@
 namespace swirl {
 namespace {
 
+// The disc keeps 10 m from every side: condition 3 of eq. 23 holds (2 (2.5 + 2.5) = 10 m).
 const char* kGood = R"(name: ok
 dimension: 2
-workspace: {min: [-10, -10], max: [10, 10]}
+workspace: {min: [-12, -10], max: [12, 20]}
 run: {dt: 0.01, duration: 20, integrator: rk4}
 agent_defaults:
   radius: 1
@@ -97,11 +98,22 @@ TEST(Scenario, OverlappingStarts) {
   EXPECT_EQ(e.value(), "[-2.5, 0]");
 }
 
-TEST(Scenario, OverlappingTargetZonesBreakEquationThree) {
-  // Goals 4 apart with T_i of radius 2.5 each.
-  const ScenarioError e = errorOf(replace(kGood, "goal: [-4, 0]", "goal: [8, 0]"));
-  EXPECT_EQ(e.field(), "agents[1].goal");
-  EXPECT_NE(std::string(e.what()).find("eq. 3"), std::string::npos) << e.what();
+TEST(Scenario, OverlappingTargetZonesAreWarnedAbout) {
+  // Goals 4 apart with T_i of radius 2.5 each: eq. 3 fails, so the guarantee does not hold, but the scene can run.
+  const Scenario s = parseScenario(replace(kGood, "goal: [-4, 0]", "goal: [8, 0]"), "zones.yaml");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("zones.yaml:12: agents[1].goal: [8, 0]"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("meets agent 1's by 1"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("convergence guarantee does not hold"), std::string::npos) << s.warnings[0];
+}
+
+TEST(Scenario, TargetZoneMeetingAnObstacleIsWarnedAbout) {
+  // The goal 1.5 from the disc's edge, with T_i of radius 2.5.
+  const Scenario s = parseScenario(replace(kGood, "goal: [-4, 0]", "goal: [0, 3.5]"), "zones.yaml");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("agents[1].goal: [0, 3.5]: the target zone T_i (radius 2.5) meets obstacles[0]"),
+            std::string::npos)
+      << s.warnings[0];
 }
 
 TEST(Scenario, MoreBadInputs) {

@@ -1,0 +1,38 @@
+#pragma once
+// Scenario generators: seeded, reproducible scenes written as scenario YAML (docs/scenarios.md). Each places its
+// discs on lattices spaced wider than two expanded radii, so starts are free and target zones disjoint (eq. 3), and
+// sizes its passages for condition 3 of eq. 23 unless told otherwise.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace swirl {
+
+struct GeneratorOptions {
+  std::string kind = "circle";  ///< one of generatorKinds()
+  int agents = 8;               ///< how many discs
+  unsigned seed = 1;            ///< the same seed gives the same scene
+  double radius = 0.5;          ///< rho_i [m]
+  double delta = 0.8;           ///< interaction shell width, also the sensing range [m]
+  int cells = 4;                ///< maze: cells per side; rooms: rooms per side
+  double passage_scale = 1.2;   ///< corridor, doors and maze cells: width / (2 (rho'_1 + rho'_2)); < 1 breaks eq. 23
+  std::string name;             ///< scenario name; default "<kind>-<agents>-seed<seed>"
+};
+
+/// Bad generator options: what() names the option and the value.
+class GeneratorError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// circle, swaps, crossing, corridor, lanes, maze, rooms.
+const std::vector<std::string>& generatorKinds();
+
+/// What each kind makes, one line each, for --help.
+std::string generatorHelp();
+
+/// The scene as scenario YAML text. Throws GeneratorError.
+std::string generateScenario(const GeneratorOptions& options);
+
+}  // namespace swirl
