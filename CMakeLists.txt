@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SWIRL_BUILD_TESTS "Build the test suite" ON)
+option(SWIRL_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+# Debian's interpreter: it has Debian's NumPy, pytest and matplotlib (scripts/setup), whatever else is on PATH.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+# The static libraries also go into the Python module, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -25,3 +25,12 @@ add_library(swirl::core ALIAS swirl_core)
 # swirl_run: the run directory (trajectories.csv, summary.json). File output only.
 add_library(swirl_run src/recorder.cpp)
 target_link_libraries(swirl_run PUBLIC swirl_core PRIVATE nlohmann_json::nlohmann_json swirl_warnings)
+
+# The Python module `swirl` (docs/python.md): a thin pybind11 binding of swirl_core and swirl_run.
+if(SWIRL_BUILD_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(swirl_python python/swirl_module.cpp)
+  set_target_properties(swirl_python PROPERTIES OUTPUT_NAME swirl LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  target_link_libraries(swirl_python PRIVATE swirl_core swirl_run)
+endif()

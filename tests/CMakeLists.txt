@@ -81,3 +81,11 @@ add_test(NAME ros2.mirror_cross_vendor
     --domain ${domain} --work ${CMAKE_CURRENT_BINARY_DIR}/ros2-runs)
 set_tests_properties(ros2.mirror_cross_vendor PROPERTIES LABELS ros2 TIMEOUT 180)
 math(EXPR domain "${domain} + 1")
+
+# The Python module, with pytest (Debian's python3-pytest), as a notebook user would use it.
+if(SWIRL_BUILD_PYTHON)
+  add_test(NAME python.pytest
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SWIRL_ROOT=${PROJECT_SOURCE_DIR};SWIRL_SIM=$<TARGET_FILE:swirl_sim>")
+endif()
