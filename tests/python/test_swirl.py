@@ -54,7 +54,7 @@ def test_bad_scenarios_raise_with_file_line_field_and_value(tmp_path):
     assert e.file == str(bad)
     assert e.line == 7
     assert e.field == "agent_defaults.radius"
-    assert e.value == "-1"
+    assert e.value == "'-1'"  # as written in the file, quoted
     with pytest.raises(ValueError):  # ScenarioError is a ValueError
         swirl.parse_scenario("agents: [", "text.yaml")
 
