@@ -19,12 +19,16 @@ target_include_directories(swirl_core PUBLIC
 find_library(METIS_LIBRARY metis REQUIRED)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 target_include_directories(swirl_core PRIVATE ${METIS_INCLUDE_DIR})
-target_link_libraries(swirl_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ${METIS_LIBRARY} swirl_warnings)
+target_link_libraries(swirl_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ${METIS_LIBRARY} $<BUILD_INTERFACE:swirl_warnings>)
+set_target_properties(swirl_core PROPERTIES EXPORT_NAME core)
 add_library(swirl::core ALIAS swirl_core)
 
 # swirl_run: the run directory (trajectories.csv, summary.json). File output only.
 add_library(swirl_run src/recorder.cpp)
-target_link_libraries(swirl_run PUBLIC swirl_core PRIVATE nlohmann_json::nlohmann_json swirl_warnings)
+target_include_directories(swirl_run PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(swirl_run PUBLIC swirl_core PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:swirl_warnings>)
+set_target_properties(swirl_run PROPERTIES EXPORT_NAME run)
+add_library(swirl::run ALIAS swirl_run)
 
 # The Python module `swirl` (docs/python.md): a thin pybind11 binding of swirl_core and swirl_run.
 if(SWIRL_BUILD_PYTHON)
@@ -33,4 +37,20 @@ if(SWIRL_BUILD_PYTHON)
   pybind11_add_module(swirl_python python/swirl_module.cpp)
   set_target_properties(swirl_python PROPERTIES OUTPUT_NAME swirl LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
   target_link_libraries(swirl_python PRIVATE swirl_core swirl_run)
+  install(TARGETS swirl_python LIBRARY DESTINATION lib/python3/dist-packages COMPONENT python)
 endif()
+
+# Installed: the headers, the two libraries and a CMake package, so that another project can
+# find_package(swirl) and link swirl::core (docs/install.md).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/swirl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS swirl_core swirl_run EXPORT swirlTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT swirlTargets NAMESPACE swirl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swirl)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/swirlConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/swirlConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swirl)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/swirlConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/swirlConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/swirlConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swirl)

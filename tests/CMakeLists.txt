@@ -89,3 +89,9 @@ if(SWIRL_BUILD_PYTHON)
   set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SWIRL_ROOT=${PROJECT_SOURCE_DIR};SWIRL_SIM=$<TARGET_FILE:swirl_sim>")
 endif()
+
+# cmake --install, then a tiny project that does find_package(swirl) and links swirl::core.
+add_test(NAME install.consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/install-check)
+set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 300)

@@ -15,3 +15,5 @@ target_link_libraries(swirl_world PRIVATE swirl_proximity swirl_wire swirl_run C
 # swirl_scenario: the scene generators and the checks of the paper's conditions.
 add_executable(swirl_scenario scenario_main.cpp)
 target_link_libraries(swirl_scenario PRIVATE swirl_core CLI11::CLI11 swirl_warnings)
+
+install(TARGETS swirl_sim swirl_world swirl_scenario RUNTIME DESTINATION bin)
