@@ -93,3 +93,12 @@ def test_the_controller_for_one_state():
     assert math.copysign(1, d.uct[1]) == -math.copysign(1, c.uct[1])
     with pytest.raises(ValueError, match="unit"):
         swirl.compute_command(agent, [0, 0], boundary=[([1, 0], [2, 0])])
+
+
+def test_the_example_in_docs_python_md_runs(tmp_path, monkeypatch):
+    text = open(os.path.join(ROOT, "docs", "python.md")).read()
+    code = text.split("```python\n", 1)[1].split("```", 1)[0]
+    monkeypatch.chdir(ROOT)
+    code = code.replace('fig.savefig("case1.png")', f'fig.savefig(r"{tmp_path / "case1.png"}")')
+    exec(compile(code, "docs/python.md", "exec"), {})
+    assert (tmp_path / "case1.png").stat().st_size > 10000
