@@ -95,3 +95,9 @@ add_test(NAME install.consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/install-check)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 300)
+
+# The replay page in headless Chromium (Debian's chromium, driven over the DevTools protocol).
+add_test(NAME web.replay
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/check_replay.py --sim $<TARGET_FILE:swirl_sim>
+    --root ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/web-replay)
+set_tests_properties(web.replay PROPERTIES LABELS web TIMEOUT 180)
