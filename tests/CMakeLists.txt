@@ -101,3 +101,10 @@ add_test(NAME web.replay
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/check_replay.py --sim $<TARGET_FILE:swirl_sim>
     --root ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/web-replay)
 set_tests_properties(web.replay PROPERTIES LABELS web TIMEOUT 180)
+
+# The live view in headless Chromium against a live nine-process run (its HTTP port is 18000 + the domain).
+add_test(NAME web.live
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/check_live.py --bin ${PROJECT_BINARY_DIR}
+    --root ${PROJECT_SOURCE_DIR} --domain ${domain} --work ${CMAKE_CURRENT_BINARY_DIR}/web-live)
+set_tests_properties(web.live PROPERTIES LABELS web TIMEOUT 240)
+math(EXPR domain "${domain} + 1")

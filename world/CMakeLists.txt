@@ -8,9 +8,19 @@ add_library(swirl_proximity fcl_proximity.cpp)
 target_include_directories(swirl_proximity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swirl_proximity PUBLIC swirl_core PRIVATE fcl swirl_warnings)
 
+# The live view's page, embedded in the world (world/live.html).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/live.html SWIRL_LIVE_HTML)
+configure_file(live_page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/live_page.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS live.html)
+find_path(HTTPLIB_INCLUDE_DIR httplib.h REQUIRED)
+find_library(HTTPLIB_LIBRARY cpp-httplib REQUIRED)
+find_package(Threads REQUIRED)
+
 # swirl_world: the world process over Fast DDS.
-add_executable(swirl_world world_main.cpp world_node.cpp)
-target_link_libraries(swirl_world PRIVATE swirl_proximity swirl_wire swirl_run CLI11::CLI11 swirl_warnings)
+add_executable(swirl_world world_main.cpp world_node.cpp live_view.cpp)
+target_include_directories(swirl_world PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${HTTPLIB_INCLUDE_DIR})
+target_link_libraries(swirl_world PRIVATE swirl_proximity swirl_wire swirl_run CLI11::CLI11 nlohmann_json::nlohmann_json
+  ${HTTPLIB_LIBRARY} Threads::Threads swirl_warnings)
 
 # swirl_scenario: the scene generators and the checks of the paper's conditions.
 add_executable(swirl_scenario scenario_main.cpp)

@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
   app.add_flag("--ros2", o.ros2, "also publish /swirl/poses and /swirl/markers for ROS 2 tools (docs/ros2.md)");
   app.add_option("--ros2-rate", o.ros2_rate, "the ROS 2 mirror's largest update rate [Hz]")
       ->check(CLI::Range(0.1, 1000.0));
+  app.add_option("--http", o.http_port, "serve the live view on http://127.0.0.1:PORT/ (0: off)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--http-bind", o.http_bind, "the address the live view listens on (0.0.0.0: every interface)");
   app.add_option("--step-times", o.step_times, "write each step's wall time [s] to this CSV file (benchmarks)");
   app.add_flag("--quiet,-q", o.quiet, "print nothing but errors");
   if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;

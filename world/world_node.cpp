@@ -1,5 +1,6 @@
 #include "world_node.hpp"
 
+#include "live_view.hpp"
 #include "proximity.hpp"
 #include "wire/adapter.hpp"
 #include "wire/node.hpp"
@@ -8,8 +9,10 @@
 #include "swirl/world_model.hpp"
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <deque>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -74,6 +77,7 @@ class World {
       markers_writer_ =
           node_.writer(node_.topic(wire::ros2::kMarkersTopic, markers_type_), node_.stateWriterQos(false, 10));
     }
+    if (o.http_port > 0) live_ = std::make_unique<LiveView>(o.http_bind, o.http_port, sceneJson());
   }
 
   int run() {
@@ -101,6 +105,7 @@ class World {
       chooseCommands(commands);
       recorder_.onStep(world_, commands);
       mirror(commands, false);
+      live(commands, false);
       if (world_.settled() || world_.stepIndex() >= max_steps) break;
       std::vector<Vec3> velocity(commands.size());
       for (std::size_t s = 0; s < commands.size(); ++s) velocity[s] = commands[s].u;
@@ -117,6 +122,7 @@ class World {
     if (times) std::fclose(times);
     flushEvents();
     mirror(commands, true);
+    live(commands, true);
     finish();
     return 0;
   }
@@ -362,6 +368,53 @@ class World {
     markers_writer_->write(&markers);
   }
 
+  // ---- the live view -------------------------------------------------------------------------------------
+  std::string sceneJson() const {
+    nlohmann::json j;
+    j["name"] = scenario_.name;
+    j["dimension"] = scenario_.dimension;
+    j["workspace"] = {{"min", {scenario_.workspace_min.x(), scenario_.workspace_min.y()}},
+                      {"max", {scenario_.workspace_max.x(), scenario_.workspace_max.y()}}};
+    j["obstacles"] = nlohmann::json::array();
+    for (const Obstacle& ob : scenario_.obstacles) {
+      if (const auto* c = std::get_if<Sphere>(&ob))
+        j["obstacles"].push_back({{"type", "circle"}, {"center", {c->center.x(), c->center.y()}}, {"radius", c->radius}});
+      else if (const auto* b = std::get_if<Box>(&ob))
+        j["obstacles"].push_back({{"type", "box"}, {"min", {b->min.x(), b->min.y()}}, {"max", {b->max.x(), b->max.y()}}});
+      else if (const auto* p = std::get_if<ConvexPolygon>(&ob)) {
+        nlohmann::json v = nlohmann::json::array();
+        for (const Vec3& q : p->vertices) v.push_back({q.x(), q.y()});
+        j["obstacles"].push_back({{"type", "polygon"}, {"vertices", v}});
+      }
+    }
+    return j.dump();
+  }
+
+  /// Hands the live view the bodies present now, at most 20 times a second (always when `last`).
+  void live(const std::vector<Command>& commands, bool last) {
+    if (!live_) return;
+    const Clock::time_point now = Clock::now();
+    if (!last && now < next_live_) return;
+    next_live_ = now + std::chrono::milliseconds(50);
+    nlohmann::json j;
+    j["time"] = world_.time();
+    j["step"] = world_.stepIndex();
+    j["finished"] = last;
+    j["agents"] = nlohmann::json::array();
+    for (std::size_t s = 0; s < world_.agents().size(); ++s) {
+      const AgentRecord& a = world_.agents()[s];
+      if (!a.present()) continue;
+      const double speed = s < commands.size() ? commands[s].u.norm() : 0.0;
+      j["agents"].push_back({{"id", a.params.id}, {"x", a.position.x()}, {"y", a.position.y()}, {"z", a.position.z()},
+                             {"radius", a.params.radius}, {"ring", a.params.radius + a.params.sensing_range},
+                             {"status", toString(a.status)}, {"speed", std::isfinite(speed) ? speed : 0.0}});
+    }
+    j["events"] = nlohmann::json::array();
+    for (const auto& [seq, e] : live_events_)
+      j["events"].push_back({{"seq", seq}, {"time", e.time}, {"id", e.id}, {"kind", e.kind}, {"detail", e.detail}});
+    live_->publish(j.dump());
+  }
+
   // ---- sensing and state ---------------------------------------------------------------------------------
   void publishSensing() {
     world_.senseAll(sensing_);
@@ -389,6 +442,11 @@ class World {
       state.agents().push_back(s);
     }
     for (const Event& e : events) {
+      if (live_ && e.kind != "contact") {  // the last 100 events for the live view's log
+        live_events_.emplace_back(live_seq_++, e);
+        if (live_events_.size() > 100) live_events_.pop_front();
+        next_live_ = Clock::now();  // show it now
+      }
       msg::EventRecord r;
       r.agent_id(e.id);
       wire::assign(r.kind(), e.kind);
@@ -455,6 +513,10 @@ class World {
   DataWriter* poses_writer_ = nullptr;    ///< null unless --ros2
   DataWriter* markers_writer_ = nullptr;
   Clock::time_point next_mirror_ = Clock::now();
+  std::unique_ptr<LiveView> live_;  ///< null unless --http
+  std::deque<std::pair<long, Event>> live_events_;
+  long live_seq_ = 0;
+  Clock::time_point next_live_ = Clock::now();
 
   std::set<std::pair<int, std::uint64_t>> seen_;
   std::vector<std::pair<wire::Announced, std::string>> pending_;

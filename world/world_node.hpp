@@ -22,6 +22,8 @@ struct WorldOptions {
   double max_command_speed = 100.0;  ///< commands faster than this are refused as absurd [m/s]
   bool ros2 = false;             ///< also publish /swirl/poses and /swirl/markers for ROS 2 tools (docs/ros2.md)
   double ros2_rate = 20.0;       ///< at most this many mirror updates per wall-clock second [Hz]
+  int http_port = 0;             ///< > 0: serve the live view on http://http_bind:http_port/
+  std::string http_bind = "127.0.0.1";
   std::string step_times;       ///< if set, each step's wall time is appended here as "step,seconds"
   bool quiet = false;
 };
