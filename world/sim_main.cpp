@@ -7,9 +7,44 @@
 
 #include "cli_checks.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
+
+namespace {
+
+/// Passes every step on to the recorder and, on a terminal, keeps one progress line up to date: simulation time
+/// and the counts of arrived, active, failed and deadlocked agents. Silent when stderr is not a terminal.
+class Progress : public swirl::StepObserver {
+ public:
+  explicit Progress(swirl::StepObserver& next) : next_(next) {}
+  void onStep(const swirl::WorldModel& world, const std::vector<swirl::Command>& commands) override {
+    next_.onStep(world, commands);
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_line_) return;
+    next_line_ = now + std::chrono::milliseconds(250);
+    std::map<std::string, int> counts;
+    for (const auto& a : world.agents()) ++counts[swirl::toString(a.status)];
+    std::fprintf(stderr, "\rswirl_sim: t = %8.2f s of %g  arrived %d  active %d  failed %d  deadlocked %d ",
+                 world.time(), world.scenario().run.duration, counts["arrived"], counts["active"], counts["failed"],
+                 counts["deadlocked"]);
+    shown_ = true;
+  }
+  void onEvents(const std::vector<swirl::Event>& events) override { next_.onEvents(events); }
+  ~Progress() override {
+    if (shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  swirl::StepObserver& next_;
+  std::chrono::steady_clock::time_point next_line_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+  bool shown_ = false;
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"swirl_sim: run a scenario in-process with the swirl controller"};
@@ -32,7 +67,12 @@ int main(int argc, char** argv) {
     swirl::RunRecorder recorder(out_dir);
     recorder.copyScenario(scenario_path);
     swirl::Simulator sim(scenario);
-    sim.run(&recorder);
+    if (!quiet && isatty(STDERR_FILENO)) {
+      Progress progress(recorder);
+      sim.run(&progress);
+    } else {
+      sim.run(&recorder);
+    }
     recorder.writeSummary(sim.world());
 
     if (!quiet) {

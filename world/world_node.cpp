@@ -21,6 +21,8 @@
 #include <set>
 #include <thread>
 
+#include <unistd.h>
+
 namespace swirl {
 namespace {
 
@@ -460,20 +462,23 @@ class World {
     std::fflush(stdout);
   }
 
+  /// On a terminal, one progress line kept up to date; silent otherwise (a launcher's log, a pipe).
   void progress() {
-    if (options_.quiet) return;
+    if (options_.quiet || !on_terminal_) return;
     const Clock::time_point now = Clock::now();
     if (now < next_progress_) return;
-    next_progress_ = now + std::chrono::seconds(2);
+    next_progress_ = now + std::chrono::milliseconds(250);
     std::map<std::string, int> counts;
     for (const AgentRecord& a : world_.agents()) ++counts[toString(a.status)];
-    std::printf("swirl_world: t = %.2f s, step %ld:", world_.time(), world_.stepIndex());
-    for (const auto& [status, n] : counts) std::printf(" %s %d", status.c_str(), n);
-    std::printf("\n");
+    std::printf("\rswirl_world: t = %8.2f s, step %ld  arrived %d  active %d  failed %d  deadlocked %d ",
+                world_.time(), world_.stepIndex(), counts["arrived"], counts["active"], counts["failed"],
+                counts["deadlocked"]);
     std::fflush(stdout);
+    progress_shown_ = true;
   }
 
   void finish() {
+    if (progress_shown_) std::printf("\n");
     recorder_.writeSummary(world_);
     for (const auto& [id, link] : links_) {
       const AgentRecord& a = world_.agents()[link.slot];
@@ -526,6 +531,8 @@ class World {
   std::map<std::pair<int, std::string>, long> refusals_;
   long refused_total_ = 0;
   Clock::time_point next_progress_ = Clock::now();
+  const bool on_terminal_ = isatty(STDOUT_FILENO);
+  bool progress_shown_ = false;
   Clock::time_point next_summary_ = Clock::now();
 };
 
