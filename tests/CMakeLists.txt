@@ -108,3 +108,9 @@ add_test(NAME web.live
     --root ${PROJECT_SOURCE_DIR} --domain ${domain} --work ${CMAKE_CURRENT_BINARY_DIR}/web-live)
 set_tests_properties(web.live PROPERTIES LABELS web TIMEOUT 240)
 math(EXPR domain "${domain} + 1")
+
+# swirl_report against the world model's own measures.
+add_test(NAME report.metrics
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/check_report.py --sim $<TARGET_FILE:swirl_sim>
+    --scenario $<TARGET_FILE:swirl_scenario> --root ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/report-runs)
+set_tests_properties(report.metrics PROPERTIES LABELS report TIMEOUT 300)

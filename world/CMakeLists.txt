@@ -27,3 +27,5 @@ add_executable(swirl_scenario scenario_main.cpp)
 target_link_libraries(swirl_scenario PRIVATE swirl_core CLI11::CLI11 swirl_warnings)
 
 install(TARGETS swirl_sim swirl_world swirl_scenario RUNTIME DESTINATION bin)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/swirl_report ${PROJECT_SOURCE_DIR}/scripts/swirl_replay DESTINATION bin)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/replay_template.html DESTINATION share/swirl)

@@ -5,7 +5,8 @@ set -euo pipefail
 build="$1" source="$2" work="$3"
 rm -rf "$work" && mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
-for f in bin/swirl_sim bin/swirl_world bin/swirl_agent bin/swirl_scenario include/swirl/controller.hpp \
+for f in bin/swirl_sim bin/swirl_world bin/swirl_agent bin/swirl_scenario bin/swirl_report bin/swirl_replay \
+         share/swirl/replay_template.html include/swirl/controller.hpp \
          lib/cmake/swirl/swirlConfig.cmake; do
   [ -e "$work/prefix/$f" ] || { echo "FAIL: $f was not installed"; exit 1; }
 done
@@ -18,4 +19,8 @@ cmake --build "$work/consumer" > "$work/build.log"
 "$work/prefix/bin/swirl_scenario" check "$source/scenarios/paper/case1-swap.yaml"
 PYTHONPATH="$work/prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
   "import swirl; s = swirl.load_scenario('$source/scenarios/paper/case1-swap.yaml'); print('python:', s)"
+# The installed report and replay page, on the consumer's own in-process run.
+"$work/prefix/bin/swirl_sim" "$source/scenarios/paper/case1-swap.yaml" --out "$work/run" -q
+"$work/prefix/bin/swirl_report" -q "$work/run" && [ -s "$work/run/report.json" ]
+"$work/prefix/bin/swirl_replay" "$work/run" && [ -s "$work/run/replay.html" ]
 echo "installed and consumed"
