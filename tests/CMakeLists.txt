@@ -114,3 +114,9 @@ add_test(NAME report.metrics
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/check_report.py --sim $<TARGET_FILE:swirl_sim>
     --scenario $<TARGET_FILE:swirl_scenario> --root ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/report-runs)
 set_tests_properties(report.metrics PROPERTIES LABELS report TIMEOUT 300)
+
+# Progress lines on a terminal only.
+add_test(NAME cli.progress
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_progress.py --sim $<TARGET_FILE:swirl_sim>
+    --scenario $<TARGET_FILE:swirl_scenario> --work ${CMAKE_CURRENT_BINARY_DIR}/progress-runs)
+set_tests_properties(cli.progress PROPERTIES LABELS cli TIMEOUT 120)
