@@ -125,6 +125,38 @@ def test_kill(args, work):
     check(s["min_separation"] > 0, f"the others keep clear of it: min separation {s['min_separation']:.3f} m")
 
 
+def test_freeze(args, work):
+    """SIGSTOP an agent for 3 s: the lockstep deadline keeps the others moving, the frozen agent holds still,
+    and after SIGCONT it catches up, counted once. Its lease (5 s) is longer than the freeze, so it is not
+    taken for dead."""
+    out = os.path.join(work, "run")
+    name = scenario(args, "circle-8")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out, "--deadline", "0.05", "--liveliness", "5")  # the lease QoS must match
+        agents = {i: ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i), "--liveliness", "5")
+                  for i in range(8)}
+        if not wait_for(lambda: sim_time(out) >= 2.0, 60, "the run to reach t = 2 s"):
+            return
+        os.killpg(agents[4].pid, signal.SIGSTOP)
+        stopped_at = sim_time(out)
+        time.sleep(3.0)
+        resumed_at = sim_time(out)
+        os.killpg(agents[4].pid, signal.SIGCONT)
+        check(resumed_at - stopped_at > 0.5,
+              f"the others moved on while agent 4 was stopped: t = {stopped_at:.2f} -> {resumed_at:.2f} s")
+        the_rest_finish(world, agents, but=None)
+    rows = trajectories(out)
+    held = [rows[k] for k in sorted(rows) if k[1] == 4 and stopped_at + 0.3 <= float(rows[k]["time"]) <= resumed_at - 0.1]
+    check(len(held) > 10 and len({(r["x"], r["y"]) for r in held}) == 1,
+          f"agent 4 held still while stopped ({len(held)} steps at one place)")
+    s = summary(out)
+    everyone_arrived(s)
+    ev = events(out)
+    check(not any(e["event"] == "fail" for e in ev), "nobody was taken for dead")
+    check(sum(1 for e in ev if e["id"] == "4" and e["event"] == "admit") == 1 and
+          sum(1 for a in s["agents"] if a["id"] == 4) == 1, "agent 4 was admitted once and is counted once")
+
+
 def test_leave(args, work):
     out = os.path.join(work, "run")
     with Processes(args.bin, args.domain, work) as ps:
@@ -302,6 +334,7 @@ TESTS = {
     "overlapping-start-rejected": lambda a, w: test_rejections(a, w, False),
     "duplicate-id-refused": lambda a, w: test_rejections(a, w, True),
     "rogue-commands": test_rogue,
+    "agent-frozen": test_freeze,
     "realtime": test_realtime,
 }
 
