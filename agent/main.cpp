@@ -95,7 +95,7 @@ class Agent {
         announce_->write(&m);
         next_announce = Clock::now() + std::chrono::milliseconds(500);
       }
-      if (admitted) readSensing();
+      readSensing(admitted);
       wakeup_.waitFor(seen, Clock::now() + std::chrono::milliseconds(100));
     }
     return leave(admitted);
@@ -134,11 +134,17 @@ class Agent {
     return -1;
   }
 
-  void readSensing() {
+  /// Only the world writes my sensing topic, and only after it admitted me: sensing that arrives before the
+  /// admission (lost and not yet repaired on a lossy network) is an admission too.
+  void readSensing(bool& admitted) {
     swirl::msg::SensingSample m;
     dds::SampleInfo info;
     while (sensing_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      if (!admitted) {
+        admitted = true;
+        say("admitted (its sensing came before the admission)");
+      }
       swirl::wire::SensingIn in;
       try {
         in = swirl::wire::fromMessage(m);

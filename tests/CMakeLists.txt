@@ -51,14 +51,14 @@ add_executable(swirl_rogue tools/rogue.cpp)
 target_link_libraries(swirl_rogue PRIVATE swirl_wire CLI11::CLI11)
 set(SWIRL_PROCESS_TESTS
   case1-three-processes lockstep-reproduces-sim case5-nine-processes kill-detected add-mid-run
-  agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime launcher-interrupt agent-leaves case7-processes world-killed agent-frozen)
+  agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime launcher-interrupt agent-leaves case7-processes world-killed agent-frozen lossy-10 lossy-30)
 set(domain 100)
 foreach(t IN LISTS SWIRL_PROCESS_TESTS)
   add_test(NAME process.${t}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/process/run_process_test.py ${t}
       --bin ${PROJECT_BINARY_DIR} --root ${PROJECT_SOURCE_DIR} --domain ${domain}
       --work ${CMAKE_CURRENT_BINARY_DIR}/process-runs)
-  set_tests_properties(process.${t} PROPERTIES LABELS process TIMEOUT 300)
+  set_tests_properties(process.${t} PROPERTIES LABELS process TIMEOUT 300 SKIP_RETURN_CODE 77)
   math(EXPR domain "${domain} + 1")
 endforeach()
 

@@ -102,7 +102,10 @@ class World {
             std::chrono::duration<double>(scenario_.run.dt / options_.time_scale));
         collectUntil(tick, false);
       } else {
-        collectUntil(after(options_.deadline), true);
+        // The first step waits for every first answer (up to start_timeout): an answer proves that discovery has
+        // matched both ways, which on a lossy network can take longer than a step's deadline.
+        const bool first = world_.stepIndex() == 0;
+        collectUntil(after(first ? std::max(options_.deadline, options_.start_timeout) : options_.deadline), true);
       }
       chooseCommands(commands);
       recorder_.onStep(world_, commands);
@@ -165,7 +168,9 @@ class World {
       return rank(a.first.params.id) < rank(b.first.params.id);
     });
     admitPending();
-    // Lockstep starts once every admitted agent's sensing reader is matched, so step 0 reaches everyone.
+    // Lockstep starts once every admitted agent's sensing reader is matched, so step 0 reaches everyone, and every
+    // agent's command writer is matched, so its answer to step 0 is not dropped (discovery over a lossy network
+    // can take a while).
     const Clock::time_point matched_by = after(std::max(2.0, options_.start_timeout));
     while (!stop_ && Clock::now() < matched_by) {
       bool all = true;
@@ -174,6 +179,9 @@ class World {
         link.sensing->get_publication_matched_status(st);
         all &= st.current_count > 0;
       }
+      wire::dds::SubscriptionMatchedStatus commands;
+      command_reader_->get_subscription_matched_status(commands);
+      all &= commands.current_count >= static_cast<int>(links_.size());
       if (all) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }

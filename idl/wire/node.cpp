@@ -111,6 +111,8 @@ dds::DataWriterQos Node::stateWriterQos(bool transient_local, int depth) const {
   q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   q.durability().kind = transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   q.data_sharing().off();
+  // A lost sample is repaired after the next heartbeat: 0.1 s instead of Fast DDS's 3 s.
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000);
   limits(q, depth);
   return q;
 }

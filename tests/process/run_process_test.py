@@ -6,6 +6,7 @@ Usage: run_process_test.py TEST --bin BUILD_DIR --root SOURCE_DIR --domain N --w
 import argparse
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -155,6 +156,52 @@ def test_freeze(args, work):
     check(not any(e["event"] == "fail" for e in ev), "nobody was taken for dead")
     check(sum(1 for e in ev if e["id"] == "4" and e["event"] == "admit") == 1 and
           sum(1 for a in s["agents"] if a["id"] == 4) == 1, "agent 4 was admitted once and is counted once")
+
+
+def test_lossy(args, work, percent):
+    """A run inside a network namespace whose loopback drops `percent` % of UDP packets at random (nftables'
+    numgen; tc netem is not available in every kernel). Every packet of every process goes through it."""
+    ns = f"swirl-loss{args.domain}"
+
+    def sh(*cmd):
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=30)
+
+    sh("ip", "netns", "del", ns)
+    made = sh("ip", "netns", "add", ns)
+    try:
+        steps = [made, sh("ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up"),
+                 sh("ip", "netns", "exec", ns, "nft", "add", "table", "inet", "swirl_loss"),
+                 sh("ip", "netns", "exec", ns, "nft", "add chain inet swirl_loss out { type filter hook output priority 0; }"),
+                 sh("ip", "netns", "exec", ns, "nft", "add", "rule", "inet", "swirl_loss", "out", "meta", "l4proto",
+                    "udp", "numgen", "random", "mod", "100", "<", str(percent), "counter", "drop")]
+        bad = next((r for r in steps if r.returncode != 0), None)
+        if bad is not None:
+            print(f"SKIP: cannot make a network namespace with {percent} % packet loss here "
+                  f"({' '.join(bad.args)}: {bad.stderr.strip()}); needs root, iproute2 and nftables")
+            sys.exit(77)
+        out = os.path.join(work, "run")
+        cmd = ["ip", "netns", "exec", ns, sys.executable, os.path.join(args.root, "scripts", "launch"),
+               os.path.join(args.root, "tests", "process", "lossy-scene.yaml"), "--out", out, "--domain",
+               str(args.domain), "--bin", args.bin, "--quiet", "--timeout", "240"]
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+        print(proc.stdout[-2000:], proc.stderr[-2000:])
+        ruleset = sh("ip", "netns", "exec", ns, "nft", "list", "ruleset").stdout
+        dropped = re.search(r"counter packets (\d+)", ruleset)
+        dropped = int(dropped.group(1)) if dropped else 0
+        check(dropped > 100, f"the network really lost packets: {dropped} dropped")
+        check(proc.returncode == 0, f"the launcher exited {proc.returncode}")
+        s = summary(out)
+        everyone_arrived(s)
+        contacts = [e for e in events(out) if e["event"] == "contact"]
+        check(not contacts, f"no contact ({len(contacts)} contact events)")
+        # Lockstep with re-sends loses nothing: the run is the in-process run, step for step.
+        sim_out = os.path.join(work, "sim")
+        subprocess.run([os.path.join(args.bin, "world", "swirl_sim"),
+                        os.path.join(args.root, "tests", "process", "lossy-scene.yaml"), "--out", sim_out,
+                        "--integrator", "euler", "-q"], check=True, timeout=120)
+        compare(sim_out, out, f"{percent} % loss")
+    finally:
+        sh("ip", "netns", "del", ns)
 
 
 def test_leave(args, work):
@@ -335,6 +382,8 @@ TESTS = {
     "duplicate-id-refused": lambda a, w: test_rejections(a, w, True),
     "rogue-commands": test_rogue,
     "agent-frozen": test_freeze,
+    "lossy-10": lambda a, w: test_lossy(a, w, 10),
+    "lossy-30": lambda a, w: test_lossy(a, w, 30),
     "realtime": test_realtime,
 }
 
