@@ -6,6 +6,7 @@
 
 #include "wire/adapter.hpp"
 #include "wire/node.hpp"
+#include "wire/type_support.hpp"
 
 #include "swirl/controller.hpp"
 #include "swirl/planner.hpp"
@@ -68,10 +69,10 @@ class Agent {
         admission_listener_(wakeup_),
         sensing_listener_(wakeup_),
         node_({domain, "swirl_agent_" + std::to_string(params.id), lease}) {
-    announce_type_ = dds::TypeSupport(new swirl::msg::AnnouncementPubSubType());
-    admission_type_ = dds::TypeSupport(new swirl::msg::AdmissionPubSubType());
-    sensing_type_ = dds::TypeSupport(new swirl::msg::SensingSamplePubSubType());
-    command_type_ = dds::TypeSupport(new swirl::msg::CommandSamplePubSubType());
+    announce_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AnnouncementPubSubType>());
+    admission_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AdmissionPubSubType>());
+    sensing_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::SensingSamplePubSubType>());
+    command_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::CommandSamplePubSubType>());
     announce_ = node_.writer(node_.topic(swirl::wire::kAnnounceTopic, announce_type_), node_.stateWriterQos(true, 1));
     admission_ = node_.reader(node_.topic(swirl::wire::admissionTopic(params.id), admission_type_),
                               node_.stateReaderQos(true, 1), &admission_listener_);

@@ -4,6 +4,7 @@
 #include "proximity.hpp"
 #include "wire/adapter.hpp"
 #include "wire/node.hpp"
+#include "wire/type_support.hpp"
 
 #include "swirl/recorder.hpp"
 #include "swirl/world_model.hpp"
@@ -62,11 +63,11 @@ class World {
     for (const std::string& w : scenario_.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     recorder_.copyScenario(o.scenario_path);
     for (const AgentParams& a : scenario_.agents) expected_.push_back(a.id);
-    announce_type_ = wire::dds::TypeSupport(new msg::AnnouncementPubSubType());
-    admission_type_ = wire::dds::TypeSupport(new msg::AdmissionPubSubType());
-    sensing_type_ = wire::dds::TypeSupport(new msg::SensingSamplePubSubType());
-    command_type_ = wire::dds::TypeSupport(new msg::CommandSamplePubSubType());
-    state_type_ = wire::dds::TypeSupport(new msg::WorldStatePubSubType());
+    announce_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::AnnouncementPubSubType>());
+    admission_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::AdmissionPubSubType>());
+    sensing_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::SensingSamplePubSubType>());
+    command_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::CommandSamplePubSubType>());
+    state_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::WorldStatePubSubType>());
     announce_reader_ = node_.reader(node_.topic(wire::kAnnounceTopic, announce_type_),
                                     node_.stateReaderQos(true, 1), &announce_listener_);
     command_reader_ = node_.reader(node_.topic(wire::kCommandTopic, command_type_), node_.commandReaderQos(),
@@ -234,6 +235,21 @@ class World {
     drainAnnouncements();
     admitPending();
     handleLostWriters();
+    warnIncompatible();
+  }
+
+  /// A command writer that cannot match (its liveliness lease is longer than ours) would look like an agent that
+  /// never answers: say why, once per writer.
+  void warnIncompatible() {
+    const auto [count, policy] = command_listener_.takeIncompatible();
+    if (count <= 0) return;
+    const bool lease = policy == wire::dds::LIVELINESS_QOS_POLICY_ID;
+    const std::string why = std::to_string(count) + " command writer(s) cannot match the world's reader: " +
+                            (lease ? "their liveliness lease is longer than the world's --liveliness " +
+                                         std::to_string(options_.liveliness_lease) + " s; give both the same value"
+                                   : "incompatible QoS policy " + std::to_string(policy));
+    std::fprintf(stderr, "swirl_world: warning: %s\n", why.c_str());
+    world_.note(-1, "incompatible_qos", why);
   }
 
   // ---- failing and leaving -------------------------------------------------------------------------------

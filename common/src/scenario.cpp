@@ -66,6 +66,7 @@ class Reader {
   void requireMap(const YAML::Node& node, const std::string& field, std::initializer_list<const char*> allowed) const {
     if (!node.IsMap()) fail(node, field, "must be a mapping");
     for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!it->first.IsScalar()) fail(it->first, field, "every key must be a plain name");
       const std::string key = it->first.as<std::string>();
       const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* k) { return key == k; });
       if (!known) {
@@ -359,7 +360,21 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
 
 }  // namespace
 
+namespace {
+Scenario parseScenarioUnguarded(const std::string& text, const std::string& source);
+}  // namespace
+
 Scenario parseScenario(const std::string& text, const std::string& source) {
+  // A YAML conversion we did not foresee still names the file and the line (found by fuzzing, tests/fuzz).
+  try {
+    return parseScenarioUnguarded(text, source);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(file)", "", e.msg);
+  }
+}
+
+namespace {
+Scenario parseScenarioUnguarded(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -450,6 +465,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   for (std::string& w : passageWarnings(s)) s.warnings.push_back(std::move(w));
   return s;
 }
+}  // namespace
 
 void completeAgent(AgentParams& a, bool has_sensing_range, bool has_target_radius) {
   if (!has_sensing_range) a.sensing_range = a.weight.delta;        // rho'_i = rho_i + delta_i by default

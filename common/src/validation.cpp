@@ -55,7 +55,9 @@ std::vector<NarrowPassage> narrowPassages(const Scenario& s, double needed) {
   const Vec3 extent = s.workspace_max - s.workspace_min;
   double volume = 1.0;
   for (int k = 0; k < s.dimension; ++k) volume *= extent[k];
-  const double h = std::max(needed / 16.0, std::pow(volume / 2e5, 1.0 / s.dimension));
+  // At most about 2e7 boundary queries in all: the check stays well under a second for any scenario.
+  const double queries_per_point = static_cast<double>(boundaries.size());
+  const double h = std::max(needed / 16.0, std::pow(volume * queries_per_point / 2e7, 1.0 / s.dimension));
   int count[3] = {1, 1, 1};
   for (int k = 0; k < s.dimension; ++k) count[k] = static_cast<int>(std::floor(extent[k] / h)) + 1;
 

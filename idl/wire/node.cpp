@@ -26,6 +26,23 @@ std::vector<dds::InstanceHandle_t> SignallingListener::takeLostWriters() {
   return out;
 }
 
+void SignallingListener::on_requested_incompatible_qos(dds::DataReader*,
+                                                       const dds::RequestedIncompatibleQosStatus& status) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    incompatible_ += status.total_count_change;
+    incompatible_policy_ = status.last_policy_id;
+  }
+  wakeup_.notify();
+}
+
+std::pair<int, dds::QosPolicyId_t> SignallingListener::takeIncompatible() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto out = std::make_pair(incompatible_, incompatible_policy_);
+  incompatible_ = 0;
+  return out;
+}
+
 std::string participantOf(const dds::InstanceHandle_t& handle) {
   const eprosima::fastrtps::rtps::octet* bytes = handle.value;
   return std::string(reinterpret_cast<const char*>(bytes), 12);
@@ -78,7 +95,8 @@ dds::DataWriter* Node::writer(dds::Topic* topic, const dds::DataWriterQos& qos) 
 
 dds::DataReader* Node::reader(dds::Topic* topic, const dds::DataReaderQos& qos, dds::DataReaderListener* listener) {
   const dds::StatusMask mask = dds::StatusMask::data_available() << dds::StatusMask::liveliness_changed()
-                               << dds::StatusMask::subscription_matched();
+                               << dds::StatusMask::subscription_matched()
+                               << dds::StatusMask::requested_incompatible_qos();
   dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener, mask);
   if (!r) throw std::runtime_error("cannot create a reader on " + topic->get_name());
   return r;

@@ -70,13 +70,19 @@ class SignallingListener : public dds::DataReaderListener {
   void on_data_available(dds::DataReader*) override { wakeup_.notify(); }
   void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& status) override;
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus&) override { wakeup_.notify(); }
+  /// A writer that cannot match this reader because of its QoS (a different --liveliness on the two sides).
+  void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& status) override;
   /// Writers whose liveliness was lost since the last call.
   std::vector<dds::InstanceHandle_t> takeLostWriters();
+  /// How many incompatible writers were seen since the last call, and the policy of the last one.
+  std::pair<int, dds::QosPolicyId_t> takeIncompatible();
 
  private:
   Wakeup& wakeup_;
   std::mutex mutex_;
   std::vector<dds::InstanceHandle_t> lost_;
+  int incompatible_ = 0;
+  dds::QosPolicyId_t incompatible_policy_ = dds::INVALID_QOS_POLICY_ID;
 };
 
 class Node {

@@ -116,6 +116,16 @@ TEST(Scenario, TargetZoneMeetingAnObstacleIsWarnedAbout) {
       << s.warnings[0];
 }
 
+TEST(Scenario, AKeyThatIsNotANameIsAnErrorNotACrash) {
+  // Found by tests/fuzz/fuzz_scenario.cpp: a YAML anchor turns a key into a non-scalar, and yaml-cpp's conversion
+  // exception escaped the loader.
+  const ScenarioError e = errorOf(replace(kGood, "{id: 2, start:", "{id: 2, &start:"));
+  EXPECT_EQ(e.line(), 12);  // the agent's line (the file's first line is line 1)
+  EXPECT_EQ(e.field(), "agents[1]");
+  const ScenarioError f = errorOf(replace(kGood, "name: ok", "{[1, 2]: 3}: ok"));
+  EXPECT_EQ(f.line(), 1);
+}
+
 TEST(Scenario, MoreBadInputs) {
   EXPECT_EQ(errorOf(replace(kGood, "{id: 2,", "{id: 1,")).field(), "agents[1].id");              // duplicate
   EXPECT_EQ(errorOf(replace(kGood, "goal: [4, 0]", "goal: [4, 0, 1]")).field(), "agents[0].goal");  // wrong size
