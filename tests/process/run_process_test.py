@@ -204,6 +204,44 @@ def test_lossy(args, work, percent):
         sh("ip", "netns", "del", ns)
 
 
+def test_kills(args, work, agents=16, kills=4, seed=7):
+    """kill -9 `kills` of `agents` agent processes at seeded random times: the world keeps stepping, each dead
+    agent is noticed, and every survivor arrives or is reported deadlocked with the reason. Nothing hangs."""
+    import random
+    scene = os.path.join(work, "swaps.yaml")
+    subprocess.run([os.path.join(args.bin, "world", "swirl_scenario"), "generate", "swaps", "--agents", str(agents),
+                    "--seed", "3", "-o", scene], check=True, timeout=60, capture_output=True)
+    rng = random.Random(seed)
+    victims = sorted(rng.sample(range(1, agents + 1), kills))
+    times = {v: round(rng.uniform(1.0, 6.0), 2) for v in victims}
+    out = os.path.join(work, "run")
+    proc = launch(args.root, args.bin, args.domain, scene, out, *[f"--kill={v}@{t}" for v, t in times.items()],
+                  timeout=280)
+    check(proc.returncode == 0, f"the run completed (launcher exit {proc.returncode}); killed {times}")
+    s = summary(out)
+    st = statuses(s)
+    ev = events(out)
+    for v in victims:
+        check(st.get(v) == "failed" and any(e["event"] == "fail" and e["id"] == str(v) for e in ev),
+              f"agent {v}, killed at t = {times[v]} s, was noticed and is failed ({st.get(v)})")
+    reasons = {int(e["id"]): e["detail"] for e in ev if e["event"] == "deadlock"}
+    survivors = {i: v for i, v in st.items() if i not in victims}
+    check(all(v == "arrived" or (v == "deadlocked" and reasons.get(i)) for i, v in survivors.items()),
+          f"every survivor arrived or is deadlocked with a reason: {survivors} {reasons}")
+    # A survivor that did not arrive is stuck at a dead body lying on or near its goal (pairs trade places, and a
+    # victim killed early lies near its partner's goal).
+    agents_by_id = {a["id"]: a for a in s["agents"]}
+    for i, v in survivors.items():
+        if v != "deadlocked":
+            continue
+        a = agents_by_id[i]
+        blockers = [d for d in victims if math.dist(agents_by_id[d]["final_position"], a["goal"]) <
+                    a["radius"] + agents_by_id[d]["radius"] + 2 * a["sensing_range"]]
+        check(bool(blockers), f"deadlocked agent {i} is blocked by the dead body of agent(s) {blockers} at its goal")
+    check(not [e for e in ev if e["event"] == "fail" and int(e["id"]) not in victims],
+          "no survivor was taken for dead")
+
+
 def test_leave(args, work):
     out = os.path.join(work, "run")
     with Processes(args.bin, args.domain, work) as ps:
@@ -382,6 +420,7 @@ TESTS = {
     "duplicate-id-refused": lambda a, w: test_rejections(a, w, True),
     "rogue-commands": test_rogue,
     "agent-frozen": test_freeze,
+    "agents-killed": test_kills,
     "lossy-10": lambda a, w: test_lossy(a, w, 10),
     "lossy-30": lambda a, w: test_lossy(a, w, 30),
     "realtime": test_realtime,
