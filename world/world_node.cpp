@@ -119,6 +119,7 @@ class World {
       flushEvents();
       progress();
       if (Clock::now() >= next_summary_) {  // a world killed with SIGKILL still leaves a recent summary
+        countInto(recorder_);
         recorder_.writeSummary(world_, false);
         next_summary_ = after(1.0);
       }
@@ -315,7 +316,12 @@ class World {
         link.has_latest = true;
       } else if (c.step == step) {
         link.answer = c.command;
-      }  // an answer to an older step is late: ignored
+      } else if (c.step > step) {  // an answer to a step not yet sent: corrupt or out of order
+        refuse(c.id, "command for step " + std::to_string(c.step) + ", ahead of the world's step " +
+                         std::to_string(step));
+      } else {
+        ++late_total_;  // an answer to an older step (a re-send crossed it): harmless, counted
+      }
     }
   }
 
@@ -392,6 +398,11 @@ class World {
     wire::ros2::MarkerArray markers = wire::toMarkerArray(world_.time(), scenario_.dimension, scenario_.workspace_min,
                                                           scenario_.workspace_max, scenario_.obstacles, bodies);
     markers_writer_->write(&markers);
+  }
+
+  void countInto(RunRecorder& r) const {
+    r.setCounter("commands_refused", refused_total_);
+    r.setCounter("commands_late", late_total_);
   }
 
   // ---- the live view -------------------------------------------------------------------------------------
@@ -503,6 +514,7 @@ class World {
 
   void finish() {
     if (progress_shown_) std::printf("\n");
+    countInto(recorder_);
     recorder_.writeSummary(world_);
     for (const auto& [id, link] : links_) {
       const AgentRecord& a = world_.agents()[link.slot];
@@ -554,6 +566,7 @@ class World {
   std::map<int, msg::SensingSample> sent_;  ///< this step's sensing, by id, for re-sends
   std::map<std::pair<int, std::string>, long> refusals_;
   long refused_total_ = 0;
+  long late_total_ = 0;
   Clock::time_point next_progress_ = Clock::now();
   const bool on_terminal_ = isatty(STDOUT_FILENO);
   bool progress_shown_ = false;

@@ -124,6 +124,7 @@ void RunRecorder::writeSummary(const WorldModel& world, bool complete) {
       {"min_obstacle_clearance", numberOrNull(world.minObstacleClearance())},
       {"obstacle_overlaps", world.obstacleOverlaps()},
   };
+  if (!counters_.empty()) summary["counters"] = counters_;
   const std::string path = directory_ + "/summary.json";
   const std::string tmp = path + ".tmp";
   {

@@ -359,7 +359,13 @@ def test_rogue(args, work):
                          ("an unknown id", "no admitted agent has id 999"),
                          ("another agent's id", "another process than the admitted agent 3")):
         check(any(needle in d for d in rejected), f"a command with {what} was refused and logged")
-    everyone_arrived(summary(out))
+    check(any("agent_id" in d and "-5" in d for d in rejected), "a command with a negative id was refused and logged")
+    s = summary(out)
+    counters = s.get("counters", {})
+    logged = len(rejected)
+    check(counters.get("commands_refused", 0) > logged >= 10,
+          f"every refusal is counted ({counters.get('commands_refused')}), the first ten of each kind logged ({logged})")
+    everyone_arrived(s)
 
 
 def test_realtime(args, work):

@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
     send(impostor);
     swirl::msg::CommandSample leave = swirl::wire::toMessage(victim, 0, step, push, true);
     send(leave);  // a forged "leaving" for the victim
+    swirl::msg::CommandSample negative = swirl::wire::toMessage(-5, 0, step, push, false);
+    send(negative);  // an id no agent can have
+    swirl::msg::CommandSample backwards = swirl::wire::toMessage(victim, 0, ~std::uint64_t{0} - step, push, false);
+    send(backwards);  // steps running backwards from the largest
     ++step;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }

@@ -28,6 +28,9 @@ class RunRecorder : public StepObserver {
   /// atomically, so a reader (or a run killed with SIGKILL) never sees half of it.
   void writeSummary(const WorldModel& world, bool complete = true);
 
+  /// A count that the next summary reports under "counters" (the world's refused and late commands).
+  void setCounter(const std::string& name, long value) { counters_[name] = value; }
+
   const std::string& directory() const { return directory_; }
 
  private:
@@ -35,6 +38,7 @@ class RunRecorder : public StepObserver {
   std::FILE* trajectories_ = nullptr;
   std::FILE* events_ = nullptr;
   std::map<int, int> replans_;  ///< the latest re-plan count each agent reported
+  std::map<std::string, long> counters_;
   std::string line_;            ///< one row of trajectories.csv, reused
 };
 
