@@ -97,6 +97,12 @@ class Agent {
         next_announce = Clock::now() + std::chrono::milliseconds(500);
       }
       readSensing(admitted);
+      // A world that is gone (killed, restarting with --resume) sends nothing: the agent holds still (the world
+      // moves it, so there is nothing to stop) and waits; it says so once.
+      if (admitted && !waiting_for_world_ && Clock::now() - last_sensing_ > std::chrono::seconds(2)) {
+        waiting_for_world_ = true;
+        say("the world is silent (no sensing for 2 s): holding still until it is back");
+      }
       wakeup_.waitFor(seen, Clock::now() + std::chrono::milliseconds(100));
     }
     return leave(admitted);
@@ -121,6 +127,7 @@ class Agent {
       }
       if (m.state() == swirl::msg::ADMITTED && !admitted) {
         admitted = true;
+        last_sensing_ = Clock::now();
         say("admitted");
       }
       if (m.state() == swirl::msg::RUN_FINISHED) {
@@ -145,6 +152,11 @@ class Agent {
       if (!admitted) {
         admitted = true;
         say("admitted (its sensing came before the admission)");
+      }
+      last_sensing_ = Clock::now();
+      if (waiting_for_world_) {
+        waiting_for_world_ = false;
+        say("the world is back (step " + std::to_string(m.step()) + ")");
       }
       swirl::wire::SensingIn in;
       try {
@@ -179,6 +191,8 @@ class Agent {
 
   swirl::AgentParams params_;
   bool quiet_;
+  Clock::time_point last_sensing_ = Clock::now();
+  bool waiting_for_world_ = false;
   std::uint64_t incarnation_;
   // The listeners outlive the node, whose destructor deletes the readers that call them.
   swirl::wire::Wakeup wakeup_;

@@ -21,8 +21,11 @@ int main(int argc, char** argv) {
   CLI::App app{"swirl_world: the world process of a distributed swirl run"};
   swirl::WorldOptions o;
   std::string mode = "lockstep", failed = "freeze";
-  app.add_option("scenario", o.scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
-  app.add_option("--out,-o", o.out_dir, "run directory to write")->required();
+  std::string resume;
+  app.add_option("scenario", o.scenario_path, "scenario YAML file (not with --resume)")->check(CLI::ExistingFile);
+  app.add_option("--out,-o", o.out_dir, "run directory to write");
+  app.add_option("--resume", resume, "continue the run in this directory, left by a killed world, from its last step")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--domain,-d", o.domain, "DDS domain id")->check(CLI::Range(0, 232))->envname("SWIRL_DOMAIN");
   app.add_option("--mode", mode, "lockstep (deterministic) or realtime (fixed rate)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
@@ -50,6 +53,19 @@ int main(int argc, char** argv) {
   app.add_option("--step-times", o.step_times, "write each step's wall time [s] to this CSV file (benchmarks)");
   app.add_flag("--quiet,-q", o.quiet, "print nothing but errors");
   if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;
+  if (!resume.empty()) {
+    if (!o.scenario_path.empty() || !o.out_dir.empty()) {
+      std::cerr << "error: --resume " << resume << ": the scenario and the run directory are the record's; "
+                << "give neither a scenario nor --out\n";
+      return 2;
+    }
+    o.resume = true;
+    o.out_dir = resume;
+    o.scenario_path = resume + "/scenario.yaml";
+  } else if (o.scenario_path.empty() || o.out_dir.empty()) {
+    std::cerr << "error: a scenario file and --out DIR are required (or --resume DIR)\n";
+    return 2;
+  }
   o.realtime = mode == "realtime";
   o.remove_failed = failed == "remove";
 

@@ -56,13 +56,17 @@ class World {
         scenario_(loadScenario(o.scenario_path)),
         proximity_(scenario_.obstacles),
         world_(scenario_, &proximity_),
-        recorder_(o.out_dir),
+        recorder_(o.out_dir, o.resume),
         announce_listener_(wakeup_),
         command_listener_(wakeup_),
         node_({o.domain, "swirl_world", o.liveliness_lease}) {
     for (const std::string& w : scenario_.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    recorder_.copyScenario(o.scenario_path);
-    for (const AgentParams& a : scenario_.agents) expected_.push_back(a.id);
+    if (o.resume) {
+      resumeFromRecord();
+    } else {
+      recorder_.copyScenario(o.scenario_path);
+      for (const AgentParams& a : scenario_.agents) expected_.push_back(a.id);
+    }
     announce_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::AnnouncementPubSubType>());
     admission_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::AdmissionPubSubType>());
     sensing_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::SensingSamplePubSubType>());
@@ -105,8 +109,8 @@ class World {
       } else {
         // The first step waits for every first answer (up to start_timeout): an answer proves that discovery has
         // matched both ways, which on a lossy network can take longer than a step's deadline.
-        const bool first = world_.stepIndex() == 0;
-        collectUntil(after(first ? std::max(options_.deadline, options_.start_timeout) : options_.deadline), true);
+        collectUntil(after(first_step_ ? std::max(options_.deadline, options_.start_timeout) : options_.deadline), true);
+        first_step_ = false;
       }
       chooseCommands(commands);
       recorder_.onStep(world_, commands);
@@ -135,6 +139,41 @@ class World {
   }
 
  private:
+  // ---- resuming a killed run --------------------------------------------------------------------------------
+  /// The world model as the record left it at its last complete step. Agents still moving are expected back
+  /// (their announcements are transient-local, so the new world reads them); failed bodies and the agents that
+  /// had gone are put back at once.
+  void resumeFromRecord() {
+    const RecordedRun run = prepareResume(options_.out_dir);
+    world_.resumeAt(run.step, run.time, run.min_separation, run.overlaps, run.min_obstacle_clearance,
+                    run.obstacle_overlaps);
+    world_.note(-1, "resume", "from step " + std::to_string(run.step) + " at t = " + std::to_string(run.time) + " s");
+    for (const RecordedAgent& r : run.agents) {
+      if (r.in_workspace && (r.status == AgentStatus::Active || r.status == AgentStatus::Arrived)) {
+        expected_.push_back(r.id);
+        recorded_[r.id] = r;
+        continue;
+      }
+      world_.restoreAgent(recordedParams(r), r.position, r.status, r.in_workspace && r.status == AgentStatus::Failed,
+                          r.arrival_time, r.path_length, r.max_curvature);
+    }
+  }
+
+  AgentParams recordedParams(const RecordedAgent& r) const {
+    AgentParams p = scenario_.agent_defaults;
+    p.id = r.id;
+    p.radius = r.radius;
+    p.sensing_range = r.sensing_range;
+    p.target_radius = r.target_radius;
+    p.start = r.start;
+    p.goal = r.goal;
+    if (r.finish_direction != Vec3::Zero()) {
+      p.purpose.kind = PurposeKind::Constant;
+      p.purpose.velocity = r.finish_direction;
+    }
+    return p;
+  }
+
   // ---- joining -----------------------------------------------------------------------------------------
   void drainAnnouncements() {
     msg::Announcement sample;
@@ -170,6 +209,13 @@ class World {
       return rank(a.first.params.id) < rank(b.first.params.id);
     });
     admitPending();
+    // Resumed agents that did not come back are failed bodies where the record left them.
+    for (const auto& [id, r] : recorded_) {
+      const int slot = world_.restoreAgent(recordedParams(r), r.position, r.status, false, r.arrival_time,
+                                           r.path_length, r.max_curvature);
+      world_.markFailed(slot, !options_.remove_failed, "did not come back after the world restarted");
+    }
+    recorded_.clear();
     // Lockstep starts once every admitted agent's sensing reader is matched, so step 0 reaches everyone, and every
     // agent's command writer is matched, so its answer to step 0 is not dropped (discovery over a lossy network
     // can take a while).
@@ -215,7 +261,16 @@ class World {
   void admitPending() {
     for (auto& [a, participant] : pending_) {
       std::string reason;
-      const int slot = world_.addAgent(a.params, &reason);
+      int slot;
+      const auto back = recorded_.find(a.params.id);
+      if (back != recorded_.end()) {  // resumed: where the record left it, with its measures
+        const RecordedAgent& r = back->second;
+        slot = world_.restoreAgent(a.params, r.position, r.status, false, r.arrival_time, r.path_length,
+                                   r.max_curvature);
+        recorded_.erase(back);
+      } else {
+        slot = world_.addAgent(a.params, &reason);
+      }
       if (slot < 0) {
         answer(a.params.id, a.incarnation, msg::REJECTED, reason);
         if (!options_.quiet) std::printf("swirl_world: agent %d rejected: %s\n", a.params.id, reason.c_str());
@@ -567,6 +622,8 @@ class World {
   std::map<std::pair<int, std::string>, long> refusals_;
   long refused_total_ = 0;
   long late_total_ = 0;
+  bool first_step_ = true;
+  std::map<int, RecordedAgent> recorded_;  ///< --resume: agents expected back, by id
   Clock::time_point next_progress_ = Clock::now();
   const bool on_terminal_ = isatty(STDOUT_FILENO);
   bool progress_shown_ = false;

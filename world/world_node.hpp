@@ -10,6 +10,7 @@ namespace swirl {
 struct WorldOptions {
   std::string scenario_path;
   std::string out_dir;
+  bool resume = false;           ///< continue the killed run recorded in out_dir (its scenario.yaml) from its last step
   int domain = 0;
   bool realtime = false;         ///< false: lockstep
   double deadline = 1.0;         ///< lockstep: longest wait for every live agent's command [s, wall]

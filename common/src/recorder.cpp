@@ -2,21 +2,24 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
+#include <limits>
 #include <fstream>
 #include <stdexcept>
 
 namespace swirl {
 namespace {
 
-std::FILE* openFile(const std::string& path, const char* header) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
+std::FILE* openFile(const std::string& path, const char* header, bool append) {
+  std::FILE* f = std::fopen(path.c_str(), append ? "a" : "w");
   if (!f) throw std::runtime_error(path + ": cannot be written: " + std::strerror(errno));
-  std::fputs(header, f);
+  if (!append) std::fputs(header, f);
   std::fflush(f);
   return f;
 }
@@ -43,13 +46,13 @@ nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json
 
 }  // namespace
 
-RunRecorder::RunRecorder(const std::string& directory) : directory_(directory) {
+RunRecorder::RunRecorder(const std::string& directory, bool append) : directory_(directory) {
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
   if (ec) throw std::runtime_error(directory + ": cannot be created: " + ec.message());
   trajectories_ = openFile(directory + "/trajectories.csv",
-                           "step,time,id,status,x,y,z,vx,vy,vz,ugx,ugy,ugz,ucrx,ucry,ucrz,uctx,ucty,uctz,uox,uoy,uoz\n");
-  events_ = openFile(directory + "/events.csv", "step,time,id,event,detail\n");
+                           "step,time,id,status,x,y,z,vx,vy,vz,ugx,ugy,ugz,ucrx,ucry,ucrz,uctx,ucty,uctz,uox,uoy,uoz\n", append);
+  events_ = openFile(directory + "/events.csv", "step,time,id,event,detail\n", append);
 }
 
 RunRecorder::~RunRecorder() {
@@ -133,6 +136,123 @@ void RunRecorder::writeSummary(const WorldModel& world, bool complete) {
     out << summary.dump(2) << "\n";
   }
   std::filesystem::rename(tmp, path);
+}
+
+}  // namespace swirl
+
+namespace swirl {
+namespace {
+
+AgentStatus statusNamed(const std::string& name) {
+  for (AgentStatus st : {AgentStatus::Active, AgentStatus::Arrived, AgentStatus::Failed, AgentStatus::Left,
+                         AgentStatus::Deadlocked, AgentStatus::Rejected})
+    if (name == toString(st)) return st;
+  throw std::runtime_error("unknown status '" + name + "'");
+}
+
+Vec3 vec(const nlohmann::json& j) { return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()); }
+
+}  // namespace
+
+RecordedRun prepareResume(const std::string& directory) {
+  const std::string path = directory + "/trajectories.csv";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::size_t header_end = text.find('\n');
+  if (header_end == std::string::npos || text.rfind("step,time,id,status", 0) != 0)
+    throw std::runtime_error(path + ": not a swirl trajectories.csv");
+  text.resize(text.rfind('\n') + 1);  // a half-written last line goes
+
+  // Where each step's rows begin, and how many there are.
+  struct StepRows {
+    std::size_t begin = 0;
+    int rows = 0;
+  };
+  std::vector<std::pair<long, StepRows>> steps;
+  for (std::size_t at = header_end + 1; at < text.size();) {
+    const std::size_t end = text.find('\n', at);
+    const long step = std::strtol(text.c_str() + at, nullptr, 10);
+    if (steps.empty() || steps.back().first != step) steps.push_back({step, {at, 0}});
+    ++steps.back().second.rows;
+    at = end + 1;
+  }
+  if (steps.empty()) throw std::runtime_error(path + ": no step was recorded; start the run again");
+  // The last step may have been cut between its rows: then resume at the one before.
+  std::size_t last = steps.size() - 1;
+  if (last > 0 && steps[last].second.rows < steps[last - 1].second.rows) --last;
+
+  RecordedRun run;
+  run.step = steps[last].first;
+  std::ifstream sj(directory + "/summary.json");
+  if (!sj) throw std::runtime_error(directory + "/summary.json: cannot be read");
+  const nlohmann::json summary = nlohmann::json::parse(sj, nullptr, false);
+  if (summary.is_discarded()) throw std::runtime_error(directory + "/summary.json: not valid JSON");
+  std::map<int, nlohmann::json> by_id;
+  for (const auto& a : summary.at("agents")) by_id[a.at("id").get<int>()] = a;
+  auto number = [](const nlohmann::json& j, const char* key, double otherwise) {
+    return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : otherwise;
+  };
+  run.min_separation = number(summary, "min_separation", std::numeric_limits<double>::infinity());
+  run.min_obstacle_clearance = number(summary, "min_obstacle_clearance", std::numeric_limits<double>::infinity());
+  run.overlaps = static_cast<long>(number(summary, "overlaps", 0));
+  run.obstacle_overlaps = static_cast<long>(number(summary, "obstacle_overlaps", 0));
+
+  // The rows of the resume step: step,time,id,status,x,y,z,...
+  const std::size_t begin = steps[last].second.begin;
+  std::size_t at = begin;
+  for (int r = 0; r < steps[last].second.rows; ++r) {
+    const std::size_t end = text.find('\n', at);
+    std::vector<std::string> cells;
+    std::size_t from = at;
+    for (int c = 0; c < 7; ++c) {
+      const std::size_t comma = text.find(',', from);
+      cells.push_back(text.substr(from, comma - from));
+      from = comma + 1;
+    }
+    at = end + 1;
+    RecordedAgent a;
+    run.time = std::stod(cells[1]);
+    a.id = std::stoi(cells[2]);
+    a.status = statusNamed(cells[3]);
+    a.position = Vec3(std::stod(cells[4]), std::stod(cells[5]), std::stod(cells[6]));
+    const auto it = by_id.find(a.id);
+    if (it == by_id.end()) throw std::runtime_error(directory + "/summary.json: agent " + std::to_string(a.id) + " is missing");
+    const nlohmann::json& j = it->second;
+    a.radius = j.at("radius").get<double>();
+    a.sensing_range = j.at("sensing_range").get<double>();
+    a.target_radius = j.at("target_radius").get<double>();
+    a.start = vec(j.at("start"));
+    a.goal = vec(j.at("goal"));
+    a.finish_direction = vec(j.at("finish_direction"));
+    a.arrival_time = number(j, "arrival_time", std::numeric_limits<double>::quiet_NaN());
+    a.path_length = number(j, "path_length", 0.0);
+    a.max_curvature = number(j, "max_curvature", 0.0);
+    run.agents.push_back(a);
+  }
+  // The agents with no row at that step (left, rejected, removed) are kept as the summary has them.
+  for (const auto& [id, j] : by_id) {
+    if (std::any_of(run.agents.begin(), run.agents.end(), [&](const RecordedAgent& a) { return a.id == id; })) continue;
+    RecordedAgent a;
+    a.id = id;
+    a.status = statusNamed(j.at("status").get<std::string>());
+    a.position = vec(j.at("final_position"));
+    a.radius = j.at("radius").get<double>();
+    a.sensing_range = j.at("sensing_range").get<double>();
+    a.target_radius = j.at("target_radius").get<double>();
+    a.start = vec(j.at("start"));
+    a.goal = vec(j.at("goal"));
+    a.finish_direction = vec(j.at("finish_direction"));
+    a.arrival_time = number(j, "arrival_time", std::numeric_limits<double>::quiet_NaN());
+    a.path_length = number(j, "path_length", 0.0);
+    a.max_curvature = number(j, "max_curvature", 0.0);
+    a.in_workspace = false;
+    run.agents.push_back(a);
+  }
+  // Cut the file back to just before the resume step: the resumed world records it again.
+  std::filesystem::resize_file(path, begin);
+  return run;
 }
 
 }  // namespace swirl

@@ -193,6 +193,33 @@ void WorldModel::updateStatuses() {
   }
 }
 
+int WorldModel::restoreAgent(const AgentParams& params, const Vec3& position, AgentStatus status, bool frozen,
+                             double arrival_time, double path_length, double max_curvature) {
+  AgentRecord rec;
+  rec.params = params;
+  rec.position = position;
+  rec.status = status;
+  rec.frozen = frozen;
+  rec.arrival_time = arrival_time;
+  rec.path_length = path_length;
+  rec.max_curvature = max_curvature;
+  rec.best_distance = distanceToGoal(rec);
+  rec.best_time = time_;
+  agents_.push_back(rec);
+  emit(params.id, "restore", toString(status));
+  return static_cast<int>(agents_.size() - 1);
+}
+
+void WorldModel::resumeAt(long step, double time, double min_separation, long overlaps,
+                          double min_obstacle_clearance, long obstacle_overlaps) {
+  step_ = step;
+  time_ = time;
+  min_separation_ = min_separation;
+  overlaps_ = overlaps;
+  min_obstacle_clearance_ = min_obstacle_clearance;
+  obstacle_overlaps_ = obstacle_overlaps;
+}
+
 void WorldModel::markFailed(int slot, bool freeze, const std::string& detail) {
   AgentRecord& a = agents_.at(slot);
   a.status = AgentStatus::Failed;

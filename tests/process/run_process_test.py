@@ -4,6 +4,7 @@
 Usage: run_process_test.py TEST --bin BUILD_DIR --root SOURCE_DIR --domain N --work DIR
 """
 import argparse
+import csv
 import math
 import os
 import re
@@ -284,6 +285,51 @@ def test_world_killed(args, work):
     check(len(s["agents"]) == 8, "and names every agent")
 
 
+def test_world_resumed(args, work):
+    """kill -9 the world mid-run, then `swirl_world --resume RUN_DIR`: the agents notice, hold still and wait; the
+    world resumes from its last recorded step; the agents rejoin, and the run completes as one record."""
+    out = os.path.join(work, "run")
+    with Processes(args.bin, args.domain, work) as ps:
+        world, agents = circle8_until(args, ps, out, 3.0)
+        if world is None:
+            return
+        os.killpg(world.pid, signal.SIGKILL)
+        world.wait()
+        killed_at = sim_time(out)
+        check(wait_for(lambda: all("the world is silent" in ps.log_of(a) for a in agents.values()), 15,
+                       "the agents to notice"), "every agent noticed that the world is gone, and waits")
+        check(all(a.poll() is None for a in agents.values()), "every agent is still running")
+        resumed = ps.start("world-resumed", [os.path.join(args.bin, "world", "swirl_world"), "--resume", out,
+                                             "--domain", str(args.domain)])
+        check(exited(resumed, 180) and resumed.returncode == 0, f"the resumed world finished ({resumed.returncode})")
+        for i, a in agents.items():
+            check(exited(a, 20) and a.returncode == 0, f"agent {i} exited {a.returncode}")
+        check(all("the world is back" in ps.log_of(a) for a in agents.values()), "every agent saw the world come back")
+    s = summary(out)
+    check(s["complete"] is True, "the summary is complete")
+    everyone_arrived(s)
+    ev = events(out)
+    resume = [e for e in ev if e["event"] == "resume"]
+    check(len(resume) == 1 and abs(float(resume[0]["time"]) - killed_at) < 0.05,
+          f"one resume, where the record ended (t = {killed_at:.2f} s): {[e['time'] for e in resume]}")
+    seen, steps = set(), {}
+    duplicates = 0
+    with open(os.path.join(out, "trajectories.csv")) as f:
+        for r in csv.DictReader(f):
+            key = (int(r["step"]), int(r["id"]))
+            duplicates += key in seen
+            seen.add(key)
+            steps.setdefault(key[1], []).append((key[0], float(r["x"]), float(r["y"])))
+    check(duplicates == 0, f"no step is recorded twice ({duplicates})")
+    gaps, jump = 0, 0.0
+    for i, rows in steps.items():
+        rows.sort()
+        gaps += sum(1 for a, b in zip(rows, rows[1:]) if b[0] != a[0] + 1)
+        jump = max(jump, max(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(rows, rows[1:])))
+    check(gaps == 0, f"every agent's steps follow each other without a gap ({gaps} gaps)")
+    check(jump < 0.05, f"no agent jumps across the resume: largest move in one step {jump:.4f} m")
+
+
 def test_add(args, work):
     out = os.path.join(work, "run")
     proc = launch(args.root, args.bin, args.domain, scenario(args, "circle-8"), out, "--add", "20:-10,-10:10,10@3",
@@ -421,6 +467,7 @@ TESTS = {
     "add-mid-run": test_add,
     "agent-leaves": test_leave,
     "world-killed": test_world_killed,
+    "world-resumed": test_world_resumed,
     "agent-before-world": test_agent_first,
     "overlapping-start-rejected": lambda a, w: test_rejections(a, w, False),
     "duplicate-id-refused": lambda a, w: test_rejections(a, w, True),

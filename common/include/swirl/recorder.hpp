@@ -10,10 +10,35 @@
 
 namespace swirl {
 
+/// One agent as a run directory left it, for swirl_world --resume.
+struct RecordedAgent {
+  int id = 0;
+  AgentStatus status = AgentStatus::Active;
+  Vec3 position = Vec3::Zero();  ///< at the resume step [m]
+  double radius = 1.0, sensing_range = 1.0, target_radius = 2.0;  ///< [m]
+  Vec3 start = Vec3::Zero(), goal = Vec3::Zero(), finish_direction = Vec3::Zero();
+  double arrival_time = 0.0, path_length = 0.0, max_curvature = 0.0;  ///< from summary.json (up to 1 s old)
+  bool in_workspace = true;  ///< false: it had left, was rejected or removed before the resume step
+};
+
+/// Where a killed run resumes: its last complete step (recorded again by the resumed world) and the agents there.
+struct RecordedRun {
+  long step = 0;
+  double time = 0.0;  ///< [s]
+  std::vector<RecordedAgent> agents;
+  double min_separation = 0.0, min_obstacle_clearance = 0.0;
+  long overlaps = 0, obstacle_overlaps = 0;
+};
+
+/// Reads a run directory left by a killed world and cuts trajectories.csv back to just before its last complete
+/// step, which the resumed world records again. Throws std::runtime_error naming the file when it cannot.
+RecordedRun prepareResume(const std::string& directory);
+
 class RunRecorder : public StepObserver {
  public:
-  /// Creates `directory` if needed and opens its files; throws std::runtime_error naming the path.
-  explicit RunRecorder(const std::string& directory);
+  /// Creates `directory` if needed and opens its files (appends to them when `append`, for --resume); throws
+  /// std::runtime_error naming the path.
+  explicit RunRecorder(const std::string& directory, bool append = false);
   ~RunRecorder() override;
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;

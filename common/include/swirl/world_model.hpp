@@ -70,6 +70,15 @@ class WorldModel {
   /// updates contacts, statuses and measures, and time.
   void step(const std::vector<Vec3>& velocity_by_slot, double dt);
 
+  /// Puts back an agent as a resumed run recorded it: at `position`, with its status and measures, and without the
+  /// admission checks (it was admitted before). Returns its slot.
+  /// `frozen`: a failed body left in place.
+  int restoreAgent(const AgentParams& params, const Vec3& position, AgentStatus status, bool frozen,
+                   double arrival_time, double path_length, double max_curvature);
+  /// Continues a run from a recorded step: the step index, the time and the run's measures so far.
+  void resumeAt(long step, double time, double min_separation, long overlaps, double min_obstacle_clearance,
+                long obstacle_overlaps);
+
   /// Marks an agent failed (kept as a frozen body when `freeze`) or gone; records the event.
   void markFailed(int slot, bool freeze, const std::string& detail);
   void markLeft(int slot, const std::string& detail);
