@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -59,6 +60,11 @@ int main(int argc, char** argv) {
                 << "give neither a scenario nor --out\n";
       return 2;
     }
+    for (const char* file : {"scenario.yaml", "trajectories.csv", "summary.json"})
+      if (!std::filesystem::exists(resume + "/" + file)) {
+        std::cerr << "error: --resume " << resume << ": not a run directory (no " << file << ")\n";
+        return 2;
+      }
     o.resume = true;
     o.out_dir = resume;
     o.scenario_path = resume + "/scenario.yaml";

@@ -144,7 +144,12 @@ class World {
   /// (their announcements are transient-local, so the new world reads them); failed bodies and the agents that
   /// had gone are put back at once.
   void resumeFromRecord() {
-    const RecordedRun run = prepareResume(options_.out_dir);
+    RecordedRun run;
+    try {
+      run = prepareResume(options_.out_dir);
+    } catch (const std::runtime_error& e) {  // a directory that is not a killed run: bad input
+      throw ScenarioError(options_.out_dir, 0, "--resume", options_.out_dir, e.what());
+    }
     world_.resumeAt(run.step, run.time, run.min_separation, run.overlaps, run.min_obstacle_clearance,
                     run.obstacle_overlaps);
     world_.note(-1, "resume", "from step " + std::to_string(run.step) + " at t = " + std::to_string(run.time) + " s");

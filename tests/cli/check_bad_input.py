@@ -65,6 +65,10 @@ def main():
         ("scenario-harmonic-grid-too-big", [args.scenario, "generate", "rooms", "--agents", "3000", "--cells", "64"],
          ["prf.cell", "4e6"]),
         ("scenario-check-bad-file", [args.scenario, "check", bad], [":7:", "agents[1].delta", "-1"]),
+        ("world-resume-and-scenario", [args.world, good, "--resume", args.work], ["--resume", "neither"]),
+        ("world-resume-nowhere", [args.world, "--resume", os.path.join(args.work, "nowhere")], ["--resume", "nowhere"]),
+        ("world-resume-not-a-run", [args.world, "--resume", args.work], ["--resume", "not a run directory"]),
+        ("world-no-out", [args.world, good], ["--out"]),
         ("world-bad-domain", [args.world, good, "--out", os.path.join(args.work, "w3"), "--domain", "999"], ["--domain", "999"]),
     ]
     for name, cmd, expected in process_cases:
