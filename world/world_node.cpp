@@ -329,9 +329,15 @@ class World {
     }
   }
 
+  /// Forgets an agent that failed or left: its sensing writer and its admission writer go (a process that comes
+  /// back with the same id announces again and gets new ones).
   void drop(std::map<int, Link>::iterator it) {
     sent_.erase(it->first);
     node_.destroy(it->second.sensing);
+    if (auto a = admission_writers_.find(it->first); a != admission_writers_.end()) {
+      node_.destroy(a->second);
+      admission_writers_.erase(a);
+    }
     links_.erase(it);
   }
 

@@ -120,6 +120,11 @@ void limits(Qos& qos, int depth) {
   qos.resource_limits().max_instances = 10000;
   qos.resource_limits().max_samples_per_instance = depth;
   qos.resource_limits().max_samples = 10000 * depth;
+  // Preallocate only what one instance needs: Fast DDS preallocates allocated_samples (default 100) payloads of
+  // the type's largest size, and a sensing sample can be 217 KB: that was about 6 MiB per joining agent in the
+  // world (found by scripts/soak). The history grows on demand beyond this.
+  qos.resource_limits().allocated_samples = depth;
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
 }
 
 }  // namespace
