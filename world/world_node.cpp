@@ -338,6 +338,8 @@ class World {
       node_.destroy(a->second);
       admission_writers_.erase(a);
     }
+    node_.destroyTopic(wire::sensingTopic(it->first));
+    node_.destroyTopic(wire::admissionTopic(it->first));
     links_.erase(it);
   }
 

@@ -102,6 +102,14 @@ dds::DataReader* Node::reader(dds::Topic* topic, const dds::DataReaderQos& qos, 
   return r;
 }
 
+bool Node::destroyTopic(const std::string& name) {
+  auto it = topics_.find(name);
+  if (it == topics_.end()) return true;
+  if (participant_->delete_topic(it->second) != ReturnCode_t::RETCODE_OK) return false;
+  topics_.erase(it);
+  return true;
+}
+
 void Node::destroy(dds::DataWriter* writer) {
   if (writer) publisher_->delete_datawriter(writer);
 }

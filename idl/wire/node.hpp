@@ -97,6 +97,8 @@ class Node {
 
   dds::DataWriter* writer(dds::Topic* topic, const dds::DataWriterQos& qos);
   dds::DataReader* reader(dds::Topic* topic, const dds::DataReaderQos& qos, dds::DataReaderListener* listener);
+  /// Deletes a topic made by topic(), once no endpoint of this node uses it; false while one does.
+  bool destroyTopic(const std::string& name);
   void destroy(dds::DataWriter* writer);
   void destroy(dds::DataReader* reader);
 
