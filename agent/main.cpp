@@ -60,15 +60,26 @@ Vec3 parseVector(const std::string& flag, const std::string& text, int dimension
   return out;
 }
 
+swirl::wire::NodeOptions nodeOptions(int domain, int id, double lease, const std::string& secure) {
+  swirl::wire::NodeOptions n{domain, "swirl_agent_" + std::to_string(id), lease};
+  if (!secure.empty()) {  // my identity, and my own partition for what I write (docs/security.md)
+    n.security_dir = secure;
+    n.identity = swirl::wire::agentIdentity(id);
+    n.publish_partition = swirl::wire::agentIdentity(id);
+  }
+  return n;
+}
+
 class Agent {
  public:
-  Agent(const swirl::AgentParams& params, const swirl::Scenario& scenario, int domain, double lease, bool quiet)
+  Agent(const swirl::AgentParams& params, const swirl::Scenario& scenario, int domain, double lease, bool quiet,
+        const std::string& secure)
       : params_(params),
         quiet_(quiet),
         incarnation_(std::random_device{}() * 4294967296ULL + std::random_device{}()),
         admission_listener_(wakeup_),
         sensing_listener_(wakeup_),
-        node_({domain, "swirl_agent_" + std::to_string(params.id), lease}) {
+        node_(nodeOptions(domain, params.id, lease, secure)) {
     announce_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AnnouncementPubSubType>());
     admission_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AdmissionPubSubType>());
     sensing_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::SensingSamplePubSubType>());
@@ -238,6 +249,9 @@ int main(int argc, char** argv) {
   app.add_flag("--non-cooperative", non_cooperative, "ignore the CRF (a malfunctioning agent)");
   app.add_flag("--no-circulation", no_circulation, "no tangential CRF");
   app.add_flag("--quiet,-q", quiet, "print nothing but errors");
+  std::string secure;
+  app.add_option("--secure", secure, "DDS Security with the files of scripts/make-security in this folder")
+      ->check(CLI::ExistingDirectory);
 
   swirl::AgentParams p;
   swirl::Scenario scenario;  // without --scenario: the default workspace, no obstacles
@@ -298,7 +312,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   try {
-    Agent agent(p, scenario, domain, lease, quiet);
+    Agent agent(p, scenario, domain, lease, quiet, secure);
     const int code = agent.run();
     // Leave without tearing the participant down (see world/world_main.cpp): the world already knows, from our
     // leave or from the end of the run, and notices the rest through our lease.

@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--http", o.http_port, "serve the live view on http://127.0.0.1:PORT/ (0: off)")
       ->check(CLI::Range(0, 65535));
   app.add_option("--http-bind", o.http_bind, "the address the live view listens on (0.0.0.0: every interface)");
+  app.add_option("--secure", o.secure, "DDS Security with the files of scripts/make-security in this folder")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--step-times", o.step_times, "write each step's wall time [s] to this CSV file (benchmarks)");
   app.add_flag("--quiet,-q", o.quiet, "print nothing but errors");
   if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;

@@ -48,6 +48,16 @@ struct Link {
   bool has_latest = false;
 };
 
+wire::NodeOptions nodeOptions(const WorldOptions& o) {
+  wire::NodeOptions n{o.domain, "swirl_world", o.liveliness_lease};
+  if (!o.secure.empty()) {  // agents write in their own partitions agent_<id> (docs/security.md)
+    n.security_dir = o.secure;
+    n.identity = "world";
+    n.subscribe_partition = "agent_*";
+  }
+  return n;
+}
+
 class World {
  public:
   World(const WorldOptions& o, const std::atomic<bool>& stop)
@@ -59,7 +69,7 @@ class World {
         recorder_(o.out_dir, o.resume),
         announce_listener_(wakeup_),
         command_listener_(wakeup_),
-        node_({o.domain, "swirl_world", o.liveliness_lease}) {
+        node_(nodeOptions(o)) {
     for (const std::string& w : scenario_.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (o.resume) {
       resumeFromRecord();

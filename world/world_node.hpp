@@ -25,6 +25,7 @@ struct WorldOptions {
   double ros2_rate = 20.0;       ///< at most this many mirror updates per wall-clock second [Hz]
   int http_port = 0;             ///< > 0: serve the live view on http://http_bind:http_port/
   std::string http_bind = "127.0.0.1";
+  std::string secure;            ///< DDS Security: the folder of scripts/make-security (docs/security.md); empty: off
   std::string step_times;       ///< if set, each step's wall time is appended here as "step,seconds"
   bool quiet = false;
 };

@@ -1,10 +1,12 @@
 #include "wire/node.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
@@ -60,10 +62,39 @@ Node::Node(const NodeOptions& options) : options_(options) {
   qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(options.liveliness_lease);
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       eprosima::fastrtps::Duration_t(options.liveliness_lease / 4.0);
+  if (!options.security_dir.empty()) {
+    // PKI-DH authentication, access control by the signed governance and permissions, AES-GCM encryption.
+    const std::string dir = "file://" + std::filesystem::absolute(options.security_dir).string() + "/";
+    for (const char* file : {"ca.pem", "governance.p7s"})
+      if (!std::filesystem::exists(options.security_dir + "/" + file))
+        throw std::runtime_error("--secure " + options.security_dir + ": no " + file + " (run scripts/make-security)");
+    for (const std::string file : {options.identity + ".pem", options.identity + ".key", "permissions_" + options.identity + ".p7s"})
+      if (!std::filesystem::exists(options.security_dir + "/" + file))
+        throw std::runtime_error("--secure " + options.security_dir + ": no " + file + " for identity '" +
+                                 options.identity + "' (run scripts/make-security with its id)");
+    auto& p = qos.properties().properties();
+    p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", dir + "ca.pem");
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", dir + options.identity + ".pem");
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", dir + options.identity + ".key");
+    p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", dir + "ca.pem");
+    p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", dir + "governance.p7s");
+    p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", dir + "permissions_" + options.identity + ".p7s");
+    p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  }
   participant_ = factory->create_participant(options.domain, qos);
-  if (!participant_) throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain));
-  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!participant_) eprosima::fastdds::dds::Log::Flush();  // Fast DDS logs why, asynchronously
+  if (!participant_)
+    throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain) +
+                             (options.security_dir.empty() ? "" : " with the identity '" + options.identity + "' of " +
+                                                                      options.security_dir + " (see Fast DDS's log)"));
+  dds::PublisherQos pub = dds::PUBLISHER_QOS_DEFAULT;
+  if (!options.publish_partition.empty()) pub.partition().push_back(options.publish_partition.c_str());
+  dds::SubscriberQos sub = dds::SUBSCRIBER_QOS_DEFAULT;
+  if (!options.subscribe_partition.empty()) sub.partition().push_back(options.subscribe_partition.c_str());
+  publisher_ = participant_->create_publisher(pub);
+  subscriber_ = participant_->create_subscriber(sub);
   if (!publisher_ || !subscriber_) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);

@@ -34,7 +34,16 @@ struct NodeOptions {
   std::string name = "swirl";
   double liveliness_lease = 1.0;  ///< participant lease and command writers' liveliness lease [s]: a killed
                                   ///< process is noticed about this long after it dies
+  /// DDS Security (docs/security.md): the folder of scripts/make-security, and this participant's identity in it
+  /// (world, agent_<id>, observer). Empty: no security.
+  std::string security_dir;
+  std::string identity;
+  std::string publish_partition;    ///< the publisher's partition (secure agents: agent_<id>); empty: none
+  std::string subscribe_partition;  ///< the subscriber's partition (the secure world: agent_*); empty: none
 };
+
+/// The usual identity and partitions of a secure swirl participant (docs/security.md).
+inline std::string agentIdentity(int id) { return "agent_" + std::to_string(id); }
 
 /// Wakes the main thread. Listeners only signal it; no controller code runs on a DDS thread.
 class Wakeup {

@@ -414,6 +414,45 @@ def test_rogue(args, work):
     everyone_arrived(s)
 
 
+def test_secure(args, work):
+    """DDS Security: a secure run of Case 5 completes; a participant without an identity receives nothing and
+    cannot inject; agent 3's identity may not write in agent 5's partition, and its commands for id 5 are
+    refused."""
+    sec = os.path.join(work, "sec")
+    subprocess.run([os.path.join(args.root, "scripts", "make-security"), sec, "1-8"], check=True, timeout=120,
+                   capture_output=True)
+    out = os.path.join(work, "run")
+    name = scenario(args, "case5-lanes")
+    rogue = os.path.join(args.bin, "tests", "swirl_rogue")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out, "--secure", sec)
+        for i in range(1, 9):
+            ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i), "--secure", sec)
+        if not wait_for(lambda: sim_time(out) >= 0.5, 60, "the secure run to start"):
+            return
+        stranger = ps.start("stranger", [rogue, "--domain", str(args.domain), "--victim", "3", "--duration", "3"])
+        check(exited(stranger, 30), "the participant without an identity ran")
+        log = ps.log_of(stranger)
+        check("received 0 world states" in log and "matched 0 reader(s)" in log,
+              f"without an identity it receives nothing and reaches no reader: '{log.strip()[-120:]}'")
+        cross = ps.start("agent3-as-5", [rogue, "--domain", str(args.domain), "--secure", sec, "--identity", "agent_3",
+                                         "--partition", "agent_5", "--victim", "5", "--duration", "1"])
+        check(exited(cross, 30) and cross.returncode == 3 and "refused" in ps.log_of(cross),
+              f"agent 3's identity may not write commands in agent 5's partition (exit {cross.returncode}): "
+              f"'{ps.log_of(cross).strip()[-160:]}'")
+        forged = ps.start("agent3-forges-5", [rogue, "--domain", str(args.domain), "--secure", sec, "--identity",
+                                              "agent_3", "--partition", "agent_3", "--victim", "5", "--unknown", "777",
+                                              "--duration", "3"])
+        check(exited(forged, 30) and forged.returncode == 0, f"agent 3's identity in its own partition ran ({forged.returncode})")
+        check(exited(world, 180) and world.returncode == 0, f"the secure world finished ({world.returncode})")
+    rejected = [e for e in events(out) if e["event"] == "command_rejected"]
+    check(any(e["id"] == "5" and "another process than the admitted agent 5" in e["detail"] for e in rejected),
+          "agent 3's commands for id 5 were refused as another process's")
+    check(not any("999" in e["detail"] for e in rejected),
+          "nothing of the participant without an identity reached the world (no command for id 999 was even seen)")
+    everyone_arrived(summary(out))
+
+
 def test_realtime(args, work):
     out = os.path.join(work, "run")
     proc = launch(args.root, args.bin, args.domain, scenario(args, "case1-swap"), out,
@@ -473,6 +512,7 @@ TESTS = {
     "duplicate-id-refused": lambda a, w: test_rejections(a, w, True),
     "rogue-commands": test_rogue,
     "agent-frozen": test_freeze,
+    "secure-case5": test_secure,
     "agents-killed": test_kills,
     "lossy-10": lambda a, w: test_lossy(a, w, 10),
     "lossy-30": lambda a, w: test_lossy(a, w, 30),

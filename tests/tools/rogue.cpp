@@ -1,9 +1,14 @@
 // swirl_rogue: a hostile participant for tests. It publishes on swirl/command, for --duration seconds, commands
 // with NaN, Inf and absurd velocities, commands for an unknown id, and commands for a real agent's id from
 // another process. The world must refuse and log each kind, and carry on.
+// With --secure it joins a secure domain with an identity and a partition of scripts/make-security; it also
+// counts the world states it receives and the readers its writer matched, and prints both at the end.
+// Exit: 0, 1 when its writes did not go out (plain mode), 3 when it may not even make its writer.
 
 #include "wire/adapter.hpp"
 #include "wire/node.hpp"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -22,12 +27,38 @@ int main(int argc, char** argv) {
   app.add_option("--victim", victim, "a real agent id to impersonate and to send broken values for");
   app.add_option("--unknown", unknown, "an id no agent has");
   app.add_option("--duration", duration, "[s]")->check(CLI::PositiveNumber);
+  std::string secure, identity, partition;
+  app.add_option("--secure", secure, "join a secure domain with the files of scripts/make-security");
+  app.add_option("--identity", identity, "with --secure: the identity to use (e.g. agent_3)");
+  app.add_option("--partition", partition, "the publisher's partition (e.g. agent_5)");
   CLI11_PARSE(app, argc, argv);
 
   namespace dds = swirl::wire::dds;
-  swirl::wire::Node node({domain, "swirl_rogue", 1.0});
+  swirl::wire::NodeOptions options{domain, "swirl_rogue", 1.0};
+  options.security_dir = secure;
+  options.identity = identity;
+  options.publish_partition = partition;
+  swirl::wire::Node node(options);
   dds::TypeSupport type(new swirl::msg::CommandSamplePubSubType());
-  dds::DataWriter* w = node.writer(node.topic(swirl::wire::kCommandTopic, type), node.commandWriterQos());
+  dds::DataWriter* w = nullptr;
+  try {
+    w = node.writer(node.topic(swirl::wire::kCommandTopic, type), node.commandWriterQos());
+  } catch (const std::exception& e) {
+    std::printf("swirl_rogue: refused: %s\n", e.what());
+    std::fflush(stdout);
+    std::_Exit(3);
+  }
+  // What it can see of the run: the world's state, which every participant of the domain could read.
+  swirl::wire::Wakeup wakeup;
+  swirl::wire::SignallingListener listener(wakeup);
+  dds::TypeSupport state_type(new swirl::msg::WorldStatePubSubType());
+  dds::DataReader* states = nullptr;
+  try {
+    states = node.reader(node.topic(swirl::wire::kWorldStateTopic, state_type), node.stateReaderQos(false, 1), &listener);
+  } catch (const std::exception& e) {  // a secure identity without the right to read it
+    std::printf("swirl_rogue: may not read the world state: %s\n", e.what());
+  }
+  long received = 0;
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
@@ -56,7 +87,16 @@ int main(int argc, char** argv) {
     send(backwards);  // steps running backwards from the largest
     ++step;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    swirl::msg::WorldState st;
+    dds::SampleInfo info;
+    while (states && states->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK) received += info.valid_data;
   }
+  dds::PublicationMatchedStatus matched;
+  w->get_publication_matched_status(matched);
+  std::printf("swirl_rogue: received %ld world states; its command writer matched %d reader(s)\n", received,
+              matched.total_count);
+  std::fflush(stdout);
+  if (!secure.empty() || matched.total_count == 0) std::_Exit(0);  // the test judges what got through
   if (failed_writes > 0) {  // the test would then prove nothing: say so
     std::fprintf(stderr, "swirl_rogue: fail: %ld of its writes did not go out\n", failed_writes);
     return 1;
