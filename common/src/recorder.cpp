@@ -152,6 +152,23 @@ AgentStatus statusNamed(const std::string& name) {
 
 Vec3 vec(const nlohmann::json& j) { return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()); }
 
+double number(const nlohmann::json& j, const char* key, double otherwise) {
+  return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : otherwise;
+}
+
+/// An agent's geometry and measures, as summary.json has them.
+void fillFromSummary(RecordedAgent& a, const nlohmann::json& j) {
+  a.radius = j.at("radius").get<double>();
+  a.sensing_range = j.at("sensing_range").get<double>();
+  a.target_radius = j.at("target_radius").get<double>();
+  a.start = vec(j.at("start"));
+  a.goal = vec(j.at("goal"));
+  a.finish_direction = vec(j.at("finish_direction"));
+  a.arrival_time = number(j, "arrival_time", std::numeric_limits<double>::quiet_NaN());
+  a.path_length = number(j, "path_length", 0.0);
+  a.max_curvature = number(j, "max_curvature", 0.0);
+}
+
 }  // namespace
 
 RecordedRun prepareResume(const std::string& directory) {
@@ -191,9 +208,6 @@ RecordedRun prepareResume(const std::string& directory) {
   if (summary.is_discarded()) throw std::runtime_error(directory + "/summary.json: not valid JSON");
   std::map<int, nlohmann::json> by_id;
   for (const auto& a : summary.at("agents")) by_id[a.at("id").get<int>()] = a;
-  auto number = [](const nlohmann::json& j, const char* key, double otherwise) {
-    return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : otherwise;
-  };
   run.min_separation = number(summary, "min_separation", std::numeric_limits<double>::infinity());
   run.min_obstacle_clearance = number(summary, "min_obstacle_clearance", std::numeric_limits<double>::infinity());
   run.overlaps = static_cast<long>(number(summary, "overlaps", 0));
@@ -220,15 +234,7 @@ RecordedRun prepareResume(const std::string& directory) {
     const auto it = by_id.find(a.id);
     if (it == by_id.end()) throw std::runtime_error(directory + "/summary.json: agent " + std::to_string(a.id) + " is missing");
     const nlohmann::json& j = it->second;
-    a.radius = j.at("radius").get<double>();
-    a.sensing_range = j.at("sensing_range").get<double>();
-    a.target_radius = j.at("target_radius").get<double>();
-    a.start = vec(j.at("start"));
-    a.goal = vec(j.at("goal"));
-    a.finish_direction = vec(j.at("finish_direction"));
-    a.arrival_time = number(j, "arrival_time", std::numeric_limits<double>::quiet_NaN());
-    a.path_length = number(j, "path_length", 0.0);
-    a.max_curvature = number(j, "max_curvature", 0.0);
+    fillFromSummary(a, j);
     run.agents.push_back(a);
   }
   // The agents with no row at that step (left, rejected, removed) are kept as the summary has them.
@@ -238,15 +244,7 @@ RecordedRun prepareResume(const std::string& directory) {
     a.id = id;
     a.status = statusNamed(j.at("status").get<std::string>());
     a.position = vec(j.at("final_position"));
-    a.radius = j.at("radius").get<double>();
-    a.sensing_range = j.at("sensing_range").get<double>();
-    a.target_radius = j.at("target_radius").get<double>();
-    a.start = vec(j.at("start"));
-    a.goal = vec(j.at("goal"));
-    a.finish_direction = vec(j.at("finish_direction"));
-    a.arrival_time = number(j, "arrival_time", std::numeric_limits<double>::quiet_NaN());
-    a.path_length = number(j, "path_length", 0.0);
-    a.max_curvature = number(j, "max_curvature", 0.0);
+    fillFromSummary(a, j);
     a.in_workspace = false;
     run.agents.push_back(a);
   }
