@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   generate->add_option("--passage-scale", g.passage_scale,
                        "corridors, doors and maze cells as a multiple of the width eq. 23 needs (< 1 breaks it)")
       ->check(swirl::cli::positive());
+  generate->add_option("--dt", g.dt, "run.dt [s] (default: the scene's own)")->check(swirl::cli::positive());
   generate->add_option("--name", g.name, "scenario name");
   generate->add_option("--out,-o", out, "file to write (default: standard output)");
 

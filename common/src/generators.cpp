@@ -380,7 +380,10 @@ std::string generateScenario(const GeneratorOptions& o) {
   static const std::map<std::string, std::function<Scene(const GeneratorOptions&, std::mt19937&)>> make{
       {"circle", circle}, {"swaps", swaps}, {"crossing", crossing}, {"corridor", corridor},
       {"lanes", lanes},   {"maze", maze},   {"rooms", rooms}};
-  return emit(o, make.at(o.kind)(o, rng));
+  if (o.dt < 0.0 || !std::isfinite(o.dt)) throw GeneratorError("dt: must be > 0 (got " + std::to_string(o.dt) + ")");
+  Scene scene = make.at(o.kind)(o, rng);
+  if (o.dt > 0.0) scene.dt = o.dt;
+  return emit(o, scene);
 }
 
 }  // namespace swirl

@@ -205,19 +205,21 @@ def test_lossy(args, work, percent):
         sh("ip", "netns", "del", ns)
 
 
-def test_kills(args, work, agents=16, kills=4, seed=7):
+def test_kills(args, work, agents=50, kills=10, seed=7):
     """kill -9 `kills` of `agents` agent processes at seeded random times: the world keeps stepping, each dead
-    agent is noticed, and every survivor arrives or is reported deadlocked with the reason. Nothing hangs."""
+    agent is noticed, and every survivor arrives or is reported deadlocked with the reason. Nothing hangs.
+    51 processes share two cores here, so the step is 0.05 s and the lease 3 s (on both sides: the QoS must
+    match), which keeps a starved but living agent from being taken for dead."""
     import random
     scene = os.path.join(work, "swaps.yaml")
     subprocess.run([os.path.join(args.bin, "world", "swirl_scenario"), "generate", "swaps", "--agents", str(agents),
-                    "--seed", "3", "-o", scene], check=True, timeout=60, capture_output=True)
+                    "--seed", "3", "--dt", "0.05", "-o", scene], check=True, timeout=60, capture_output=True)
     rng = random.Random(seed)
     victims = sorted(rng.sample(range(1, agents + 1), kills))
     times = {v: round(rng.uniform(1.0, 6.0), 2) for v in victims}
     out = os.path.join(work, "run")
     proc = launch(args.root, args.bin, args.domain, scene, out, *[f"--kill={v}@{t}" for v, t in times.items()],
-                  timeout=280)
+                  "--world-arg=--liveliness=3", "--agent-arg=--liveliness=3", timeout=280)
     check(proc.returncode == 0, f"the run completed (launcher exit {proc.returncode}); killed {times}")
     s = summary(out)
     st = statuses(s)

@@ -17,6 +17,7 @@ struct GeneratorOptions {
   double delta = 0.8;           ///< interaction shell width, also the sensing range [m]
   int cells = 4;                ///< maze: cells per side; rooms: rooms per side
   double passage_scale = 1.2;   ///< corridor, doors and maze cells: width / (2 (rho'_1 + rho'_2)); < 1 breaks eq. 23
+  double dt = 0.0;              ///< > 0: run.dt [s]; 0: the scene's own (0.01 s, finer for lanes)
   std::string name;             ///< scenario name; default "<kind>-<agents>-seed<seed>"
 };
 
