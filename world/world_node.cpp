@@ -450,14 +450,9 @@ class World {
     }
   }
 
-  // ---- the ROS 2 mirror ----------------------------------------------------------------------------------
-  /// Publishes the present bodies as a PoseArray and a MarkerArray, at most ros2_rate times a second (always
-  /// when `last`).
-  void mirror(const std::vector<Command>& commands, bool last) {
-    if (!poses_writer_) return;
-    const Clock::time_point now = Clock::now();
-    if (!last && now < next_mirror_) return;
-    next_mirror_ = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options_.ros2_rate));
+  // ---- what observers see: the ROS 2 mirror and the live view --------------------------------------------
+  /// The bodies in the workspace now, with the control applied to each.
+  std::vector<wire::MirroredBody> presentBodies(const std::vector<Command>& commands) const {
     std::vector<wire::MirroredBody> bodies;
     for (std::size_t s = 0; s < world_.agents().size(); ++s) {
       const AgentRecord& a = world_.agents()[s];
@@ -471,6 +466,23 @@ class World {
       b.status = toString(a.status);
       bodies.push_back(b);
     }
+    return bodies;
+  }
+
+  /// True at most once every `interval` wall seconds (and always when `last`); `next` keeps the time.
+  static bool due(Clock::time_point& next, double interval, bool last) {
+    const Clock::time_point now = Clock::now();
+    if (!last && now < next) return false;
+    next = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(interval));
+    return true;
+  }
+
+  // ---- the ROS 2 mirror ----------------------------------------------------------------------------------
+  /// Publishes the present bodies as a PoseArray and a MarkerArray, at most ros2_rate times a second (always
+  /// when `last`).
+  void mirror(const std::vector<Command>& commands, bool last) {
+    if (!poses_writer_ || !due(next_mirror_, 1.0 / options_.ros2_rate, last)) return;
+    const std::vector<wire::MirroredBody> bodies = presentBodies(commands);
     wire::ros2::PoseArray poses = wire::toPoseArray(world_.time(), bodies);
     poses_writer_->write(&poses);
     wire::ros2::MarkerArray markers = wire::toMarkerArray(world_.time(), scenario_.dimension, scenario_.workspace_min,
@@ -507,22 +519,17 @@ class World {
 
   /// Hands the live view the bodies present now, at most 20 times a second (always when `last`).
   void live(const std::vector<Command>& commands, bool last) {
-    if (!live_) return;
-    const Clock::time_point now = Clock::now();
-    if (!last && now < next_live_) return;
-    next_live_ = now + std::chrono::milliseconds(50);
+    if (!live_ || !due(next_live_, 0.05, last)) return;
     nlohmann::json j;
     j["time"] = world_.time();
     j["step"] = world_.stepIndex();
     j["finished"] = last;
     j["agents"] = nlohmann::json::array();
-    for (std::size_t s = 0; s < world_.agents().size(); ++s) {
-      const AgentRecord& a = world_.agents()[s];
-      if (!a.present()) continue;
-      const double speed = s < commands.size() ? commands[s].u.norm() : 0.0;
-      j["agents"].push_back({{"id", a.params.id}, {"x", a.position.x()}, {"y", a.position.y()}, {"z", a.position.z()},
-                             {"radius", a.params.radius}, {"ring", a.params.radius + a.params.sensing_range},
-                             {"status", toString(a.status)}, {"speed", std::isfinite(speed) ? speed : 0.0}});
+    for (const wire::MirroredBody& b : presentBodies(commands)) {
+      const double speed = b.velocity.norm();
+      j["agents"].push_back({{"id", b.id}, {"x", b.position.x()}, {"y", b.position.y()}, {"z", b.position.z()},
+                             {"radius", b.radius}, {"ring", b.ring_radius}, {"status", b.status},
+                             {"speed", std::isfinite(speed) ? speed : 0.0}});
     }
     j["events"] = nlohmann::json::array();
     for (const auto& [seq, e] : live_events_)

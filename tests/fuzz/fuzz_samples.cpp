@@ -1,11 +1,14 @@
 // libFuzzer target: samples as they arrive over DDS. The first byte picks the topic's type (announcement,
 // sensing, command); the rest is the CDR payload. Deserialization through the generated type support, then the
-// adapter's validation: a sample is either taken or refused with InvalidSample; nothing else may happen.
+// adapter's validation: a sample is either taken, and then keeps validation's promises, or refused with
+// InvalidSample; nothing else may happen.
 // With SWIRL_FUZZ_WRITE_SEEDS=DIR set, it writes valid samples of each type there and exits (the seed corpus).
 #include "wire/adapter.hpp"
 #include "wire/type_support.hpp"
 
+#include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -15,6 +18,49 @@
 namespace {
 
 using eprosima::fastrtps::rtps::SerializedPayload_t;
+
+/// What validation promises of every sample it lets through (wire::Limits); a broken promise aborts.
+void require(bool promise, const char* what) {
+  if (promise) return;
+  std::fprintf(stderr, "fuzz_samples: an accepted sample breaks a promise: %s\n", what);
+  std::abort();
+}
+
+void requirePoint(const swirl::Vec3& v, double bound, const char* what) {
+  for (int k = 0; k < 3; ++k) require(std::isfinite(v[k]) && std::abs(v[k]) <= bound, what);
+}
+
+void checkPromises(const swirl::wire::Announced& a) {
+  const swirl::wire::Limits limits;
+  require(a.params.id >= 0, "announcement: id >= 0");
+  require(a.params.radius > 0.0 && a.params.radius <= limits.max_length, "announcement: radius in range");
+  require(a.params.sensing_range > 0.0 && a.params.sensing_range <= limits.max_length, "announcement: range in range");
+  requirePoint(a.params.start, limits.max_coordinate, "announcement: start finite and in range");
+  requirePoint(a.params.goal, limits.max_coordinate, "announcement: goal finite and in range");
+}
+
+void checkPromises(const swirl::wire::SensingIn& in) {
+  const swirl::wire::Limits limits;
+  require(in.id >= 0, "sensing: id >= 0");
+  requirePoint(in.position, limits.max_coordinate, "sensing: position finite and in range");
+  require(in.sensing.neighbours.size() <= swirl::wire::kMaxObservations, "sensing: neighbours within the bound");
+  require(in.sensing.boundary.size() <= swirl::wire::kMaxObservations, "sensing: boundary within the bound");
+  require(in.sensing.surface.size() <= swirl::wire::kMaxSurface, "sensing: surface within the bound");
+  for (const auto& n : in.sensing.neighbours) {
+    requirePoint(n.offset, 2.0 * limits.max_coordinate, "sensing: neighbour offset finite");
+    require(std::isfinite(n.radius) && n.radius > 0.0, "sensing: neighbour radius > 0");
+  }
+  for (const auto& b : in.sensing.boundary) {
+    requirePoint(b.offset, 2.0 * limits.max_coordinate, "sensing: boundary offset finite");
+    require(std::abs(b.normal.norm() - 1.0) <= 1e-6, "sensing: boundary normal is a unit vector");
+  }
+}
+
+void checkPromises(const swirl::wire::CommandIn& c) {
+  const swirl::wire::Limits limits;
+  require(c.id >= 0, "command: id >= 0");
+  requirePoint(c.command.u, limits.max_speed, "command: u finite and at most max_speed");
+}
 
 template <class Type, class Message>
 bool decode(const std::uint8_t* data, std::size_t size, Message& out) {
@@ -66,13 +112,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     if (kind == 0) {
       swirl::msg::Announcement m;
-      if (decode<swirl::msg::AnnouncementPubSubType>(data, size, m)) (void)swirl::wire::fromMessage(m);
+      if (decode<swirl::msg::AnnouncementPubSubType>(data, size, m)) checkPromises(swirl::wire::fromMessage(m));
     } else if (kind == 1) {
       swirl::msg::SensingSample m;
-      if (decode<swirl::msg::SensingSamplePubSubType>(data, size, m)) (void)swirl::wire::fromMessage(m);
+      if (decode<swirl::msg::SensingSamplePubSubType>(data, size, m)) checkPromises(swirl::wire::fromMessage(m));
     } else {
       swirl::msg::CommandSample m;
-      if (decode<swirl::msg::CommandSamplePubSubType>(data, size, m)) (void)swirl::wire::fromMessage(m);
+      if (decode<swirl::msg::CommandSamplePubSubType>(data, size, m)) checkPromises(swirl::wire::fromMessage(m));
     }
   } catch (const swirl::wire::InvalidSample&) {
     // refused, with its reason: what we want
