@@ -21,6 +21,7 @@
 #include <optional>
 #include <set>
 #include <thread>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -274,6 +275,7 @@ class World {
   }
 
   void admitPending() {
+    std::vector<std::tuple<int, std::uint64_t, msg::AdmissionState, std::string>> answers;
     for (auto& [a, participant] : pending_) {
       std::string reason;
       int slot;
@@ -287,7 +289,7 @@ class World {
         slot = world_.addAgent(a.params, &reason);
       }
       if (slot < 0) {
-        answer(a.params.id, a.incarnation, msg::REJECTED, reason);
+        answers.push_back({a.params.id, a.incarnation, msg::REJECTED, reason});
         if (!options_.quiet) std::printf("swirl_world: agent %d rejected: %s\n", a.params.id, reason.c_str());
         continue;
       }
@@ -297,9 +299,13 @@ class World {
       link.participant = participant;
       link.sensing = node_.writer(node_.topic(wire::sensingTopic(a.params.id), sensing_type_), node_.stepWriterQos());
       links_[a.params.id] = link;
-      answer(a.params.id, a.incarnation, msg::ADMITTED, "");
+      answers.push_back({a.params.id, a.incarnation, msg::ADMITTED, ""});
     }
     pending_.clear();
+    // Record first, then answer: an agent that is refused exits at once, and its refusal must be in events.csv
+    // by then.
+    if (!answers.empty()) flushEvents();
+    for (const auto& [id, incarnation, state, reason] : answers) answer(id, incarnation, state, reason);
   }
 
   void serviceDiscovery() {
