@@ -122,19 +122,22 @@ void FclProximity::query(const std::vector<Body>& bodies, ProximityAnswer& out) 
     static_cast<std::vector<std::pair<int, int>>*>(data)->emplace_back(std::min(i, j), std::max(i, j));
     return false;  // keep going
   });
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  sortPairs(pairs, bodies.size());
 
-  out.obstacles.assign(bodies.size(), impl_->walls);
+  out.obstacles.resize(bodies.size());
+  for (auto& list : out.obstacles) list = impl_->walls;  // keeps each list's storage
   if (impl_->obstacle_objects.empty()) return;
-  impl_->bodies.collide(&impl_->obstacles, &out.obstacles, [](Object* a, Object* b, void* data) {
-    std::intptr_t body = indexOf(a), obstacle = indexOf(b);
-    if (body < 0) std::swap(body, obstacle);
-    if (body < 0 || obstacle >= 0) return false;  // not a body-obstacle pair
-    (*static_cast<std::vector<std::vector<int>>*>(data))[static_cast<std::size_t>(body)].push_back(
-        static_cast<int>(-obstacle - 1));
-    return false;
-  });
+  // Each obstacle against the body tree: measured faster than FCL's tree-against-tree descent (the obstacles
+  // are few and the bodies many).
+  for (const auto& obstacle : impl_->obstacle_objects)
+    impl_->bodies.collide(obstacle.get(), &out.obstacles, [](Object* a, Object* b, void* data) {
+      std::intptr_t body = indexOf(a), obstacle = indexOf(b);
+      if (body < 0) std::swap(body, obstacle);
+      if (body < 0 || obstacle >= 0) return false;  // not a body-obstacle pair
+      (*static_cast<std::vector<std::vector<int>>*>(data))[static_cast<std::size_t>(body)].push_back(
+          static_cast<int>(-obstacle - 1));
+      return false;
+    });
   for (auto& list : out.obstacles) std::sort(list.begin(), list.end());
 }
 

@@ -286,7 +286,7 @@ class World {
                                    r.max_curvature);
         recorded_.erase(back);
       } else {
-        slot = world_.addAgent(a.params, &reason);
+        slot = world_.addAgent(a.params, &reason, false);
       }
       if (slot < 0) {
         answers.push_back({a.params.id, a.incarnation, msg::REJECTED, reason});
@@ -301,6 +301,7 @@ class World {
       links_[a.params.id] = link;
       answers.push_back({a.params.id, a.incarnation, msg::ADMITTED, ""});
     }
+    if (!pending_.empty()) world_.updateAdmissions();
     pending_.clear();
     // Record first, then answer: an agent that is refused exits at once, and its refusal must be in events.csv
     // by then.

@@ -50,8 +50,27 @@ std::vector<std::pair<int, int>> candidatePairs(const std::vector<Body>& bodies)
           }
         }
   }
-  std::sort(pairs.begin(), pairs.end());
+  sortPairs(pairs, bodies.size());
   return pairs;
+}
+
+void sortPairs(std::vector<std::pair<int, int>>& pairs, std::size_t n) {
+  if (pairs.size() < 64) {
+    std::sort(pairs.begin(), pairs.end());
+  } else {
+    std::vector<std::pair<int, int>> buffer(pairs.size());
+    std::vector<std::size_t> start(n + 1);
+    // By the second index, then stably by the first: sorted by (first, second).
+    const auto pass = [&](std::vector<std::pair<int, int>>& from, std::vector<std::pair<int, int>>& to, bool first) {
+      std::fill(start.begin(), start.end(), 0);
+      for (const auto& p : from) ++start[static_cast<std::size_t>(first ? p.first : p.second) + 1];
+      for (std::size_t k = 1; k <= n; ++k) start[k] += start[k - 1];
+      for (const auto& p : from) to[start[static_cast<std::size_t>(first ? p.first : p.second)]++] = p;
+    };
+    pass(pairs, buffer, false);
+    pass(buffer, pairs, true);
+  }
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
 }
 
 bool senseObstacle(const Body& body, const Obstacle& obstacle, BoundaryObservation& out) {
@@ -64,9 +83,11 @@ bool senseObstacle(const Body& body, const Obstacle& obstacle, BoundaryObservati
 
 void GridProximity::query(const std::vector<Body>& bodies, ProximityAnswer& out) {
   out.pairs = candidatePairs(bodies);
-  std::vector<int> all(obstacle_count_);
-  for (std::size_t o = 0; o < obstacle_count_; ++o) all[o] = static_cast<int>(o);
-  out.obstacles.assign(bodies.size(), all);
+  out.obstacles.resize(bodies.size());
+  for (auto& list : out.obstacles) {
+    list.resize(obstacle_count_);
+    for (std::size_t o = 0; o < obstacle_count_; ++o) list[o] = static_cast<int>(o);
+  }
 }
 
 void senseSurface(const Body& body, const Obstacle& obstacle, int dimension, std::vector<Vec3>& out) {
@@ -96,20 +117,14 @@ void senseFromCandidates(const std::vector<Body>& bodies, const ProximityAnswer&
     s.boundary.clear();
     s.surface.clear();
   }
-  // Pairs are sorted by (i, j): appending in this order lists i's neighbours j > i in order, and j's neighbour i
-  // in order of i. Sorting each list by neighbour index afterwards keeps the sum order independent of the finder.
-  std::vector<std::vector<std::pair<int, NeighbourObservation>>> lists(bodies.size());
-  for (const auto& [i, j] : candidates.pairs) {
-    const Body& a = bodies[i];
-    const Body& b = bodies[j];
-    if (inRing(a, b)) lists[i].push_back({j, {b.position - a.position, b.radius}});
-    if (inRing(b, a)) lists[j].push_back({i, {a.position - b.position, a.radius}});
-  }
+  // Pairs are sorted by (i, j). The first pass gives each j its neighbours i < j in increasing order; the second
+  // appends each i's neighbours j > i in increasing order. So every list is in increasing neighbour index,
+  // whatever engine found the pairs, and the controller's sums come out the same.
+  for (const auto& [i, j] : candidates.pairs)
+    if (inRing(bodies[j], bodies[i])) out[j].neighbours.push_back({bodies[i].position - bodies[j].position, bodies[i].radius});
+  for (const auto& [i, j] : candidates.pairs)
+    if (inRing(bodies[i], bodies[j])) out[i].neighbours.push_back({bodies[j].position - bodies[i].position, bodies[j].radius});
   for (std::size_t i = 0; i < bodies.size(); ++i) {
-    auto& l = lists[i];
-    std::sort(l.begin(), l.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    out[i].neighbours.reserve(l.size());
-    for (const auto& e : l) out[i].neighbours.push_back(e.second);
     if (bodies[i].sensing_range <= 0.0) continue;
     for (int o : candidates.obstacles[i]) {
       BoundaryObservation obs;

@@ -6,12 +6,13 @@ namespace swirl {
 
 Simulator::Simulator(const Scenario& scenario) : world_(scenario) {
   for (const AgentParams& a : scenario.agents) {
-    world_.addAgent(a);
+    world_.addAgent(a, nullptr, false);
     planners_.push_back(a.purpose.kind == PurposeKind::Harmonic
                             ? std::make_unique<HarmonicPlanner>(a, scenario.workspace_min, scenario.workspace_max,
                                                                 scenario.dimension, scenario.obstacles)
                             : nullptr);
   }
+  world_.updateAdmissions();
 }
 
 void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector<Command>& out) const {

@@ -31,7 +31,7 @@ std::vector<Event> WorldModel::takeEvents() {
   return out;
 }
 
-int WorldModel::addAgent(const AgentParams& params, std::string* reason) {
+int WorldModel::addAgent(const AgentParams& params, std::string* reason, bool update) {
   std::string why;
   for (const AgentRecord& a : agents_)
     if (a.params.id == params.id && a.present()) why = "duplicate id " + std::to_string(params.id);
@@ -61,9 +61,13 @@ int WorldModel::addAgent(const AgentParams& params, std::string* reason) {
   rec.best_time = time_;
   agents_.push_back(rec);
   emit(params.id, "admit");
+  if (update) updateAdmissions();
+  return static_cast<int>(agents_.size() - 1);
+}
+
+void WorldModel::updateAdmissions() {
   evaluateContacts();
   updateStatuses();
-  return static_cast<int>(agents_.size() - 1);
 }
 
 void WorldModel::bodies(std::vector<Body>& out, std::vector<int>& slots,
@@ -85,12 +89,30 @@ void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>
   std::vector<Body> b;
   std::vector<int> slots;
   bodies(b, slots, positions_by_slot);
-  std::vector<Sensing> sensed;
-  ProximityAnswer candidates;
-  proximity_->query(b, candidates);
-  senseFromCandidates(b, candidates, scenario_.obstacles, sensed, scenario_.dimension);
-  by_slot.assign(agents_.size(), Sensing{});
-  for (std::size_t k = 0; k < slots.size(); ++k) by_slot[slots[k]] = std::move(sensed[k]);
+  Candidates c;
+  proximity_->query(b, c.answer);
+  senseFromCandidates(b, c.answer, scenario_.obstacles, sensed_, scenario_.dimension);
+  c.slots = slots;
+  c.positions.reserve(b.size());
+  c.slack.reserve(b.size());
+  for (const Body& body : b) {
+    c.positions.push_back(body.position);
+    c.slack.push_back(body.sensing_range);
+  }
+  last_candidates_ = std::move(c);
+  // Copies into the caller's lists keep their storage from step to step (no allocation per agent per step).
+  by_slot.resize(agents_.size());
+  for (Sensing& s : by_slot) {
+    s.neighbours.clear();
+    s.boundary.clear();
+    s.surface.clear();
+  }
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    Sensing& to = by_slot[slots[k]];
+    to.neighbours.assign(sensed_[k].neighbours.begin(), sensed_[k].neighbours.end());
+    to.boundary.assign(sensed_[k].boundary.begin(), sensed_[k].boundary.end());
+    to.surface.assign(sensed_[k].surface.begin(), sensed_[k].surface.end());
+  }
 }
 
 void WorldModel::step(const std::vector<Vec3>& velocity_by_slot, double dt) {
@@ -130,8 +152,12 @@ void WorldModel::evaluateContacts() {
     now.insert(key);
     if (!contacts_.count(key)) emit(key.first, "contact", what + ", overlap " + std::to_string(depth) + " m");
   };
-  ProximityAnswer candidates;
-  proximity_->query(b, candidates);
+  bool reuse = last_candidates_ && last_candidates_->slots == slots;
+  for (std::size_t k = 0; reuse && k < b.size(); ++k)
+    reuse = (b[k].position - last_candidates_->positions[k]).norm() <= last_candidates_->slack[k];
+  ProximityAnswer fresh;
+  if (!reuse) proximity_->query(b, fresh);
+  const ProximityAnswer& candidates = reuse ? last_candidates_->answer : fresh;
   for (const auto& [i, j] : candidates.pairs) {
     const double sep = (b[i].position - b[j].position).norm() - b[i].radius - b[j].radius;
     min_separation_ = std::min(min_separation_, sep);
@@ -154,6 +180,7 @@ void WorldModel::evaluateContacts() {
     }
   }
   contacts_.swap(now);
+  last_candidates_.reset();
 }
 
 double WorldModel::distanceToGoal(const AgentRecord& a) const {

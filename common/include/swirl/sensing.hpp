@@ -26,6 +26,10 @@ void senseSurface(const Body& body, const Obstacle& obstacle, int dimension, std
 /// reach = radius + sensing_range, sorted. A uniform grid makes it linear in the number of bodies.
 std::vector<std::pair<int, int>> candidatePairs(const std::vector<Body>& bodies);
 
+/// Sorts pairs (i, j) of indices below `n` by (i, j) and drops duplicates, in O(pairs + n): two stable counting
+/// passes, since a comparison sort of the pairs was the largest single cost of a 10,000-agent step.
+void sortPairs(std::vector<std::pair<int, int>>& pairs, std::size_t n);
+
 /// j is in i's ring when the disc D_j meets the ring: |x_j - x_i| < rho_i + range_i + rho_j (eq. 6).
 inline bool inRing(const Body& i, const Body& j) {
   const double reach = i.radius + i.sensing_range + j.radius;

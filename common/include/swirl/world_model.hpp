@@ -8,6 +8,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -56,7 +57,11 @@ class WorldModel {
 
   /// Admits an agent if its start is inside the workspace and free of obstacles and bodies.
   /// Returns its slot, or -1 with `reason` set; a refused agent is recorded as rejected.
-  int addAgent(const AgentParams& params, std::string* reason = nullptr);
+  /// `update` false leaves contacts and statuses to one updateAdmissions() after a batch: admitting N agents then
+  /// costs one broadphase query instead of N.
+  int addAgent(const AgentParams& params, std::string* reason = nullptr, bool update = true);
+  /// Contacts and statuses after addAgent(..., false) calls.
+  void updateAdmissions();
 
   /// The bodies present now, and the slot each came from. `positions_by_slot`, when given, replaces the
   /// recorded positions (the intermediate stages of RK4).
@@ -104,6 +109,18 @@ class WorldModel {
   long obstacleOverlaps() const { return obstacle_overlaps_; }  ///< agent-obstacle pair-steps with an overlap
 
  private:
+  /// The broadphase answer of the last senseAll. The contact pass that follows reuses it when no body has moved
+  /// farther than its sensing range since: a pair of discs that touch now was then closer than the sum of their
+  /// reaches, so it is among these candidates (and likewise for obstacles). One query per step instead of two.
+  struct Candidates {
+    std::vector<int> slots;
+    std::vector<Vec3> positions;
+    std::vector<double> slack;  ///< the sensing range of each body then [m]
+    ProximityAnswer answer;
+  };
+  mutable std::optional<Candidates> last_candidates_;
+  mutable std::vector<Sensing> sensed_;  ///< senseAll's working lists, kept for their storage
+
   void evaluateContacts();
   void updateStatuses();
   double distanceToGoal(const AgentRecord& a) const;
