@@ -1,8 +1,10 @@
-// swirl_agent: one agent per process. It reads only its own sensing, computes u with the common/ controller,
-// and publishes its command. It never reads anything about other agents beyond what the world senses for it.
+// swirl_agent: one agent per process, or many in one process with --ids (host mode). Each agent reads only its own
+// sensing, computes u with the common/ controller, and publishes its command; it never reads anything about other
+// agents beyond what the world senses for it.
 //
 // Exit status: 0 when it arrived or left; 2 for bad input; 3 when the world rejected it; 4 when the run ended
-// with the agent not arrived; 1 for other failures.
+// with the agent not arrived; 1 for other failures. A host of many agents exits 3 if one was rejected, else 4 if
+// one did not arrive, else 0.
 
 #include "wire/adapter.hpp"
 #include "wire/node.hpp"
@@ -16,6 +18,7 @@
 
 #include "cli_checks.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -24,6 +27,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -60,178 +64,296 @@ Vec3 parseVector(const std::string& flag, const std::string& text, int dimension
   return out;
 }
 
-swirl::wire::NodeOptions nodeOptions(int domain, int id, double lease, const std::string& secure) {
-  swirl::wire::NodeOptions n{domain, "swirl_agent_" + std::to_string(id), lease};
-  if (!secure.empty()) {  // my identity, and my own partition for what I write (docs/security.md)
-    n.security_dir = secure;
-    n.identity = swirl::wire::agentIdentity(id);
-    n.publish_partition = swirl::wire::agentIdentity(id);
+/// Wakes the main loop with the index of each hosted agent that has something to read. Listeners only push;
+/// no controller code runs on a DDS thread.
+class ReadyQueue {
+ public:
+  explicit ReadyQueue(std::size_t n) : queued_(n, 0) {}
+  void push(std::size_t index) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (queued_[index]) return;
+      queued_[index] = 1;
+      ready_.push_back(index);
+    }
+    wakeup.notify();
   }
-  return n;
+  std::vector<std::size_t> take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<std::size_t> out;
+    out.swap(ready_);
+    for (std::size_t i : out) queued_[i] = 0;
+    return out;
+  }
+  swirl::wire::Wakeup wakeup;
+
+ private:
+  std::mutex mutex_;
+  std::vector<char> queued_;
+  std::vector<std::size_t> ready_;
+};
+
+class ReadyListener : public dds::DataReaderListener {
+ public:
+  ReadyListener(ReadyQueue& queue, std::size_t index) : queue_(queue), index_(index) {}
+  void on_data_available(dds::DataReader*) override { queue_.push(index_); }
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus&) override { queue_.push(index_); }
+
+ private:
+  ReadyQueue& queue_;
+  std::size_t index_;
+};
+
+/// One agent of this process: its controller, its own admission and sensing topics, and where it stands.
+struct HostedAgent {
+  HostedAgent(const swirl::AgentParams& p, ReadyQueue& queue, std::size_t index)
+      : params(p), incarnation(std::random_device{}() * 4294967296ULL + std::random_device{}()), listener(queue, index) {}
+  swirl::AgentParams params;
+  std::uint64_t incarnation;
+  ReadyListener listener;  // outlives the readers: the node is destroyed first (see AgentHost)
+  dds::DataReader* admission = nullptr;
+  dds::DataReader* sensing = nullptr;
+  std::unique_ptr<swirl::HarmonicPlanner> planner;
+  bool admitted = false;
+  int exit_code = -1;  ///< >= 0 once done: 0 arrived or left, 3 rejected, 4 the run ended without it arriving
+  bool waiting_for_world = false;
+  Clock::time_point last_sensing = Clock::now();
+  Clock::time_point next_announce = Clock::now();
+};
+
+/// "0-999", "3", "0-9,20,30-39" into ids; throws CLI::ValidationError naming --ids.
+std::vector<int> parseIds(const std::string& text) {
+  std::vector<int> ids;
+  std::stringstream in(text);
+  std::string part;
+  const auto number = [&](const std::string& t) {
+    std::size_t used = 0;
+    int v = -1;
+    try {
+      v = std::stoi(t, &used);
+    } catch (const std::exception&) {
+    }
+    if (used != t.size() || v < 0) throw CLI::ValidationError("--ids", "'" + text + "': '" + t + "' is not an id >= 0");
+    return v;
+  };
+  while (std::getline(in, part, ',')) {
+    const auto dash = part.find('-', 1);
+    const int a = number(part.substr(0, dash)), b = dash == std::string::npos ? a : number(part.substr(dash + 1));
+    if (b < a) throw CLI::ValidationError("--ids", "'" + text + "': the range '" + part + "' is backwards");
+    if (static_cast<long>(ids.size()) + (b - a) > 100000) throw CLI::ValidationError("--ids", "more than 100,000 ids");
+    for (int k = a; k <= b; ++k) ids.push_back(k);
+  }
+  std::sort(ids.begin(), ids.end());
+  if (ids.empty()) throw CLI::ValidationError("--ids", "'" + text + "' names no id");
+  if (std::adjacent_find(ids.begin(), ids.end()) != ids.end())
+    throw CLI::ValidationError("--ids", "'" + text + "' names an id twice");
+  return ids;
 }
 
-class Agent {
+/// The agents of one process (one, or many with --ids) on one DDS participant. Each reads only its own admission
+/// and sensing topics and runs its own controller; they share the participant, the announcement writer and the
+/// command writer (both keyed by agent id), which is what makes a thousand agents in one process cheap.
+class AgentHost {
  public:
-  Agent(const swirl::AgentParams& params, const swirl::Scenario& scenario, int domain, double lease, bool quiet,
-        const std::string& secure)
-      : params_(params),
-        quiet_(quiet),
-        incarnation_(std::random_device{}() * 4294967296ULL + std::random_device{}()),
-        admission_listener_(wakeup_),
-        sensing_listener_(wakeup_),
-        node_(nodeOptions(domain, params.id, lease, secure)) {
+  AgentHost(const std::vector<swirl::AgentParams>& agents, const swirl::Scenario& scenario,
+            const swirl::wire::NodeOptions& node_options, bool quiet)
+      : quiet_(quiet), queue_(agents.size()), node_(node_options) {
     announce_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AnnouncementPubSubType>());
     admission_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AdmissionPubSubType>());
     sensing_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::SensingSamplePubSubType>());
     command_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::CommandSamplePubSubType>());
     announce_ = node_.writer(node_.topic(swirl::wire::kAnnounceTopic, announce_type_), node_.stateWriterQos(true, 1));
-    admission_ = node_.reader(node_.topic(swirl::wire::admissionTopic(params.id), admission_type_),
-                              node_.stateReaderQos(true, 1), &admission_listener_);
-    sensing_ = node_.reader(node_.topic(swirl::wire::sensingTopic(params.id), sensing_type_), node_.stepReaderQos(),
-                            &sensing_listener_);
     command_ = node_.writer(node_.topic(swirl::wire::kCommandTopic, command_type_), node_.commandWriterQos());
-    if (params.purpose.kind == swirl::PurposeKind::Harmonic)
-      planner_ = std::make_unique<swirl::HarmonicPlanner>(params, scenario.workspace_min, scenario.workspace_max,
-                                                          scenario.dimension, scenario.obstacles);
+    for (std::size_t k = 0; k < agents.size(); ++k) {
+      auto a = std::make_unique<HostedAgent>(agents[k], queue_, k);
+      a->admission = node_.reader(node_.topic(swirl::wire::admissionTopic(a->params.id), admission_type_),
+                                  node_.stateReaderQos(true, 1), &a->listener);
+      a->sensing = node_.reader(node_.topic(swirl::wire::sensingTopic(a->params.id), sensing_type_),
+                                node_.stepReaderQos(), &a->listener);
+      if (a->params.purpose.kind == swirl::PurposeKind::Harmonic)
+        a->planner = std::make_unique<swirl::HarmonicPlanner>(a->params, scenario.workspace_min,
+                                                              scenario.workspace_max, scenario.dimension,
+                                                              scenario.obstacles);
+      agents_.push_back(std::move(a));
+    }
   }
 
+  /// Runs until every hosted agent is done or a signal comes; returns the exit status.
   int run() {
-    say("waiting for the world");
-    Clock::time_point next_announce = Clock::now();
-    bool admitted = false;
-    while (!g_stop) {
-      const unsigned long seen = wakeup_.count();
-      if (const int code = readAdmission(admitted); code >= 0) return code;
-      if (!admitted && Clock::now() >= next_announce) {
-        swirl::msg::Announcement m = swirl::wire::toMessage(params_, incarnation_);
-        announce_->write(&m);
-        next_announce = Clock::now() + std::chrono::milliseconds(500);
+    if (agents_.size() > 1) sayHost("hosting " + std::to_string(agents_.size()) + " agents; waiting for the world");
+    else say(*agents_[0], "waiting for the world");
+    std::size_t open = agents_.size();
+    Clock::time_point next_sweep = Clock::now();
+    while (!g_stop && open > 0) {
+      const unsigned long seen = queue_.wakeup.count();
+      for (std::size_t k : queue_.take()) service(*agents_[k], open);
+      // Every 100 ms: announce the agents not yet admitted, catch what a listener may not have signalled, and
+      // notice a silent world.
+      if (Clock::now() >= next_sweep) {
+        for (auto& a : agents_) {
+          if (a->exit_code >= 0) continue;
+          service(*a, open);
+          if (a->exit_code < 0) sweep(*a);
+        }
+        next_sweep = Clock::now() + std::chrono::milliseconds(100);
       }
-      readSensing(admitted);
-      // A world that is gone (killed, restarting with --resume) sends nothing: the agent holds still (the world
-      // moves it, so there is nothing to stop) and waits; it says so once.
-      if (admitted && !waiting_for_world_ && Clock::now() - last_sensing_ > std::chrono::seconds(2)) {
-        waiting_for_world_ = true;
-        say("the world is silent (no sensing for 2 s): holding still until it is back");
-      }
-      wakeup_.waitFor(seen, Clock::now() + std::chrono::milliseconds(100));
+      queue_.wakeup.waitFor(seen, next_sweep);
     }
-    return leave(admitted);
+    return finish();
   }
 
  private:
-  void say(const std::string& what) const {
-    if (!quiet_) std::printf("swirl_agent %d: %s\n", params_.id, what.c_str());
+  void say(const HostedAgent& a, const std::string& what) const {
+    if (!quiet_) std::printf("swirl_agent %d: %s\n", a.params.id, what.c_str());
+    std::fflush(stdout);
+  }
+  void sayHost(const std::string& what) const {
+    if (!quiet_) std::printf("swirl_agent %d-%d: %s\n", agents_.front()->params.id, agents_.back()->params.id, what.c_str());
     std::fflush(stdout);
   }
 
-  /// Returns an exit status when the agent is done, else -1.
-  int readAdmission(bool& admitted) {
+  void service(HostedAgent& a, std::size_t& open) {
+    if (a.exit_code >= 0) return;
+    readAdmission(a);
+    if (a.exit_code < 0) readSensing(a);
+    if (a.exit_code >= 0) --open;
+  }
+
+  void sweep(HostedAgent& a) {
+    const Clock::time_point now = Clock::now();
+    if (!a.admitted && now >= a.next_announce) {
+      swirl::msg::Announcement m = swirl::wire::toMessage(a.params, a.incarnation);
+      announce_->write(&m);
+      a.next_announce = now + std::chrono::milliseconds(500);
+    }
+    // A world that is gone (killed, restarting with --resume) sends nothing: the agent holds still (the world
+    // moves it, so there is nothing to stop) and waits; it says so once.
+    if (a.admitted && !a.waiting_for_world && now - a.last_sensing > std::chrono::seconds(2)) {
+      a.waiting_for_world = true;
+      say(a, "the world is silent (no sensing for 2 s): holding still until it is back");
+    }
+  }
+
+  void readAdmission(HostedAgent& a) {
     swirl::msg::Admission m;
     dds::SampleInfo info;
-    while (admission_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || m.incarnation() != incarnation_) continue;  // for another process with my id
+    while (a.exit_code < 0 && a.admission->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || m.incarnation() != a.incarnation) continue;  // for another process with my id
       const std::string reason = m.reason().to_string();
       if (m.state() == swirl::msg::REJECTED) {
-        std::fprintf(stderr, "swirl_agent %d: rejected by the world: %s\n", params_.id, reason.c_str());
-        return 3;
-      }
-      if (m.state() == swirl::msg::ADMITTED && !admitted) {
-        admitted = true;
-        last_sensing_ = Clock::now();
-        say("admitted");
-      }
-      if (m.state() == swirl::msg::RUN_FINISHED) {
+        std::fprintf(stderr, "swirl_agent %d: rejected by the world: %s\n", a.params.id, reason.c_str());
+        a.exit_code = 3;
+      } else if (m.state() == swirl::msg::ADMITTED && !a.admitted) {
+        a.admitted = true;
+        a.last_sensing = Clock::now();
+        say(a, "admitted");
+      } else if (m.state() == swirl::msg::RUN_FINISHED) {
         if (reason == "arrived" || reason == "left") {
-          say("the run finished: " + reason);
-          return 0;
+          say(a, "the run finished: " + reason);
+          a.exit_code = 0;
+        } else {
+          std::fprintf(stderr, "swirl_agent %d: the run finished and this agent is %s\n", a.params.id, reason.c_str());
+          a.exit_code = 4;
         }
-        std::fprintf(stderr, "swirl_agent %d: the run finished and this agent is %s\n", params_.id, reason.c_str());
-        return 4;
       }
     }
-    return -1;
   }
 
   /// Only the world writes my sensing topic, and only after it admitted me: sensing that arrives before the
   /// admission (lost and not yet repaired on a lossy network) is an admission too.
-  void readSensing(bool& admitted) {
+  void readSensing(HostedAgent& a) {
     swirl::msg::SensingSample m;
     dds::SampleInfo info;
-    while (sensing_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    while (a.sensing->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (!admitted) {
-        admitted = true;
-        say("admitted (its sensing came before the admission)");
+      if (!a.admitted) {
+        a.admitted = true;
+        say(a, "admitted (its sensing came before the admission)");
       }
-      last_sensing_ = Clock::now();
-      if (waiting_for_world_) {
-        waiting_for_world_ = false;
-        say("the world is back (step " + std::to_string(m.step()) + ")");
+      a.last_sensing = Clock::now();
+      if (a.waiting_for_world) {
+        a.waiting_for_world = false;
+        say(a, "the world is back (step " + std::to_string(m.step()) + ")");
       }
       swirl::wire::SensingIn in;
       try {
         in = swirl::wire::fromMessage(m);
       } catch (const swirl::wire::InvalidSample& e) {
-        std::fprintf(stderr, "swirl_agent %d: ignored a sensing sample: %s\n", params_.id, e.what());
+        std::fprintf(stderr, "swirl_agent %d: ignored a sensing sample: %s\n", a.params.id, e.what());
         continue;
       }
-      if (in.id != params_.id) continue;
+      if (in.id != a.params.id) continue;
       // The EHPC: what the ring sees joins the map first, and a discovery re-plans (Q_i = 1).
-      if (planner_ && planner_->observe(in.position, in.sensing))
-        say("re-planned (" + std::to_string(planner_->replans()) + ") at step " + std::to_string(in.step));
-      swirl::Command c = swirl::computeCommand(params_, in.position, in.sensing, planner_.get());
-      if (planner_) c.replans = planner_->replans();
-      swirl::msg::CommandSample out = swirl::wire::toMessage(params_.id, incarnation_, in.step, c, false);
+      if (a.planner && a.planner->observe(in.position, in.sensing))
+        say(a, "re-planned (" + std::to_string(a.planner->replans()) + ") at step " + std::to_string(in.step));
+      swirl::Command c = swirl::computeCommand(a.params, in.position, in.sensing, a.planner.get());
+      if (a.planner) c.replans = a.planner->replans();
+      swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, in.step, c, false);
       command_->write(&out);
     }
   }
 
-  int leave(bool admitted) {
-    if (admitted) {
-      // Commands are best-effort: say it a few times.
-      swirl::msg::CommandSample out = swirl::wire::toMessage(params_.id, incarnation_, 0, swirl::Command{}, true);
-      for (int k = 0; k < 5; ++k) {
+  /// Says goodbye for the agents still in the run (commands are best-effort: a few times), and combines the
+  /// exit statuses: 3 if one was rejected, else 4 if one did not arrive, else 0.
+  int finish() {
+    std::vector<HostedAgent*> leaving;
+    for (auto& a : agents_)
+      if (a->exit_code < 0 && a->admitted) leaving.push_back(a.get());
+    for (int round = 0; round < 5 && !leaving.empty(); ++round) {
+      for (HostedAgent* a : leaving) {
+        swirl::msg::CommandSample out = swirl::wire::toMessage(a->params.id, a->incarnation, 0, swirl::Command{}, true);
         command_->write(&out);
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
       }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    say("left");
-    return 0;
+    int code = 0, arrived = 0, rejected = 0, unfinished = 0;
+    for (auto& a : agents_) {
+      if (a->exit_code < 0) {
+        a->exit_code = 0;
+        if (agents_.size() == 1) say(*a, "left");
+      }
+      rejected += a->exit_code == 3;
+      unfinished += a->exit_code == 4;
+      arrived += a->exit_code == 0;
+    }
+    if (rejected) code = 3;
+    else if (unfinished) code = 4;
+    if (agents_.size() > 1)
+      sayHost(std::to_string(arrived) + " arrived or left, " + std::to_string(unfinished) + " did not arrive, " +
+              std::to_string(rejected) + " rejected");
+    return code;
   }
 
-  swirl::AgentParams params_;
   bool quiet_;
-  Clock::time_point last_sensing_ = Clock::now();
-  bool waiting_for_world_ = false;
-  std::uint64_t incarnation_;
-  // The listeners outlive the node, whose destructor deletes the readers that call them.
-  swirl::wire::Wakeup wakeup_;
-  swirl::wire::SignallingListener admission_listener_;
-  swirl::wire::SignallingListener sensing_listener_;
+  ReadyQueue queue_;
+  // The agents (and their listeners) outlive the node, whose destructor deletes the readers that call them.
+  std::vector<std::unique_ptr<HostedAgent>> agents_;
   swirl::wire::Node node_;
   dds::TypeSupport announce_type_, admission_type_, sensing_type_, command_type_;
   dds::DataWriter* announce_ = nullptr;
-  dds::DataReader* admission_ = nullptr;
-  dds::DataReader* sensing_ = nullptr;
   dds::DataWriter* command_ = nullptr;
-  std::unique_ptr<swirl::HarmonicPlanner> planner_;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"swirl_agent: one agent of a distributed swirl run, in its own process"};
-  std::string scenario_path, start, goal, profile, velocity, spec;
+  CLI::App app{"swirl_agent: agents of a distributed swirl run: one per process, or many with --ids"};
+  std::string scenario_path, start, goal, profile, velocity, spec, ids_text, discovery_server;
   int id = -1, domain = 0, dimension = 2;
   double lease = 1.0;
   std::optional<double> radius, delta, sensing_range, kg, prf_max_speed, kr, kt, max_speed;
   bool non_cooperative = false, no_circulation = false, quiet = false;
   app.add_option("--scenario,-s", scenario_path, "scenario file: this agent's parameters, or the defaults")
       ->check(CLI::ExistingFile);
-  app.add_option("--id", id, "agent id (required unless --spec gives it)")->check(swirl::cli::nonNegative());
+  app.add_option("--id", id, "agent id (required unless --spec or --ids gives it)")->check(swirl::cli::nonNegative());
+  app.add_option("--ids", ids_text,
+                 "host mode: run these agents of the scenario in this one process, e.g. 0-999 or 0-9,20 (each has "
+                 "its own controller and reads only its own sensing)");
   app.add_option("--spec", spec, "this agent as a YAML mapping of scenario agent keys, over the scenario's defaults");
   app.add_option("--domain,-d", domain, "DDS domain id")->check(CLI::Range(0, 232))->envname("SWIRL_DOMAIN");
+  app.add_option("--discovery-server", discovery_server,
+                 "discover through the Fast DDS Discovery Server at IP:PORT[;IP:PORT...] (docs/deployment.md)")
+      ->check(swirl::cli::fromCheck(swirl::wire::checkDiscoveryServer, "IP:PORT"));
   app.add_option("--liveliness", lease, "liveliness lease of the command writer [s]")->check(CLI::Range(0.05, 60.0));
   app.add_option("--dimension", dimension, "2 or 3, without a scenario")->check(CLI::IsMember({2, 3}));
   app.add_option("--start", start, "start, x,y[,z] [m] (required unless the scenario lists the id)");
@@ -253,54 +375,80 @@ int main(int argc, char** argv) {
   app.add_option("--secure", secure, "DDS Security with the files of scripts/make-security in this folder")
       ->check(CLI::ExistingDirectory);
 
-  swirl::AgentParams p;
+  std::vector<swirl::AgentParams> agents;
   swirl::Scenario scenario;  // without --scenario: the default workspace, no obstacles
   try {
     app.parse(argc, argv);
-    bool listed = false;
     if (!scenario_path.empty()) {
       scenario = swirl::loadScenario(scenario_path);
       dimension = scenario.dimension;
+    }
+    const auto listed = [&](int wanted) -> const swirl::AgentParams* {
       for (const auto& a : scenario.agents)
-        if (a.id == id) {
-          p = a;
-          listed = true;
-        }
+        if (a.id == wanted) return &a;
+      return nullptr;
+    };
+    if (!ids_text.empty()) {
+      for (const char* other : {"--id", "--spec", "--start", "--goal", "--secure"})
+        if (app.count(other))
+          throw CLI::ValidationError("--ids", std::string("hosts the scenario's own agents; ") + other +
+                                                  " is for one agent per process");
+      if (scenario_path.empty()) throw CLI::ValidationError("--ids", "needs --scenario, which lists the agents");
+      for (int k : parseIds(ids_text)) {
+        const swirl::AgentParams* a = listed(k);
+        if (!a)
+          throw CLI::ValidationError("--ids", "agent " + std::to_string(k) + " is not in the scenario " + scenario_path);
+        agents.push_back(*a);
+      }
+    } else {
+      swirl::AgentParams p;
+      bool found = false;
+      if (const swirl::AgentParams* a = listed(id); a && !scenario_path.empty()) {
+        p = *a;
+        found = true;
+      }
+      if (!spec.empty()) {
+        p = swirl::parseAgentSpec(scenario, spec, "--spec");
+        if (id >= 0 && id != p.id) throw CLI::ValidationError("--id", "differs from the id in --spec");
+        id = p.id;
+        found = true;
+      }
+      if (id < 0) throw CLI::ValidationError("--id", "is required");
+      if (!found && (start.empty() || goal.empty()))
+        throw CLI::ValidationError("--start/--goal", "agent " + std::to_string(id) +
+                                                         " is not in the scenario: give --start and --goal");
+      if (!found) p = swirl::agentFromDefaults(scenario, id, Vec3::Zero(), Vec3::Zero());
+      if (!start.empty()) p.start = parseVector("--start", start, dimension);
+      if (!goal.empty()) p.goal = parseVector("--goal", goal, dimension);
+      agents.push_back(p);
     }
-    if (!spec.empty()) {
-      p = swirl::parseAgentSpec(scenario, spec, "--spec");
-      if (id >= 0 && id != p.id) throw CLI::ValidationError("--id", "differs from the id in --spec");
-      id = p.id;
-      listed = true;
-    }
-    if (id < 0) throw CLI::ValidationError("--id", "is required");
-    if (!listed && (start.empty() || goal.empty()))
-      throw CLI::ValidationError("--start/--goal", "agent " + std::to_string(id) +
-                                                       " is not in the scenario: give --start and --goal");
-    if (!listed) p = swirl::agentFromDefaults(scenario, id, Vec3::Zero(), Vec3::Zero());
-    if (!start.empty()) p.start = parseVector("--start", start, dimension);
-    if (!goal.empty()) p.goal = parseVector("--goal", goal, dimension);
-    if (radius) p.radius = *radius;
-    if (delta) p.weight.delta = *delta;
-    if (!profile.empty())
-      p.weight.profile = profile == "linear"       ? swirl::WeightProfile::Linear
-                         : profile == "sinusoidal" ? swirl::WeightProfile::Sinusoidal
-                                                   : swirl::WeightProfile::Exponential;
-    if (kg) p.purpose.kg = *kg;
-    if (prf_max_speed) p.purpose.max_speed = *prf_max_speed;
+    Vec3 constant = Vec3::Zero();
     if (!velocity.empty()) {
-      p.purpose.kind = swirl::PurposeKind::Constant;
-      p.purpose.velocity = parseVector("--velocity", velocity, dimension);
-      if (p.purpose.velocity.norm() == 0.0) throw CLI::ValidationError("--velocity", "must not be zero");
+      constant = parseVector("--velocity", velocity, dimension);
+      if (constant.norm() == 0.0) throw CLI::ValidationError("--velocity", "must not be zero");
     }
-    if (kr) p.crf.kr = *kr;
-    if (kt) p.crf.kt = *kt;
-    if (max_speed) p.max_speed = *max_speed;
-    if (non_cooperative) p.cooperative = false;
-    if (no_circulation) p.circulation = false;
-    if (delta) p.sensing_range = *delta;  // the ring follows delta unless given
-    if (sensing_range) p.sensing_range = *sensing_range;
-    swirl::completeAgent(p, true, false);
+    for (swirl::AgentParams& p : agents) {  // the overrides apply to every hosted agent
+      if (radius) p.radius = *radius;
+      if (delta) p.weight.delta = *delta;
+      if (!profile.empty())
+        p.weight.profile = profile == "linear"       ? swirl::WeightProfile::Linear
+                           : profile == "sinusoidal" ? swirl::WeightProfile::Sinusoidal
+                                                     : swirl::WeightProfile::Exponential;
+      if (kg) p.purpose.kg = *kg;
+      if (prf_max_speed) p.purpose.max_speed = *prf_max_speed;
+      if (!velocity.empty()) {
+        p.purpose.kind = swirl::PurposeKind::Constant;
+        p.purpose.velocity = constant;
+      }
+      if (kr) p.crf.kr = *kr;
+      if (kt) p.crf.kt = *kt;
+      if (max_speed) p.max_speed = *max_speed;
+      if (non_cooperative) p.cooperative = false;
+      if (no_circulation) p.circulation = false;
+      if (delta) p.sensing_range = *delta;  // the ring follows delta unless given
+      if (sensing_range) p.sensing_range = *sensing_range;
+      swirl::completeAgent(p, true, false);
+    }
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
@@ -311,15 +459,26 @@ int main(int argc, char** argv) {
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
+  const int first = agents.front().id;
+  swirl::wire::NodeOptions node{domain, agents.size() == 1 ? "swirl_agent_" + std::to_string(first)
+                                                          : "swirl_agents_" + ids_text,
+                                lease};
+  node.discovery_server = discovery_server;
+  if (!secure.empty()) {  // my identity, and my own partition for what I write (docs/security.md)
+    node.security_dir = secure;
+    node.identity = swirl::wire::agentIdentity(first);
+    node.publish_partition = swirl::wire::agentIdentity(first);
+  }
   try {
-    Agent agent(p, scenario, domain, lease, quiet, secure);
-    const int code = agent.run();
+    AgentHost host(agents, scenario, node, quiet);
+    const int code = host.run();
     // Leave without tearing the participant down (see world/world_main.cpp): the world already knows, from our
     // leave or from the end of the run, and notices the rest through our lease.
     std::fflush(nullptr);
     std::_Exit(code);
   } catch (const std::exception& e) {
-    std::cerr << "swirl_agent " << id << ": error: " << e.what() << "\n";
+    std::cerr << "swirl_agent " << (agents.size() == 1 ? std::to_string(first) : ids_text) << ": error: " << e.what()
+              << "\n";
     return 1;
   }
 }

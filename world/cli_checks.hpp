@@ -37,6 +37,11 @@ inline CLI::Validator nonNegative() {
   return number([](double v) { return v >= 0.0; }, ">= 0");
 }
 
+/// A check that returns why a value is wrong (empty when it is right), as a validator.
+inline CLI::Validator fromCheck(std::string (*check)(const std::string&), const std::string& wanted) {
+  return CLI::Validator([check](std::string& text) { return check(text); }, wanted);
+}
+
 /// Parses the command line. Returns the exit status when the program must stop now: 0 after --help, 2 for a bad
 /// command line (CLI11 has printed why).
 inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {

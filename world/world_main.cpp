@@ -2,6 +2,7 @@
 // 1 for other failures.
 
 #include "world_node.hpp"
+#include "wire/node.hpp"
 
 #include "swirl/scenario.hpp"
 
@@ -28,6 +29,9 @@ int main(int argc, char** argv) {
   app.add_option("--resume", resume, "continue the run in this directory, left by a killed world, from its last step")
       ->check(CLI::ExistingDirectory);
   app.add_option("--domain,-d", o.domain, "DDS domain id")->check(CLI::Range(0, 232))->envname("SWIRL_DOMAIN");
+  app.add_option("--discovery-server", o.discovery_server,
+                 "discover through the Fast DDS Discovery Server at IP:PORT[;IP:PORT...] (docs/deployment.md)")
+      ->check(swirl::cli::fromCheck(swirl::wire::checkDiscoveryServer, "IP:PORT"));
   app.add_option("--mode", mode, "lockstep (deterministic) or realtime (fixed rate)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--deadline", o.deadline, "lockstep: longest wait for the commands of a step [s]")

@@ -51,6 +51,7 @@ struct Link {
 
 wire::NodeOptions nodeOptions(const WorldOptions& o) {
   wire::NodeOptions n{o.domain, "swirl_world", o.liveliness_lease};
+  n.discovery_server = o.discovery_server;
   if (!o.secure.empty()) {  // agents write in their own partitions agent_<id> (docs/security.md)
     n.security_dir = o.secure;
     n.identity = "world";
@@ -332,16 +333,19 @@ class World {
 
   // ---- failing and leaving -------------------------------------------------------------------------------
   void handleLostWriters() {
+    // Every agent of the process whose writer was lost: one, or all those of an agent host (swirl_agent --ids).
     for (const auto& handle : command_listener_.takeLostWriters()) {
       const std::string participant = wire::participantOf(handle);
-      for (auto it = links_.begin(); it != links_.end(); ++it) {
-        if (it->second.participant != participant) continue;
-        const AgentRecord& a = world_.agents()[it->second.slot];
-        if (a.moving())
-          world_.markFailed(it->second.slot, !options_.remove_failed, "liveliness lost (no sign of life for " +
-                                                                          std::to_string(options_.liveliness_lease) + " s)");
-        drop(it);
-        break;
+      for (auto it = links_.begin(); it != links_.end();) {
+        const auto next = std::next(it);
+        if (it->second.participant == participant) {
+          const AgentRecord& a = world_.agents()[it->second.slot];
+          if (a.moving())
+            world_.markFailed(it->second.slot, !options_.remove_failed,
+                              "liveliness lost (no sign of life for " + std::to_string(options_.liveliness_lease) + " s)");
+          drop(it);
+        }
+        it = next;
       }
     }
   }

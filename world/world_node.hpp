@@ -12,6 +12,7 @@ struct WorldOptions {
   std::string out_dir;
   bool resume = false;           ///< continue the killed run recorded in out_dir (its scenario.yaml) from its last step
   int domain = 0;
+  std::string discovery_server;  ///< the Fast DDS Discovery Server(s), IP:PORT[;...]; empty: simple discovery
   bool realtime = false;         ///< false: lockstep
   double deadline = 1.0;         ///< lockstep: longest wait for every live agent's command [s, wall]
   double start_timeout = 30.0;   ///< wait this long for the scenario's agents before starting without them [s]

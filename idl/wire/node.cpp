@@ -4,6 +4,7 @@
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include <filesystem>
@@ -50,6 +51,13 @@ std::string participantOf(const dds::InstanceHandle_t& handle) {
   return std::string(reinterpret_cast<const char*>(bytes), 12);
 }
 
+std::string checkDiscoveryServer(const std::string& list) {
+  eprosima::fastdds::rtps::RemoteServerList_t servers;
+  if (list.empty() || !eprosima::fastdds::rtps::load_environment_server_info(list, servers) || servers.empty())
+    return "'" + list + "' is not a list of IPv4 address:port, separated by ';' (e.g. 127.0.0.1:11811)";
+  return "";
+}
+
 Node::Node(const NodeOptions& options) : options_(options) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
@@ -62,6 +70,15 @@ Node::Node(const NodeOptions& options) : options_(options) {
   qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(options.liveliness_lease);
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       eprosima::fastrtps::Duration_t(options.liveliness_lease / 4.0);
+  if (!options.discovery_server.empty()) {
+    // A client of the Discovery Server: discovery goes through the server instead of to every participant, which
+    // is what lets a hundred processes join (docs/deployment.md). Data still flows peer to peer.
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    if (const std::string why = checkDiscoveryServer(options.discovery_server); !why.empty())
+      throw std::runtime_error("--discovery-server " + why);
+    eprosima::fastdds::rtps::load_environment_server_info(options.discovery_server, discovery.m_DiscoveryServers);
+    discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+  }
   if (!options.security_dir.empty()) {
     // PKI-DH authentication, access control by the signed governance and permissions, AES-GCM encryption.
     const std::string dir = "file://" + std::filesystem::absolute(options.security_dir).string() + "/";

@@ -40,7 +40,14 @@ struct NodeOptions {
   std::string identity;
   std::string publish_partition;    ///< the publisher's partition (secure agents: agent_<id>); empty: none
   std::string subscribe_partition;  ///< the subscriber's partition (the secure world: agent_*); empty: none
+  /// The Fast DDS Discovery Server(s) to discover through, "IP:PORT[;IP:PORT...]" in the ROS_DISCOVERY_SERVER
+  /// form (position k is server id k, `fastdds discovery -i k`). Empty: simple discovery (multicast), unless
+  /// ROS_DISCOVERY_SERVER is set, which Fast DDS then honours.
+  std::string discovery_server;
 };
+
+/// Empty when `list` is a valid --discovery-server value, else why not.
+std::string checkDiscoveryServer(const std::string& list);
 
 /// The usual identity and partitions of a secure swirl participant (docs/security.md).
 inline std::string agentIdentity(int id) { return "agent_" + std::to_string(id); }
