@@ -244,9 +244,12 @@ class World {
         link.sensing->get_publication_matched_status(st);
         all &= st.current_count > 0;
       }
+      // One command writer per agent process: an agent host (swirl_agent --ids) has one for all its agents.
+      std::set<std::string> processes;
+      for (const auto& [id, link] : links_) processes.insert(link.participant);
       wire::dds::SubscriptionMatchedStatus commands;
       command_reader_->get_subscription_matched_status(commands);
-      all &= commands.current_count >= static_cast<int>(links_.size());
+      all &= commands.current_count >= static_cast<int>(processes.size());
       if (all) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
