@@ -54,7 +54,7 @@ std::string participantOf(const dds::InstanceHandle_t& handle) {
 std::string checkDiscoveryServer(const std::string& list) {
   eprosima::fastdds::rtps::RemoteServerList_t servers;
   if (list.empty() || !eprosima::fastdds::rtps::load_environment_server_info(list, servers) || servers.empty())
-    return "'" + list + "' is not a list of IPv4 address:port, separated by ';' (e.g. 127.0.0.1:11811)";
+    return "'" + list + "' is not a list of ADDRESS:PORT (IPv4 or a host name), separated by ';' (e.g. 127.0.0.1:11811)";
   return "";
 }
 

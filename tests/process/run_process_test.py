@@ -245,6 +245,37 @@ def test_kills(args, work, agents=50, kills=10, seed=7):
           "no survivor was taken for dead")
 
 
+def test_agent_host(args, work):
+    """Host mode: 60 agents in swirl_agent --ids processes. In lockstep the run reproduces the in-process run step
+    for step; kill -9 of one host fails all of its agents, and only those, and the others carry on."""
+    scene = os.path.join(work, "swaps-60.yaml")
+    subprocess.run([os.path.join(args.bin, "world", "swirl_scenario"), "generate", "swaps", "--agents", "60",
+                    "--seed", "1", "--dt", "0.05", "-o", scene], check=True, timeout=60, capture_output=True)
+    sim_out = os.path.join(work, "sim")
+    subprocess.run([os.path.join(args.bin, "world", "swirl_sim"), scene, "--out", sim_out, "--integrator", "euler",
+                    "-q"], check=True, timeout=120)
+    out = os.path.join(work, "two-hosts")
+    proc = launch(args.root, args.bin, args.domain, scene, out, "--hosts", "2", timeout=200)
+    check(proc.returncode == 0 and "host-1 0, host-2 0, world 0" in proc.stdout,
+          f"the world and the two hosts exited 0: {proc.stdout.splitlines()[-3:]}")
+    everyone_arrived(summary(out))
+    compare(sim_out, out, "60 agents in 2 host processes")
+
+    out = os.path.join(work, "host-killed")
+    proc = launch(args.root, args.bin, args.domain, scene, out, "--hosts", "3", "--kill", "45@5", timeout=200)
+    check(proc.returncode == 0, f"the world completed the run after a host was killed (launcher exit {proc.returncode})")
+    st = statuses(summary(out))
+    ev = events(out)
+    failed = sorted(int(e["id"]) for e in ev if e["event"] == "fail")
+    check(failed == list(range(41, 61)), f"exactly the 20 agents of the killed host (41-60) failed: {failed}")
+    reasons = {int(e["id"]): e["detail"] for e in ev if e["event"] == "deadlock"}
+    others = {i: v for i, v in st.items() if i <= 40}
+    check(all(v == "arrived" or (v == "deadlocked" and reasons.get(i)) for i, v in others.items()),
+          f"every agent of the other hosts arrived or is deadlocked with a reason: {others}")
+    check(sum(v == "arrived" for v in others.values()) >= 20,
+          f"most of them arrived: {sum(v == 'arrived' for v in others.values())} of 40")
+
+
 def test_leave(args, work):
     out = os.path.join(work, "run")
     with Processes(args.bin, args.domain, work) as ps:
@@ -507,6 +538,7 @@ TESTS = {
     "kill-detected": test_kill,
     "add-mid-run": test_add,
     "agent-leaves": test_leave,
+    "agent-host": test_agent_host,
     "world-killed": test_world_killed,
     "world-resumed": test_world_resumed,
     "agent-before-world": test_agent_first,
