@@ -205,6 +205,74 @@ def test_lossy(args, work, percent):
         sh("ip", "netns", "del", ns)
 
 
+def test_multi_host(args, work):
+    """Across hosts: the world and a Discovery Server in one network namespace, the agents in two others (four in
+    one agent host, four as single processes), joined only by veth links to a bridge in a fourth. They talk over
+    UDP through the Discovery Server, never over loopback or shared memory. Case 5 completes, and in lockstep it is
+    the in-process run step for step."""
+    d = args.domain
+    spaces = {"world": f"swirl-w{d}", "a1": f"swirl-a{d}", "a2": f"swirl-b{d}"}
+    bridge = f"swirl-br{d}"
+    subnet = f"10.77.{d % 250}"
+    address = {"world": f"{subnet}.1", "a1": f"{subnet}.2", "a2": f"{subnet}.3"}
+
+    def sh(*cmd):
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=30)
+
+    def remove():
+        for ns in [bridge, *spaces.values()]:
+            sh("ip", "netns", "del", ns)
+
+    remove()
+    try:
+        steps = [sh("ip", "netns", "add", ns) for ns in [bridge, *spaces.values()]]
+        steps += [sh("ip", "-n", bridge, "link", "add", "br0", "type", "bridge"),
+                  sh("ip", "-n", bridge, "link", "set", "br0", "up")]
+        for k, (role, ns) in enumerate(spaces.items()):
+            steps += [sh("ip", "link", "add", "v0", "netns", ns, "type", "veth", "peer", "name", f"p{k}", "netns", bridge),
+                      sh("ip", "-n", bridge, "link", "set", f"p{k}", "master", "br0"),
+                      sh("ip", "-n", bridge, "link", "set", f"p{k}", "up"),
+                      sh("ip", "-n", ns, "addr", "add", f"{address[role]}/24", "dev", "v0"),
+                      sh("ip", "-n", ns, "link", "set", "v0", "up"),
+                      sh("ip", "-n", ns, "link", "set", "lo", "up")]
+        bad = next((r for r in steps if r.returncode != 0), None)
+        if bad is not None:
+            print(f"SKIP: cannot make network namespaces joined by veth here ({' '.join(bad.args)}: "
+                  f"{bad.stderr.strip()}); needs root and iproute2")
+            sys.exit(77)
+        for role, ns in spaces.items():
+            links = sorted(line.split(":")[1].strip().split("@")[0] for line in sh("ip", "-n", ns, "-o", "link").stdout.splitlines())
+            check(links == ["lo", "v0"], f"the {role} namespace has only its loopback and its veth link: {links}")
+        scene = scenario(args, "case5-lanes")
+        server = f"{address['world']}:11811"
+        out = os.path.join(work, "run")
+
+        def inside(role, *cmd):
+            return ["ip", "netns", "exec", spaces[role], *cmd]
+
+        with Processes(args.bin, args.domain, work) as ps:
+            ps.start("discovery-server", inside("world", "fastdds", "discovery", "-i", "0", "-l", address["world"],
+                                                "-p", "11811"))
+            world = ps.start("world", inside("world", os.path.join(args.bin, "world", "swirl_world"), scene, "--out",
+                                             out, "--domain", str(d), "--discovery-server", server))
+            agent = os.path.join(args.bin, "agent", "swirl_agent")
+            agents = [ps.start("host-1-4", inside("a1", agent, "-s", scene, "--ids", "1-4", "--domain", str(d),
+                                                  "--discovery-server", server))]
+            for i in range(5, 9):
+                agents.append(ps.start(f"agent-{i}", inside("a2", agent, "-s", scene, "--id", str(i), "--domain",
+                                                            str(d), "--discovery-server", server)))
+            check(exited(world, 180) and world.returncode == 0, f"the world finished and exited {world.returncode}")
+            for a in agents:
+                check(exited(a, 20) and a.returncode == 0, f"{a.name} exited {a.returncode}")
+        everyone_arrived(summary(out))
+        sim_out = os.path.join(work, "sim")
+        subprocess.run([os.path.join(args.bin, "world", "swirl_sim"), scene, "--out", sim_out, "--integrator", "euler",
+                        "-q"], check=True, timeout=120)
+        compare(sim_out, out, "Case 5 across three network namespaces")
+    finally:
+        remove()
+
+
 def test_kills(args, work, agents=50, kills=10, seed=7):
     """kill -9 `kills` of `agents` agent processes at seeded random times: the world keeps stepping, each dead
     agent is noticed, and every survivor arrives or is reported deadlocked with the reason. Nothing hangs.
@@ -539,6 +607,7 @@ TESTS = {
     "add-mid-run": test_add,
     "agent-leaves": test_leave,
     "agent-host": test_agent_host,
+    "multi-host": test_multi_host,
     "world-killed": test_world_killed,
     "world-resumed": test_world_resumed,
     "agent-before-world": test_agent_first,
