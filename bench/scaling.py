@@ -58,7 +58,12 @@ def agent_rss_mib(domain):
     return out
 
 
+ONLY = None
+
+
 def run(bin_dir, domain, n, label, launch_args, steps=300, dt=0.01, lease=3.0):
+    if ONLY and ONLY not in label:
+        return
     work = tempfile.mkdtemp(prefix=f"swirl-scaling-{n}-")
     scenario = os.path.join(work, "circle.yaml")
     circle(n, steps, dt, scenario)
@@ -100,7 +105,10 @@ def main():
     p.add_argument("--bin", default=os.path.join(ROOT, "build"))
     p.add_argument("--domain", type=int, default=91)
     p.add_argument("--quick", action="store_true")
+    p.add_argument("--only", help="run only the runs whose label contains this text")
     args = p.parse_args()
+    global ONLY
+    ONLY = args.only
     trips = pingpong(args.bin, args.domain, 2000)
     trip = statistics.median(trips)
     print(f"raw Fast DDS round trip: median {trip * 1e6:.0f} us, p99 {quantile(trips, 0.99) * 1e6:.0f} us")

@@ -212,6 +212,13 @@ class World {
   }
 
   void waitForStart() {
+    // The writers of the agents the scenario expects are made before they come, so their discovery overlaps the
+    // agents' own start-up instead of following each admission (measured: joining 100 processes).
+    for (int id : expected_) {
+      admissionWriter(id);
+      sensingWriter(id);
+    }
+    const Clock::time_point began = Clock::now();
     const Clock::time_point give_up = after(options_.start_timeout);
     while (!stop_) {
       drainAnnouncements();
@@ -221,6 +228,7 @@ class World {
       if (all || (Clock::now() >= give_up && !pending_.empty())) break;
       wakeup_.waitFor(wakeup_.count(), after(0.05));
     }
+    const double announced_after = std::chrono::duration<double>(Clock::now() - began).count();
     // Admit in the scenario's order, then the others by id: the same slots as the in-process run.
     std::stable_sort(pending_.begin(), pending_.end(), [&](const auto& a, const auto& b) {
       return rank(a.first.params.id) < rank(b.first.params.id);
@@ -253,6 +261,10 @@ class World {
       if (all) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
+    if (!options_.quiet)  // joining is the slow part of a large run: say where its time went
+      std::printf("swirl_world: %zu agents announced after %.2f s, admitted and matched after %.2f s; stepping\n",
+                  links_.size(), announced_after, std::chrono::duration<double>(Clock::now() - began).count());
+    std::fflush(stdout);
     flushEvents();
   }
 
@@ -266,6 +278,14 @@ class World {
     if (it != admission_writers_.end()) return it->second;
     DataWriter* w = node_.writer(node_.topic(wire::admissionTopic(id), admission_type_), node_.stateWriterQos(true, 1));
     admission_writers_[id] = w;
+    return w;
+  }
+
+  DataWriter* sensingWriter(int id) {
+    auto it = sensing_writers_.find(id);
+    if (it != sensing_writers_.end()) return it->second;
+    DataWriter* w = node_.writer(node_.topic(wire::sensingTopic(id), sensing_type_), node_.stepWriterQos());
+    sensing_writers_[id] = w;
     return w;
   }
 
@@ -301,7 +321,7 @@ class World {
       link.slot = slot;
       link.incarnation = a.incarnation;
       link.participant = participant;
-      link.sensing = node_.writer(node_.topic(wire::sensingTopic(a.params.id), sensing_type_), node_.stepWriterQos());
+      link.sensing = sensingWriter(a.params.id);
       links_[a.params.id] = link;
       answers.push_back({a.params.id, a.incarnation, msg::ADMITTED, ""});
     }
@@ -358,6 +378,7 @@ class World {
   void drop(std::map<int, Link>::iterator it) {
     sent_.erase(it->first);
     node_.destroy(it->second.sensing);
+    sensing_writers_.erase(it->first);
     if (auto a = admission_writers_.find(it->first); a != admission_writers_.end()) {
       node_.destroy(a->second);
       admission_writers_.erase(a);
@@ -649,6 +670,7 @@ class World {
   DataReader* command_reader_ = nullptr;
   DataWriter* state_writer_ = nullptr;
   std::map<int, DataWriter*> admission_writers_;
+  std::map<int, DataWriter*> sensing_writers_;  ///< by agent id, made ahead for the expected agents
   wire::dds::TypeSupport poses_type_, markers_type_;
   DataWriter* poses_writer_ = nullptr;    ///< null unless --ros2
   DataWriter* markers_writer_ = nullptr;

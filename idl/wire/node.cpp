@@ -78,6 +78,8 @@ Node::Node(const NodeOptions& options) : options_(options) {
       throw std::runtime_error("--discovery-server " + why);
     eprosima::fastdds::rtps::load_environment_server_info(options.discovery_server, discovery.m_DiscoveryServers);
     discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    // How often a client pings a server it has not yet matched (Fast DDS: 450 ms).
+    discovery.discoveryServer_client_syncperiod = eprosima::fastrtps::Duration_t(0, 100000000);
   }
   if (!options.security_dir.empty()) {
     // PKI-DH authentication, access control by the signed governance and permissions, AES-GCM encryption.
