@@ -112,6 +112,9 @@ def main():
     trips = pingpong(args.bin, args.domain, 2000)
     trip = statistics.median(trips)
     print(f"raw Fast DDS round trip: median {trip * 1e6:.0f} us, p99 {quantile(trips, 0.99) * 1e6:.0f} us")
+    # One agent: a lockstep step is one sensing-to-command round through the world, the latency to compare with
+    # the raw round trip.
+    run(args.bin, args.domain, 1, "1 agent process (sensing-to-command)", [], steps=2000)
     sizes = (10, 50) if args.quick else (10, 50, 100)
     for n in sizes:
         run(args.bin, args.domain, n, f"{n} agent processes, simple discovery", [])

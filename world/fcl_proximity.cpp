@@ -114,19 +114,18 @@ FclProximity::FclProximity(const std::vector<Obstacle>& obstacles) : impl_(std::
 FclProximity::~FclProximity() = default;
 
 void FclProximity::query(const std::vector<Body>& bodies, ProximityAnswer& out) {
+  // Body pairs: the linear spatial hash of common/sensing.hpp, measured faster than the dynamic tree's
+  // self-collision (docs/performance.md). Body-obstacle pairs: FCL's trees, with FCL's geometry.
+  out.pairs = candidatePairs(bodies);
+  if (impl_->obstacle_objects.empty()) {
+    out.obstacles.resize(bodies.size());
+    for (auto& list : out.obstacles) list = impl_->walls;
+    return;
+  }
   impl_->update(bodies);
-  auto& pairs = out.pairs;
-  pairs.clear();
-  impl_->bodies.collide(&pairs, [](Object* a, Object* b, void* data) {
-    auto i = static_cast<int>(indexOf(a)), j = static_cast<int>(indexOf(b));
-    static_cast<std::vector<std::pair<int, int>>*>(data)->emplace_back(std::min(i, j), std::max(i, j));
-    return false;  // keep going
-  });
-  sortPairs(pairs, bodies.size());
 
   out.obstacles.resize(bodies.size());
   for (auto& list : out.obstacles) list = impl_->walls;  // keeps each list's storage
-  if (impl_->obstacle_objects.empty()) return;
   // Each obstacle against the body tree: measured faster than FCL's tree-against-tree descent (the obstacles
   // are few and the bodies many).
   for (const auto& obstacle : impl_->obstacle_objects)

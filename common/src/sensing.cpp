@@ -2,55 +2,65 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace swirl {
 namespace {
 
-struct CellKey {
-  long long x, y, z;
-  bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct CellHash {
-  std::size_t operator()(const CellKey& k) const {
-    return static_cast<std::size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
-  }
-};
+/// The bucket of an integer cell in a table of `mask + 1` buckets (a power of two).
+inline std::size_t bucketOf(long long x, long long y, long long z, std::size_t mask) {
+  return static_cast<std::size_t>((x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL)) & mask;
+}
 
 }  // namespace
 
 std::vector<std::pair<int, int>> candidatePairs(const std::vector<Body>& bodies) {
   std::vector<std::pair<int, int>> pairs;
-  if (bodies.size() < 2) return pairs;
+  const std::size_t n = bodies.size();
+  if (n < 2) return pairs;
   double cell = 0.0;
   for (const Body& b : bodies) cell = std::max(cell, b.radius + b.sensing_range);
-  cell *= 2.0;  // the largest reach(i) + reach(j)
-  std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
-  grid.reserve(bodies.size() * 2);
-  std::vector<CellKey> keys(bodies.size());
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
+  cell *= 2.0;  // the largest reach(i) + reach(j): a pair within reach lies in neighbouring cells
+  // A spatial hash filled by counting sort (linear, no allocation per body): the bodies of bucket b are
+  // order[start[b] .. start[b + 1]). Two cells may share a bucket; the distance test below sorts them out, and
+  // sortPairs drops a pair found twice.
+  std::size_t buckets = 1;
+  while (buckets < 2 * n) buckets <<= 1;
+  const std::size_t mask = buckets - 1;
+  std::vector<long long> kx(n), ky(n), kz(n);
+  std::vector<std::size_t> bucket(n), start(buckets + 1, 0), order(n);
+  long long zmin = 0, zmax = 0;
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec3& p = bodies[i].position;
-    keys[i] = {static_cast<long long>(std::floor(p.x() / cell)), static_cast<long long>(std::floor(p.y() / cell)),
-               static_cast<long long>(std::floor(p.z() / cell))};
-    grid[keys[i]].push_back(static_cast<int>(i));
+    kx[i] = static_cast<long long>(std::floor(p.x() / cell));
+    ky[i] = static_cast<long long>(std::floor(p.y() / cell));
+    kz[i] = static_cast<long long>(std::floor(p.z() / cell));
+    zmin = i == 0 ? kz[i] : std::min(zmin, kz[i]);
+    zmax = i == 0 ? kz[i] : std::max(zmax, kz[i]);
+    bucket[i] = bucketOf(kx[i], ky[i], kz[i], mask);
+    ++start[bucket[i] + 1];
   }
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    const CellKey& k = keys[i];
+  for (std::size_t b = 0; b < buckets; ++b) start[b + 1] += start[b];
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order[fill[bucket[i]]++] = i;
+  }
+  const long long dz_range = zmin == zmax ? 0 : 1;  // a flat (2-D) scene needs only its own layer
+  for (std::size_t i = 0; i < n; ++i) {
     const double reach_i = bodies[i].radius + bodies[i].sensing_range;
     for (long long dx = -1; dx <= 1; ++dx)
       for (long long dy = -1; dy <= 1; ++dy)
-        for (long long dz = -1; dz <= 1; ++dz) {
-          const auto it = grid.find({k.x + dx, k.y + dy, k.z + dz});
-          if (it == grid.end()) continue;
-          for (int j : it->second) {
-            if (j <= static_cast<int>(i)) continue;
+        for (long long dz = -dz_range; dz <= dz_range; ++dz) {
+          const std::size_t b = bucketOf(kx[i] + dx, ky[i] + dy, kz[i] + dz, mask);
+          for (std::size_t k = start[b]; k < start[b + 1]; ++k) {
+            const std::size_t j = order[k];
+            if (j <= i) continue;
             const double reach = reach_i + bodies[j].radius + bodies[j].sensing_range;
             if ((bodies[j].position - bodies[i].position).squaredNorm() < reach * reach)
-              pairs.emplace_back(static_cast<int>(i), j);
+              pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
           }
         }
   }
-  sortPairs(pairs, bodies.size());
+  sortPairs(pairs, n);
   return pairs;
 }
 

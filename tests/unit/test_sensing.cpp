@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace swirl {
@@ -23,6 +24,36 @@ TEST(Sensing, GridPairsEqualTheBruteForcePairs) {
     EXPECT_FALSE(brute.empty());
     EXPECT_EQ(candidatePairs(bodies), brute) << "dimension " << dim;
   }
+}
+
+TEST(Sensing, DensePairsEqualTheBruteForcePairsAcrossNegativeCells) {
+  // Thousands of pairs (the counting-sort path of sortPairs) in a crowd that straddles the origin.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(-12.0, 9.0);
+  std::vector<Body> bodies;
+  for (int i = 0; i < 1500; ++i) bodies.push_back({Vec3(pos(rng), pos(rng), 0.0), 0.5, 0.8});
+  std::vector<std::pair<int, int>> brute;
+  for (int i = 0; i < 1500; ++i)
+    for (int j = i + 1; j < 1500; ++j)
+      if ((bodies[i].position - bodies[j].position).norm() < 2.6) brute.emplace_back(i, j);
+  ASSERT_GT(brute.size(), 1000u);
+  EXPECT_EQ(candidatePairs(bodies), brute);
+}
+
+TEST(Sensing, SortPairsSortsAndDropsDuplicates) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> index(0, 99);
+  std::vector<std::pair<int, int>> pairs;
+  for (int k = 0; k < 500; ++k) {
+    const int a = index(rng), b = index(rng);
+    if (a != b) pairs.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  pairs.insert(pairs.end(), pairs.begin(), pairs.begin() + 50);  // duplicates
+  std::vector<std::pair<int, int>> expected = pairs;
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  sortPairs(pairs, 100);
+  EXPECT_EQ(pairs, expected);
 }
 
 TEST(Sensing, RingSeesADiscThatTouchesItAndNoFurther) {
