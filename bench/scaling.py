@@ -7,7 +7,8 @@ Each run is a circle scene stepped for a fixed number of steps. For each it prin
 was admitted and the first step went out (joining), the median and p99 step, steps/s, agents taken for dead, and
 the median RSS of the agent processes.
 
-Usage: bench/scaling.py [--bin build] [--domain 91] [--quick]      (--quick: 10 and 50 processes only)
+Usage: bench/scaling.py [--bin build] [--domain 91] [--quick] [--slow]
+  --quick: 10 and 50 processes only; --slow: also 100 processes with simple discovery (several minutes)
 """
 import argparse
 import math
@@ -106,6 +107,8 @@ def main():
     p.add_argument("--domain", type=int, default=91)
     p.add_argument("--quick", action="store_true")
     p.add_argument("--only", help="run only the runs whose label contains this text")
+    p.add_argument("--slow", action="store_true",
+                   help="also 100 processes with simple discovery (minutes: it is what the Discovery Server fixes)")
     args = p.parse_args()
     global ONLY
     ONLY = args.only
@@ -117,7 +120,8 @@ def main():
     run(args.bin, args.domain, 1, "1 agent process (sensing-to-command)", [], steps=2000)
     sizes = (10, 50) if args.quick else (10, 50, 100)
     for n in sizes:
-        run(args.bin, args.domain, n, f"{n} agent processes, simple discovery", [])
+        if n < 100 or args.slow:
+            run(args.bin, args.domain, n, f"{n} agent processes, simple discovery", [])
         run(args.bin, args.domain, n, f"{n} agent processes, Discovery Server", ["--discovery-server"])
     if not args.quick:
         run(args.bin, args.domain, 100, "100 agent processes, Discovery Server, 25/s", ["--discovery-server",
