@@ -531,6 +531,11 @@ def test_secure(args, work):
             ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i), "--secure", sec)
         if not wait_for(lambda: sim_time(out) >= 0.5, 60, "the secure run to start"):
             return
+        # The three rogues at once, while the run goes on. The forger waits to be matched (authentication can take
+        # seconds under load), and then sends for 3 s.
+        forged = ps.start("agent3-forges-5", [rogue, "--domain", str(args.domain), "--secure", sec, "--identity",
+                                              "agent_3", "--partition", "agent_3", "--victim", "5", "--unknown", "777",
+                                              "--duration", "3", "--wait-match", "60"])
         stranger = ps.start("stranger", [rogue, "--domain", str(args.domain), "--victim", "3", "--duration", "3"])
         check(exited(stranger, 30), "the participant without an identity ran")
         log = ps.log_of(stranger)
@@ -541,10 +546,9 @@ def test_secure(args, work):
         check(exited(cross, 30) and cross.returncode == 3 and "refused" in ps.log_of(cross),
               f"agent 3's identity may not write commands in agent 5's partition (exit {cross.returncode}): "
               f"'{ps.log_of(cross).strip()[-160:]}'")
-        forged = ps.start("agent3-forges-5", [rogue, "--domain", str(args.domain), "--secure", sec, "--identity",
-                                              "agent_3", "--partition", "agent_3", "--victim", "5", "--unknown", "777",
-                                              "--duration", "3"])
-        check(exited(forged, 30) and forged.returncode == 0, f"agent 3's identity in its own partition ran ({forged.returncode})")
+        check(exited(forged, 90) and forged.returncode == 0 and "matched 1 reader" in ps.log_of(forged),
+              f"agent 3's identity in its own partition reached the world's command reader ({forged.returncode}): "
+              f"'{ps.log_of(forged).strip()[-120:]}'")
         check(exited(world, 180) and world.returncode == 0, f"the secure world finished ({world.returncode})")
     rejected = [e for e in events(out) if e["event"] == "command_rejected"]
     check(any(e["id"] == "5" and "another process than the admitted agent 5" in e["detail"] for e in rejected),

@@ -22,11 +22,13 @@
 int main(int argc, char** argv) {
   CLI::App app{"swirl_rogue: publish hostile commands (for tests)"};
   int domain = 0, victim = 1, unknown = 999;
-  double duration = 3.0;
+  double duration = 3.0, wait_match = 0.0;
   app.add_option("--domain,-d", domain)->check(CLI::Range(0, 232));
   app.add_option("--victim", victim, "a real agent id to impersonate and to send broken values for");
   app.add_option("--unknown", unknown, "an id no agent has");
   app.add_option("--duration", duration, "[s]")->check(CLI::PositiveNumber);
+  app.add_option("--wait-match", wait_match, "first wait up to this long for a reader to match [s]")
+      ->check(CLI::NonNegativeNumber);
   std::string secure, identity, partition;
   app.add_option("--secure", secure, "join a secure domain with the files of scripts/make-security");
   app.add_option("--identity", identity, "with --secure: the identity to use (e.g. agent_3)");
@@ -60,6 +62,14 @@ int main(int argc, char** argv) {
   }
   long received = 0;
 
+  // A secure participant can take seconds to authenticate under load: the duration starts once it is matched.
+  for (const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_match);
+       std::chrono::steady_clock::now() < give_up;) {
+    dds::PublicationMatchedStatus m;
+    w->get_publication_matched_status(m);
+    if (m.current_count > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
