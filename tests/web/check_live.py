@@ -38,20 +38,22 @@ def main():
     base = f"http://127.0.0.1:{port}"
     out = os.path.join(args.work, "run")
     shutil.rmtree(out, ignore_errors=True)
-    launcher = subprocess.Popen(
-        [sys.executable, os.path.join(args.root, "scripts", "launch"),
-         os.path.join(args.root, "scenarios", "paper", "case5-lanes.yaml"), "--out", out, "--bin", args.bin,
-         "--domain", str(args.domain), "--quiet", "--timeout", "120", "--world-arg=--mode=realtime",
-         f"--world-arg=--http={port}", "--kill", "3@3",
-         "--add", "{id: 9, start: [-11, 0], goal: [9, 0], prf: {kind: constant, velocity: [1, 0]}}@5"],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
     world_saw = {}  # what /state first said, by the wall clock [ms since the epoch]
-    try:
-        end = time.monotonic() + 30
-        while get(base + "/state") is None and time.monotonic() < end and launcher.poll() is None:
-            time.sleep(0.05)
-        check(get(base + "/scene") is not None, f"the world serves the live view on {base}")
-        with Browser() as b:
+    # Chromium starts before the run does: under load its start-up can take longer than the 3 s before the kill.
+    with Browser() as b:
+        launcher = None
+        try:
+            launcher = subprocess.Popen(
+                [sys.executable, os.path.join(args.root, "scripts", "launch"),
+                 os.path.join(args.root, "scenarios", "paper", "case5-lanes.yaml"), "--out", out, "--bin", args.bin,
+                 "--domain", str(args.domain), "--quiet", "--timeout", "120", "--world-arg=--mode=realtime",
+                 f"--world-arg=--http={port}", "--kill", "3@3",
+                 "--add", "{id: 9, start: [-11, 0], goal: [9, 0], prf: {kind: constant, velocity: [1, 0]}}@5"],
+                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
+            end = time.monotonic() + 30
+            while get(base + "/state") is None and time.monotonic() < end and launcher.poll() is None:
+                time.sleep(0.05)
+            check(get(base + "/scene") is not None, f"the world serves the live view on {base}")
             b.navigate(base + "/")
             check(b.wait_for("window.swirlLive.polls > 0", 10) is not None, "the page polls the world")
             first_x = b.wait_for("(document.querySelector('circle.agent[data-id=\"1\"]') || {dataset: {}}).dataset.x", 10)
@@ -73,8 +75,11 @@ def main():
                         "!!document.querySelector('circle.agent.failed[data-id=\"3\"]')"):
                     break
                 time.sleep(0.05)
+            # Agent 1 moves until it reaches its finish line at x = -9: wait for the page to show it somewhere else.
+            moved = first_x is not None and b.wait_for(
+                f"(document.querySelector('circle.agent[data-id=\"1\"]') || {{dataset: {{}}}}).dataset.x != '{first_x}'", 10)
             later_x = b.evaluate("(document.querySelector('circle.agent[data-id=\"1\"]') || {dataset: {}}).dataset.x")
-            check(first_x is not None and later_x is not None and float(later_x) != float(first_x),
+            check(moved and later_x is not None and float(later_x) != float(first_x),
                   f"the agents move on the page (agent 1 from x = {first_x} to {later_x})")
             for key, what in (((3, "failed"), "the kill of agent 3"), ((9, "present"), "the addition of agent 9")):
                 w, pg = world_saw.get(key), page_saw.get(key)
@@ -87,13 +92,13 @@ def main():
             check("agent 3 fail" in log and "agent 9 join" in log, "the page's log lists the failure and the join")
             errors = b.errors()
             check(not errors, f"no console errors: {errors}")
-        output, _ = launcher.communicate(timeout=120)
-        print(output[-2000:])
-        check(launcher.returncode == 0, f"the run completed (launcher exit {launcher.returncode})")
-    finally:
-        if launcher.poll() is None:
-            os.killpg(launcher.pid, 9)
-            launcher.wait()
+            output, _ = launcher.communicate(timeout=120)
+            print(output[-2000:])
+            check(launcher.returncode == 0, f"the run completed (launcher exit {launcher.returncode})")
+        finally:
+            if launcher is not None and launcher.poll() is None:
+                os.killpg(launcher.pid, 9)
+                launcher.wait()
     finish("web.live")
 
 
