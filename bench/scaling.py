@@ -76,9 +76,13 @@ def run(bin_dir, domain, n, label, launch_args, steps=300, dt=0.01, lease=3.0):
     began = time.monotonic()
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     joined, rss = None, []
+    world_log = os.path.join(out, "logs", "world.log")
     while proc.poll() is None:
-        if joined is None and os.path.exists(times) and os.path.getsize(times) > 0:
-            joined = time.monotonic() - began
+        # Joined when the world says it is stepping (it flushes that line; the step-times file is buffered).
+        if joined is None and os.path.exists(world_log):
+            with open(world_log) as f:
+                if "; stepping" in f.read():
+                    joined = time.monotonic() - began
         if joined is not None and not rss and os.path.exists(times) and os.path.getsize(times) > 2000:
             rss = agent_rss_mib(domain)
         time.sleep(0.05)
