@@ -187,12 +187,12 @@ class AgentHost {
     while (!g_stop && open > 0) {
       const unsigned long seen = queue_.wakeup.count();
       for (std::size_t k : queue_.take()) service(*agents_[k], open);
-      // Every 100 ms: announce the agents not yet admitted, catch what a listener may not have signalled, and
-      // notice a silent world.
+      // Every 100 ms: announce the agents not yet admitted and notice a silent world. Admitted agents are served
+      // only through the ready queue: every sample signals its agent's index.
       if (Clock::now() >= next_sweep) {
         for (auto& a : agents_) {
           if (a->exit_code >= 0) continue;
-          service(*a, open);
+          if (!a->admitted) service(*a, open);
           if (a->exit_code < 0) sweep(*a);
         }
         next_sweep = Clock::now() + std::chrono::milliseconds(100);

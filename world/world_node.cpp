@@ -273,20 +273,18 @@ class World {
     return it == expected_.end() ? expected_.size() + static_cast<std::size_t>(id) : static_cast<std::size_t>(it - expected_.begin());
   }
 
-  DataWriter* admissionWriter(int id) {
-    auto it = admission_writers_.find(id);
-    if (it != admission_writers_.end()) return it->second;
-    DataWriter* w = node_.writer(node_.topic(wire::admissionTopic(id), admission_type_), node_.stateWriterQos(true, 1));
-    admission_writers_[id] = w;
-    return w;
+  /// The writer of agent `id` in `writers`, made on first use.
+  DataWriter* writerOf(std::map<int, DataWriter*>& writers, int id, const std::string& topic,
+                       const wire::dds::TypeSupport& type, const wire::dds::DataWriterQos& qos) {
+    auto it = writers.find(id);
+    if (it != writers.end()) return it->second;
+    return writers[id] = node_.writer(node_.topic(topic, type), qos);
   }
-
+  DataWriter* admissionWriter(int id) {
+    return writerOf(admission_writers_, id, wire::admissionTopic(id), admission_type_, node_.stateWriterQos(true, 1));
+  }
   DataWriter* sensingWriter(int id) {
-    auto it = sensing_writers_.find(id);
-    if (it != sensing_writers_.end()) return it->second;
-    DataWriter* w = node_.writer(node_.topic(wire::sensingTopic(id), sensing_type_), node_.stepWriterQos());
-    sensing_writers_[id] = w;
-    return w;
+    return writerOf(sensing_writers_, id, wire::sensingTopic(id), sensing_type_, node_.stepWriterQos());
   }
 
   void answer(int id, std::uint64_t incarnation, msg::AdmissionState state, const std::string& reason) {
