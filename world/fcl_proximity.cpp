@@ -54,6 +54,7 @@ struct FclProximity::Impl {
   fcl::DynamicAABBTreeCollisionManagerd bodies;
   std::vector<std::shared_ptr<fcl::Sphered>> shapes;
   std::vector<int> walls;
+  PairFinder pair_finder;  // body pairs, with buffers kept between steps
 
   /// Puts every body in the tree as a sphere of its reach (radius + sensing range).
   void update(const std::vector<Body>& in) {
@@ -116,7 +117,7 @@ FclProximity::~FclProximity() = default;
 void FclProximity::query(const std::vector<Body>& bodies, ProximityAnswer& out) {
   // Body pairs: the linear spatial hash of common/sensing.hpp, measured faster than the dynamic tree's
   // self-collision (docs/performance.md). Body-obstacle pairs: FCL's trees, with FCL's geometry.
-  out.pairs = candidatePairs(bodies);
+  impl_->pair_finder.find(bodies, out.pairs);
   if (impl_->obstacle_objects.empty()) {
     out.obstacles.resize(bodies.size());
     for (auto& list : out.obstacles) list = impl_->walls;

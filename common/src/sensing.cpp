@@ -2,74 +2,105 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace swirl {
 namespace {
 
-/// The bucket of an integer cell in a table of `mask + 1` buckets (a power of two).
-inline std::size_t bucketOf(long long x, long long y, long long z, std::size_t mask) {
-  return static_cast<std::size_t>((x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL)) & mask;
+/// The bucket of an integer cell in a table of 2^bits buckets. Cells are grouped in tiles of 4 x 4 (x 4 in 3-D):
+/// a tile's cells take consecutive buckets, and the tile's place in the table is a hash of its coordinates
+/// (Fibonacci hashing: large odd multipliers, then the product's high bits). So most neighbouring cells are
+/// neighbours in memory, while a long line of bodies still spreads over the table.
+inline std::size_t bucketOf(long long x, long long y, long long z, int bits, bool flat) {
+  const int tile_bits = std::min(bits, flat ? 4 : 6);
+  const auto u = [](long long v) { return static_cast<std::uint64_t>(v); };
+  std::uint64_t local = (u(x) & 1) | (u(y) & 1) << 1 | (u(x) & 2) << 1 | (u(y) & 2) << 2;
+  if (!flat) local = (u(x) & 1) | (u(y) & 1) << 1 | (u(z) & 1) << 2 | (u(x) & 2) << 2 | (u(y) & 2) << 3 | (u(z) & 2) << 4;
+  local &= (std::uint64_t{1} << tile_bits) - 1;
+  if (tile_bits == bits) return static_cast<std::size_t>(local);
+  const std::uint64_t tile = (u(x >> 2) * 0x9E3779B97F4A7C15ULL) ^ (u(y >> 2) * 0xC2B2AE3D27D4EB4FULL) ^
+                             (u(z >> 2) * 0x165667B19E3779F9ULL);
+  return static_cast<std::size_t>(((tile * 0xD6E8FEB86659FD93ULL) >> (64 - (bits - tile_bits))) << tile_bits | local);
 }
 
 }  // namespace
 
 std::vector<std::pair<int, int>> candidatePairs(const std::vector<Body>& bodies) {
   std::vector<std::pair<int, int>> pairs;
-  const std::size_t n = bodies.size();
-  if (n < 2) return pairs;
-  double cell = 0.0;
-  for (const Body& b : bodies) cell = std::max(cell, b.radius + b.sensing_range);
-  cell *= 2.0;  // the largest reach(i) + reach(j): a pair within reach lies in neighbouring cells
-  // A spatial hash filled by counting sort (linear, no allocation per body): the bodies of bucket b are
-  // order[start[b] .. start[b + 1]). Two cells may share a bucket; the distance test below sorts them out, and
-  // sortPairs drops a pair found twice.
-  std::size_t buckets = 1;
-  while (buckets < 2 * n) buckets <<= 1;
-  const std::size_t mask = buckets - 1;
-  std::vector<long long> kx(n), ky(n), kz(n);
-  std::vector<std::size_t> bucket(n), start(buckets + 1, 0), order(n);
-  long long zmin = 0, zmax = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& p = bodies[i].position;
-    kx[i] = static_cast<long long>(std::floor(p.x() / cell));
-    ky[i] = static_cast<long long>(std::floor(p.y() / cell));
-    kz[i] = static_cast<long long>(std::floor(p.z() / cell));
-    zmin = i == 0 ? kz[i] : std::min(zmin, kz[i]);
-    zmax = i == 0 ? kz[i] : std::max(zmax, kz[i]);
-    bucket[i] = bucketOf(kx[i], ky[i], kz[i], mask);
-    ++start[bucket[i] + 1];
-  }
-  for (std::size_t b = 0; b < buckets; ++b) start[b + 1] += start[b];
-  {
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[bucket[i]]++] = i;
-  }
-  const long long dz_range = zmin == zmax ? 0 : 1;  // a flat (2-D) scene needs only its own layer
-  for (std::size_t i = 0; i < n; ++i) {
-    const double reach_i = bodies[i].radius + bodies[i].sensing_range;
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy)
-        for (long long dz = -dz_range; dz <= dz_range; ++dz) {
-          const std::size_t b = bucketOf(kx[i] + dx, ky[i] + dy, kz[i] + dz, mask);
-          for (std::size_t k = start[b]; k < start[b + 1]; ++k) {
-            const std::size_t j = order[k];
-            if (j <= i) continue;
-            const double reach = reach_i + bodies[j].radius + bodies[j].sensing_range;
-            if ((bodies[j].position - bodies[i].position).squaredNorm() < reach * reach)
-              pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
-          }
-        }
-  }
-  sortPairs(pairs, n);
+  PairFinder().find(bodies, pairs);
   return pairs;
 }
 
+void PairFinder::find(const std::vector<Body>& bodies, std::vector<std::pair<int, int>>& pairs) {
+  pairs.clear();
+  const std::size_t n = bodies.size();
+  if (n < 2) return;
+  double cell = 0.0;
+  for (const Body& b : bodies) cell = std::max(cell, b.radius + b.sensing_range);
+  cell *= 2.0;  // the largest reach(i) + reach(j): a pair within reach lies in the same or neighbouring cells
+  // A spatial hash filled by counting sort (linear): the bodies of bucket b are sorted_[start_[b] .. start_[b + 1]),
+  // copied there compactly so that the search reads them in sequence.
+  int bits = 1;
+  while ((std::size_t{1} << bits) < 2 * n) ++bits;
+  const std::size_t buckets = std::size_t{1} << bits;
+  bucket_.resize(n), sorted_.resize(n);
+  start_.assign(buckets + 1, 0);
+  bool flat = true;
+  for (const Body& body : bodies) flat &= std::floor(body.position.z() / cell) == std::floor(bodies[0].position.z() / cell);
+  const bool flat_scene = flat;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Body& body = bodies[i];
+    const Vec3& p = body.position;
+    sorted_[i] = {p.x(), p.y(), p.z(), body.radius + body.sensing_range, i,
+                  static_cast<long long>(std::floor(p.x() / cell)), static_cast<long long>(std::floor(p.y() / cell)),
+                  static_cast<long long>(std::floor(p.z() / cell))};
+    bucket_[i] = bucketOf(sorted_[i].kx, sorted_[i].ky, sorted_[i].kz, bits, flat_scene);
+    ++start_[bucket_[i] + 1];
+  }
+  for (std::size_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
+  fill_.assign(start_.begin(), start_.end() - 1);
+  scratch_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) scratch_[fill_[bucket_[i]]++] = sorted_[i];
+  sorted_.swap(scratch_);
+  // Each unordered pair of cells is visited once: a bucket with itself, and every cell with the half of its
+  // neighbours that come "after" it (4 in 2-D, 13 in 3-D). That reads 5 (or 14) buckets per body instead of 9
+  // (or 27). Cells that share a bucket give a pair twice at most, and sortPairs drops the copy.
+  static constexpr int kForward[13][3] = {{1, 0, 0},   {-1, 1, 0},  {0, 1, 0},  {1, 1, 0},  {-1, -1, 1},
+                                          {0, -1, 1},  {1, -1, 1},  {-1, 0, 1}, {0, 0, 1},  {1, 0, 1},
+                                          {-1, 1, 1},  {0, 1, 1},   {1, 1, 1}};
+  const int forward = flat ? 4 : 13;  // a flat (2-D) scene needs only its own layer
+  const auto test = [&pairs](const Entry& a, const Entry& b) {
+    const double reach = a.reach + b.reach;
+    const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+    if (dx * dx + dy * dy + dz * dz < reach * reach)
+      pairs.emplace_back(static_cast<int>(std::min(a.index, b.index)), static_cast<int>(std::max(a.index, b.index)));
+  };
+  for (std::size_t b = 0; b < buckets; ++b)
+    for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
+      const Entry& e = sorted_[k];
+      for (std::size_t m = k + 1; m < start_[b + 1]; ++m) test(e, sorted_[m]);
+      for (int f = 0; f < forward; ++f) {
+        const std::size_t other = bucketOf(e.kx + kForward[f][0], e.ky + kForward[f][1], e.kz + kForward[f][2], bits, flat);
+        if (other == b) continue;  // already searched whole
+        for (std::size_t m = start_[other]; m < start_[other + 1]; ++m) test(e, sorted_[m]);
+      }
+    }
+  sortPairs(pairs, n, sort_buffer_, sort_start_);
+}
+
 void sortPairs(std::vector<std::pair<int, int>>& pairs, std::size_t n) {
+  std::vector<std::pair<int, int>> buffer;
+  std::vector<std::size_t> start;
+  sortPairs(pairs, n, buffer, start);
+}
+
+void sortPairs(std::vector<std::pair<int, int>>& pairs, std::size_t n, std::vector<std::pair<int, int>>& buffer,
+               std::vector<std::size_t>& start) {
   if (pairs.size() < 64) {
     std::sort(pairs.begin(), pairs.end());
   } else {
-    std::vector<std::pair<int, int>> buffer(pairs.size());
-    std::vector<std::size_t> start(n + 1);
+    buffer.resize(pairs.size());
+    start.resize(n + 1);
     // By the second index, then stably by the first: sorted by (first, second).
     const auto pass = [&](std::vector<std::pair<int, int>>& from, std::vector<std::pair<int, int>>& to, bool first) {
       std::fill(start.begin(), start.end(), 0);
@@ -92,7 +123,7 @@ bool senseObstacle(const Body& body, const Obstacle& obstacle, BoundaryObservati
 }
 
 void GridProximity::query(const std::vector<Body>& bodies, ProximityAnswer& out) {
-  out.pairs = candidatePairs(bodies);
+  pairs_.find(bodies, out.pairs);
   out.obstacles.resize(bodies.size());
   for (auto& list : out.obstacles) {
     list.resize(obstacle_count_);

@@ -86,20 +86,12 @@ void WorldModel::bodies(std::vector<Body>& out, std::vector<int>& slots,
 }
 
 void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>* positions_by_slot) const {
-  std::vector<Body> b;
-  std::vector<int> slots;
-  bodies(b, slots, positions_by_slot);
-  Candidates c;
-  proximity_->query(b, c.answer);
-  senseFromCandidates(b, c.answer, scenario_.obstacles, sensed_, scenario_.dimension);
-  c.slots = slots;
-  c.positions.reserve(b.size());
-  c.slack.reserve(b.size());
-  for (const Body& body : b) {
-    c.positions.push_back(body.position);
-    c.slack.push_back(body.sensing_range);
-  }
-  last_candidates_ = std::move(c);
+  Candidates& c = last_candidates_;
+  bodies(c.bodies, c.slots, positions_by_slot);
+  proximity_->query(c.bodies, c.answer);
+  senseFromCandidates(c.bodies, c.answer, scenario_.obstacles, sensed_, scenario_.dimension);
+  last_candidates_valid_ = true;
+  const std::vector<int>& slots = c.slots;
   // Copies into the caller's lists keep their storage from step to step (no allocation per agent per step).
   by_slot.resize(agents_.size());
   for (Sensing& s : by_slot) {
@@ -142,8 +134,8 @@ void WorldModel::step(const std::vector<Vec3>& velocity_by_slot, double dt) {
 }
 
 void WorldModel::evaluateContacts() {
-  std::vector<Body> b;
-  std::vector<int> slots;
+  std::vector<Body>& b = contact_bodies_;
+  std::vector<int>& slots = contact_slots_;
   bodies(b, slots);
   // Contacts are measured on the bodies' own discs, which the broadphase reach (radius + range) always covers.
   std::set<std::pair<int, int>> now;
@@ -152,12 +144,12 @@ void WorldModel::evaluateContacts() {
     now.insert(key);
     if (!contacts_.count(key)) emit(key.first, "contact", what + ", overlap " + std::to_string(depth) + " m");
   };
-  bool reuse = last_candidates_ && last_candidates_->slots == slots;
+  const Candidates& last = last_candidates_;
+  bool reuse = last_candidates_valid_ && last.slots == slots;
   for (std::size_t k = 0; reuse && k < b.size(); ++k)
-    reuse = (b[k].position - last_candidates_->positions[k]).norm() <= last_candidates_->slack[k];
-  ProximityAnswer fresh;
-  if (!reuse) proximity_->query(b, fresh);
-  const ProximityAnswer& candidates = reuse ? last_candidates_->answer : fresh;
+    reuse = (b[k].position - last.bodies[k].position).norm() <= last.bodies[k].sensing_range;
+  if (!reuse) proximity_->query(b, contact_answer_);
+  const ProximityAnswer& candidates = reuse ? last.answer : contact_answer_;
   for (const auto& [i, j] : candidates.pairs) {
     const double sep = (b[i].position - b[j].position).norm() - b[i].radius - b[j].radius;
     min_separation_ = std::min(min_separation_, sep);
@@ -180,7 +172,7 @@ void WorldModel::evaluateContacts() {
     }
   }
   contacts_.swap(now);
-  last_candidates_.reset();
+  last_candidates_valid_ = false;
 }
 
 double WorldModel::distanceToGoal(const AgentRecord& a) const {

@@ -40,6 +40,35 @@ TEST(Sensing, DensePairsEqualTheBruteForcePairsAcrossNegativeCells) {
   EXPECT_EQ(candidatePairs(bodies), brute);
 }
 
+std::vector<std::pair<int, int>> brutePairs(const std::vector<Body>& bodies) {
+  std::vector<std::pair<int, int>> brute;
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    for (std::size_t j = i + 1; j < bodies.size(); ++j) {
+      const double reach = bodies[i].radius + bodies[i].sensing_range + bodies[j].radius + bodies[j].sensing_range;
+      if ((bodies[i].position - bodies[j].position).norm() < reach) brute.emplace_back(i, j);
+    }
+  return brute;
+}
+
+TEST(Sensing, OnePairFinderGivesTheBruteForcePairsCallAfterCall) {
+  // The finder keeps its buffers between calls: a big 3-D crowd, a line of bodies one cell apart along x (each
+  // in its own tile row of the hash), then a small flat crowd must all come out as from scratch.
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> pos(-20.0, 20.0);
+  std::vector<Body> crowd, line, small;
+  for (int i = 0; i < 2000; ++i) crowd.push_back({Vec3(pos(rng), pos(rng), pos(rng)), 0.5, 0.8});
+  for (int i = 0; i < 3000; ++i) line.push_back({Vec3(2.5 * i - 3000.0, 1.0, 0.0), 0.5, 0.8});
+  for (int i = 0; i < 30; ++i) small.push_back({Vec3(0.1 * pos(rng), 0.1 * pos(rng), 0.0), 0.5, 0.8});
+  PairFinder finder;
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto* bodies : {&crowd, &line, &small, &crowd}) {
+    finder.find(*bodies, pairs);
+    const auto brute = brutePairs(*bodies);
+    EXPECT_FALSE(brute.empty());
+    EXPECT_EQ(pairs, brute) << bodies->size() << " bodies";
+  }
+}
+
 TEST(Sensing, SortPairsSortsAndDropsDuplicates) {
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> index(0, 99);

@@ -26,9 +26,30 @@ void senseSurface(const Body& body, const Obstacle& obstacle, int dimension, std
 /// reach = radius + sensing_range, sorted. A uniform grid makes it linear in the number of bodies.
 std::vector<std::pair<int, int>> candidatePairs(const std::vector<Body>& bodies);
 
+/// candidatePairs() with its buffers kept from one call to the next: once warm, a step allocates nothing. (Fresh
+/// buffers on every call cost more in page faults and zeroing than the search itself at 5,000 bodies.)
+class PairFinder {
+ public:
+  /// The pairs of candidatePairs(bodies), written to `pairs`.
+  void find(const std::vector<Body>& bodies, std::vector<std::pair<int, int>>& pairs);
+
+ private:
+  struct Entry {  // a body in bucket order: where it is [m], how far it reaches [m], its index and its cell
+    double x, y, z, reach;
+    std::size_t index;
+    long long kx, ky, kz;
+  };
+  std::vector<std::size_t> bucket_, start_, fill_, sort_start_;
+  std::vector<Entry> sorted_, scratch_;
+  std::vector<std::pair<int, int>> sort_buffer_;
+};
+
 /// Sorts pairs (i, j) of indices below `n` by (i, j) and drops duplicates, in O(pairs + n): two stable counting
-/// passes, since a comparison sort of the pairs was the largest single cost of a 10,000-agent step.
+/// passes, since a comparison sort of the pairs was the largest single cost of a 10,000-agent step. `buffer` and
+/// `start` are scratch space.
 void sortPairs(std::vector<std::pair<int, int>>& pairs, std::size_t n);
+void sortPairs(std::vector<std::pair<int, int>>& pairs, std::size_t n, std::vector<std::pair<int, int>>& buffer,
+               std::vector<std::size_t>& start);
 
 /// j is in i's ring when the disc D_j meets the ring: |x_j - x_i| < rho_i + range_i + rho_j (eq. 6).
 inline bool inRing(const Body& i, const Body& j) {
@@ -62,6 +83,7 @@ class GridProximity : public ProximityEngine {
 
  private:
   std::size_t obstacle_count_;
+  PairFinder pairs_;
 };
 
 /// The ring sensing of every body: neighbours from the candidate pairs (each list in increasing index order) and,

@@ -114,11 +114,14 @@ class WorldModel {
   /// reaches, so it is among these candidates (and likewise for obstacles). One query per step instead of two.
   struct Candidates {
     std::vector<int> slots;
-    std::vector<Vec3> positions;
-    std::vector<double> slack;  ///< the sensing range of each body then [m]
+    std::vector<Body> bodies;  ///< as they were then; sensing_range is how far each may move before a re-query
     ProximityAnswer answer;
   };
-  mutable std::optional<Candidates> last_candidates_;
+  mutable Candidates last_candidates_;  ///< kept for its storage: a step allocates nothing once warm
+  mutable bool last_candidates_valid_ = false;
+  std::vector<Body> contact_bodies_;
+  std::vector<int> contact_slots_;
+  ProximityAnswer contact_answer_;
   mutable std::vector<Sensing> sensed_;  ///< senseAll's working lists, kept for their storage
 
   void evaluateContacts();
