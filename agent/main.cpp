@@ -119,7 +119,11 @@ struct HostedAgent {
   bool waiting_for_world = false;
   Clock::time_point last_sensing = Clock::now();
   Clock::time_point next_announce = Clock::now();
+  std::int32_t sensing_writers_seen = 0;  ///< writers ever matched on my sensing topic
 };
+
+/// Faults a test can inject (--fault): a stand-in for a one-sided match, and a hung controller.
+enum class Fault { None, UnmatchedCommandWriter, Hung };
 
 /// "0-999", "3", "0-9,20,30-39" into ids; throws CLI::ValidationError naming --ids.
 std::vector<int> parseIds(const std::string& text) {
@@ -156,14 +160,19 @@ std::vector<int> parseIds(const std::string& text) {
 class AgentHost {
  public:
   AgentHost(const std::vector<swirl::AgentParams>& agents, const swirl::Scenario& scenario,
-            const swirl::wire::NodeOptions& node_options, bool quiet)
-      : quiet_(quiet), queue_(agents.size()), node_(node_options) {
+            const swirl::wire::NodeOptions& node_options, bool quiet, Fault fault)
+      : quiet_(quiet), fault_(fault), queue_(agents.size()), node_(node_options) {
     announce_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AnnouncementPubSubType>());
     admission_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AdmissionPubSubType>());
     sensing_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::SensingSamplePubSubType>());
     command_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::CommandSamplePubSubType>());
     announce_ = node_.writer(node_.topic(swirl::wire::kAnnounceTopic, announce_type_), node_.stateWriterQos(true, 1));
-    command_ = node_.writer(node_.topic(swirl::wire::kCommandTopic, command_type_), node_.commandWriterQos());
+    // The injected one-sided match: the first command writer is on a topic no world reads, so the world hears
+    // nothing while this agent hears the world.
+    command_ = node_.writer(node_.topic(fault_ == Fault::UnmatchedCommandWriter ? "swirl/fault/unmatched_commands"
+                                                                                : swirl::wire::kCommandTopic,
+                                        command_type_),
+                            node_.commandWriterQos());
     for (std::size_t k = 0; k < agents.size(); ++k) {
       auto a = std::make_unique<HostedAgent>(agents[k], queue_, k);
       a->admission = node_.reader(node_.topic(swirl::wire::admissionTopic(a->params.id), admission_type_),
@@ -190,11 +199,13 @@ class AgentHost {
       // Every 100 ms: announce the agents not yet admitted and notice a silent world. Admitted agents are served
       // only through the ready queue: every sample signals its agent's index.
       if (Clock::now() >= next_sweep) {
+        bool world_remade = false;
         for (auto& a : agents_) {
           if (a->exit_code >= 0) continue;
           if (!a->admitted) service(*a, open);
-          if (a->exit_code < 0) sweep(*a);
+          if (a->exit_code < 0) world_remade |= sweep(*a);
         }
+        if (world_remade) remakeCommandWriter();
         next_sweep = Clock::now() + std::chrono::milliseconds(100);
       }
       queue_.wakeup.waitFor(seen, next_sweep);
@@ -219,8 +230,14 @@ class AgentHost {
     if (a.exit_code >= 0) --open;
   }
 
-  void sweep(HostedAgent& a) {
+  /// Announces, notices a silent world, and returns true when the world has re-made this agent's sensing writer,
+  /// which it does when it hears nothing from the agent (the one-sided match rule, world/world_node.cpp).
+  bool sweep(HostedAgent& a) {
     const Clock::time_point now = Clock::now();
+    dds::SubscriptionMatchedStatus matched;
+    a.sensing->get_subscription_matched_status(matched);
+    const bool remade = a.admitted && a.sensing_writers_seen > 0 && matched.total_count > a.sensing_writers_seen;
+    a.sensing_writers_seen = matched.total_count;
     if (!a.admitted && now >= a.next_announce) {
       swirl::msg::Announcement m = swirl::wire::toMessage(a.params, a.incarnation);
       announce_->write(&m);
@@ -232,6 +249,20 @@ class AgentHost {
       a.waiting_for_world = true;
       say(a, "the world is silent (no sensing for 2 s): holding still until it is back");
     }
+    return remade;
+  }
+
+  /// A new command writer: a new endpoint, which discovery matches afresh. The old one is kept, not deleted: the
+  /// world takes a command writer that goes away for a process that died. At most once a second, so a host of
+  /// many agents makes one for all of them.
+  void remakeCommandWriter() {
+    if (fault_ == Fault::Hung || Clock::now() < next_remake_) return;
+    next_remake_ = Clock::now() + std::chrono::seconds(1);
+    retired_.push_back(command_);
+    command_ = node_.writer(node_.topic(swirl::wire::kCommandTopic, command_type_), node_.commandWriterQos());
+    const std::string what = "the world does not hear us (it re-made a sensing writer): command writer re-made";
+    if (agents_.size() == 1) say(*agents_[0], what);
+    else sayHost(what);
   }
 
   void readAdmission(HostedAgent& a) {
@@ -288,6 +319,7 @@ class AgentHost {
         say(a, "re-planned (" + std::to_string(a.planner->replans()) + ") at step " + std::to_string(in.step));
       swirl::Command c = swirl::computeCommand(a.params, in.position, in.sensing, a.planner.get());
       if (a.planner) c.replans = a.planner->replans();
+      if (fault_ == Fault::Hung) continue;  // the injected hang: it reads, and never answers
       swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, in.step, c, false);
       command_->write(&out);
     }
@@ -325,6 +357,8 @@ class AgentHost {
   }
 
   bool quiet_;
+  Fault fault_;
+  Clock::time_point next_remake_ = Clock::now();
   ReadyQueue queue_;
   // The agents (and their listeners) outlive the node, whose destructor deletes the readers that call them.
   std::vector<std::unique_ptr<HostedAgent>> agents_;
@@ -332,6 +366,7 @@ class AgentHost {
   dds::TypeSupport announce_type_, admission_type_, sensing_type_, command_type_;
   dds::DataWriter* announce_ = nullptr;
   dds::DataWriter* command_ = nullptr;
+  std::vector<dds::DataWriter*> retired_;  ///< command writers replaced by remakeCommandWriter()
 };
 
 }  // namespace
@@ -371,6 +406,10 @@ int main(int argc, char** argv) {
   app.add_flag("--non-cooperative", non_cooperative, "ignore the CRF (a malfunctioning agent)");
   app.add_flag("--no-circulation", no_circulation, "no tangential CRF");
   app.add_flag("--quiet,-q", quiet, "print nothing but errors");
+  std::string fault_name;
+  app.add_option("--fault", fault_name, "inject a fault: a first command writer no world hears, or a hang")
+      ->check(CLI::IsMember({"unmatched-command-writer", "hung"}))
+      ->group("Testing");
   std::string secure;
   app.add_option("--secure", secure, "DDS Security with the files of scripts/make-security in this folder")
       ->check(CLI::ExistingDirectory);
@@ -470,7 +509,10 @@ int main(int argc, char** argv) {
     node.publish_partition = swirl::wire::agentIdentity(first);
   }
   try {
-    AgentHost host(agents, scenario, node, quiet);
+    const Fault fault = fault_name == "hung"                       ? Fault::Hung
+                        : fault_name == "unmatched-command-writer" ? Fault::UnmatchedCommandWriter
+                                                                   : Fault::None;
+    AgentHost host(agents, scenario, node, quiet, fault);
     const int code = host.run();
     // Leave without tearing the participant down (see world/world_main.cpp): the world already knows, from our
     // leave or from the end of the run, and notices the rest through our lease.

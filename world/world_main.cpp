@@ -40,6 +40,10 @@ int main(int argc, char** argv) {
       ->check(swirl::cli::nonNegative());
   app.add_option("--liveliness", o.liveliness_lease, "liveliness lease of agents' command writers [s]")
       ->check(CLI::Range(0.05, 60.0));
+  app.add_option("--rematch-after", o.rematch_after,
+                 "an agent silent this long (and two leases) while its participant lives gets a new sensing writer; "
+                 "3 times, then it has failed [s]")
+      ->check(CLI::Range(0.1, 600.0));
   app.add_option("--failed", failed, "what a failed agent leaves: freeze (a frozen body) or remove")
       ->check(CLI::IsMember({"freeze", "remove"}));
   app.add_option("--time-scale", o.time_scale, "realtime: simulated seconds per wall-clock second")

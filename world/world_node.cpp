@@ -47,7 +47,20 @@ struct Link {
   Command latest;                    ///< realtime: the latest command and when it came
   Clock::time_point latest_at;
   bool has_latest = false;
+  /// Since when the world has waited for its answer: set by a sensing sample it has not answered, cleared by
+  /// its command. (An agent that answered and waits for the others is not silent.)
+  std::optional<Clock::time_point> awaited_since;
+  int rematches = 0;
 };
+
+/// Re-made sensing writers before a silent agent whose participant lives is taken for failed.
+constexpr int kMaxRematches = 3;
+
+std::string seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g s", s);
+  return text;
+}
 
 wire::NodeOptions nodeOptions(const WorldOptions& o) {
   wire::NodeOptions n{o.domain, "swirl_world", o.liveliness_lease};
@@ -101,6 +114,14 @@ class World {
 
   int run() {
     recorder_.onEvents(world_.takeEvents());
+    // The writers of the agents the scenario expects are made before they come, so their discovery overlaps the
+    // agents' own start-up instead of following each admission (measured: joining 100 processes). The line below
+    // says the world is ready for them: scripts/launch starts the agents when it appears, so the world's set-up
+    // does not compete with a hundred agents' start-up for the CPU.
+    for (int id : expected_) {
+      admissionWriter(id);
+      sensingWriter(id);
+    }
     if (!options_.quiet)
       std::printf("swirl_world: %s, domain %d, %s; waiting for %zu agents\n", scenario_.name.c_str(),
                   options_.domain, options_.realtime ? "realtime" : "lockstep", expected_.size());
@@ -212,12 +233,6 @@ class World {
   }
 
   void waitForStart() {
-    // The writers of the agents the scenario expects are made before they come, so their discovery overlaps the
-    // agents' own start-up instead of following each admission (measured: joining 100 processes).
-    for (int id : expected_) {
-      admissionWriter(id);
-      sensingWriter(id);
-    }
     const Clock::time_point began = Clock::now();
     const Clock::time_point give_up = after(options_.start_timeout);
     while (!stop_) {
@@ -371,6 +386,48 @@ class World {
     }
   }
 
+  /// The rule for a one-sided match, where discovery says matched but no data flows (seen with many processes
+  /// starting at once): an agent whose participant lives (its lease holds) but whose commands stopped for
+  /// rematch_after gets a new sensing writer. That is a new endpoint, so discovery runs again both ways, and the
+  /// agent, seeing a second writer on its sensing topic, also re-makes its command writer (agent/main.cpp). After
+  /// kMaxRematches silent rounds the agent has failed: a hung agent is noticed too, not waited for forever.
+  void reviveSilentLinks() {
+    const Clock::time_point now = Clock::now();
+    if (now < next_silence_check_) return;
+    // Time the world itself was not listening (stopped, or busy before the first step) is nobody's silence.
+    if (const auto gap = now - next_silence_check_; gap > std::chrono::milliseconds(500))
+      for (auto& entry : links_)
+        if (entry.second.awaited_since) entry.second.awaited_since = std::min(now, *entry.second.awaited_since + gap);
+    next_silence_check_ = now + std::chrono::milliseconds(100);
+    // Only past its lease is a participant known to live: a killed agent is silent too, until its lease ends (and
+    // the lease check may be late), so the silence must also last two leases.
+    const auto silence = std::chrono::duration<double>(std::max(options_.rematch_after, 2.0 * options_.liveliness_lease));
+    for (auto it = links_.begin(); it != links_.end();) {
+      const auto next = std::next(it);
+      Link& link = it->second;
+      const int id = it->first;
+      if (world_.agents()[link.slot].moving() && link.awaited_since && now - *link.awaited_since > silence) {
+        if (link.rematches < kMaxRematches) {
+          ++link.rematches;
+          link.awaited_since = now;
+          node_.destroy(link.sensing);
+          sensing_writers_.erase(id);
+          link.sensing = sensingWriter(id);
+          world_.note(id, "rematch",
+                      "no command for " + seconds(std::max(options_.rematch_after, 2.0 * options_.liveliness_lease)) +
+                          " while its participant lives: sensing writer re-made (" + std::to_string(link.rematches) +
+                          " of " + std::to_string(kMaxRematches) + ")");
+        } else {
+          world_.markFailed(link.slot, !options_.remove_failed,
+                            "silent for " + seconds(std::max(options_.rematch_after, 2.0 * options_.liveliness_lease)) + " after " +
+                                std::to_string(kMaxRematches) + " re-made sensing writers (its participant lives)");
+          drop(it);
+        }
+      }
+      it = next;
+    }
+  }
+
   /// Forgets an agent that failed or left: its sensing writer and its admission writer go (a process that comes
   /// back with the same id announces again and gets new ones).
   void drop(std::map<int, Link>::iterator it) {
@@ -421,6 +478,7 @@ class World {
         continue;
       }
       if (!world_.agents()[link.slot].moving()) continue;
+      link.awaited_since.reset();
       if (options_.realtime) {
         link.latest = c.command;
         link.latest_at = Clock::now();
@@ -452,6 +510,7 @@ class World {
       const unsigned long seen = wakeup_.count();
       drainCommands(step);
       handleLostWriters();
+      reviveSilentLinks();
       if (until_all && everyoneAnswered()) return;
       const Clock::time_point now = Clock::now();
       if (now >= deadline) return;
@@ -579,6 +638,7 @@ class World {
       if (!a.moving()) continue;
       sent_[id] = wire::toMessage(id, step, world_.time(), a.position, sensing_[link.slot]);
       link.sensing->write(&sent_[id]);
+      if (!link.awaited_since) link.awaited_since = Clock::now();
     }
   }
 
@@ -692,6 +752,7 @@ class World {
   const bool on_terminal_ = isatty(STDOUT_FILENO);
   bool progress_shown_ = false;
   Clock::time_point next_summary_ = Clock::now();
+  Clock::time_point next_silence_check_ = Clock::now();
 };
 
 }  // namespace

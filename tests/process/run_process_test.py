@@ -103,6 +103,47 @@ def the_rest_finish(world, agents, but):
             check(exited(p, 10) and p.returncode == 0, f"agent {i} exited {p.returncode}")
 
 
+def test_silent_agent(args, work):
+    """The rule for a one-sided match (docs/reliability.md). Agent 2 of Case 1 writes its first commands where no
+    world reads them (--fault unmatched-command-writer), so the world hears nothing while agent 2 hears the world.
+    The world re-makes agent 2's sensing writer; agent 2 sees the new writer and re-makes its command writer; the
+    run completes with both arrived. Then a hung agent 2 (--fault hung: it reads and never answers, its
+    participant alive) gets three re-made writers and is taken for failed, and agent 1 still arrives. Agent 1,
+    which answers, is never touched, though it waits for agent 2 at every step."""
+    name = scenario(args, "case1-swap")
+    for fault in ("unmatched-command-writer", "hung"):
+        out = os.path.join(work, fault)
+        with Processes(args.bin, args.domain, os.path.join(work, fault + "-logs")) as ps:
+            # A failed body is removed: the hung agent 2 never leaves its start, which is agent 1's goal.
+            # The silence that counts is rematch-after and two leases: 1 s here (the lease QoS must match).
+            world = ps.world(name, out, "--start-timeout", "3", "--rematch-after", "1", "--deadline", "0.2",
+                             "--failed", "remove", "--liveliness", "0.5")
+            a1 = ps.agent("agent-1", "--scenario", name, "--id", "1", "--liveliness", "0.5")
+            a2 = ps.agent("agent-2", "--scenario", name, "--id", "2", "--fault", fault, "--liveliness", "0.5")
+            check(exited(world, 120), f"{fault}: the world finished")
+            check(world.returncode == 0, f"{fault}: the world exited {world.returncode}")
+            check(exited(a1, 10) and a1.returncode == 0, f"{fault}: agent 1 exited {a1.returncode}")
+            exited(a2, 10)
+            world_log, a2_log = ps.log_of(world), ps.log_of(a2)
+        rematches = [e for e in events(out) if e["event"] == "rematch"]
+        check(rematches and all(e["id"] == "2" for e in rematches),
+              f"{fault}: only agent 2 had its sensing writer re-made ({[(e['id'], e['detail']) for e in rematches]})")
+        check("sensing writer re-made (1 of 3)" in world_log, f"{fault}: the world said why")
+        s = summary(out)
+        if fault == "unmatched-command-writer":
+            check(len(rematches) == 1, f"{fault}: one re-made writer was enough ({len(rematches)})")
+            check("command writer re-made" in a2_log, f"{fault}: agent 2 re-made its command writer")
+            check(a2.returncode == 0, f"{fault}: agent 2 exited {a2.returncode}")
+            everyone_arrived(s)
+        else:
+            check(len(rematches) == 3, f"{fault}: three re-made writers before giving up ({len(rematches)})")
+            fails = [e for e in events(out) if e["event"] == "fail" and e["id"] == "2"]
+            check(fails and "re-made sensing writers" in fails[0]["detail"],
+                  f"{fault}: agent 2 was taken for failed, saying why ({[e['detail'] for e in fails]})")
+            st = statuses(s)
+            check(st[2] == "failed" and st[1] == "arrived", f"{fault}: agent 2 failed and agent 1 arrived ({st})")
+
+
 def test_kill(args, work):
     out = os.path.join(work, "run")
     with Processes(args.bin, args.domain, work) as ps:
@@ -608,6 +649,7 @@ TESTS = {
     "case5-nine-processes": test_case5,
     "case7-processes": test_case7,
     "kill-detected": test_kill,
+    "silent-agent": test_silent_agent,
     "add-mid-run": test_add,
     "agent-leaves": test_leave,
     "agent-host": test_agent_host,
