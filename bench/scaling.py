@@ -59,6 +59,32 @@ def agent_rss_mib(domain):
     return out
 
 
+def cpu_seconds(domain):
+    """CPU time [s] used so far by the agent processes, the world and a Discovery Server of this run, from /proc."""
+    tick = os.sysconf("SC_CLK_TCK")
+    used = {"swirl_agent": 0.0, "swirl_world": 0.0, "fast-discovery-server": 0.0}
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                cmd = f.read().split(b"\0")
+            name = os.path.basename(cmd[0]).decode(errors="replace") if cmd else ""
+            if name not in used:
+                continue
+            if name == "fast-discovery-server":
+                if str(11811 + domain).encode() not in cmd:
+                    continue
+            elif str(domain).encode() not in cmd:
+                continue
+            with open(f"/proc/{pid}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            used[name] += (int(fields[11]) + int(fields[12])) / tick  # utime + stime
+        except OSError:
+            pass
+    return used
+
+
 ONLY = None
 
 
@@ -75,7 +101,7 @@ def run(bin_dir, domain, n, label, launch_args, steps=300, dt=0.01, lease=3.0):
            "--world-arg=--start-timeout=120", f"--agent-arg=--liveliness={lease}", "--agent-arg=-q", *launch_args]
     began = time.monotonic()
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    joined, rss = None, []
+    joined, rss, cpu = None, [], None
     world_log = os.path.join(out, "logs", "world.log")
     while proc.poll() is None:
         # Joined when the world says it is stepping (it flushes that line; the step-times file is buffered).
@@ -83,6 +109,7 @@ def run(bin_dir, domain, n, label, launch_args, steps=300, dt=0.01, lease=3.0):
             with open(world_log) as f:
                 if "; stepping" in f.read():
                     joined = time.monotonic() - began
+                    cpu = cpu_seconds(domain)
         if joined is not None and not rss and os.path.exists(times) and os.path.getsize(times) > 2000:
             rss = agent_rss_mib(domain)
         time.sleep(0.05)
@@ -103,6 +130,9 @@ def run(bin_dir, domain, n, label, launch_args, steps=300, dt=0.01, lease=3.0):
     print(f"{label:<44} join {joined:6.1f} s  step median {med * 1e3:7.2f} ms  p99 {quantile(steps_s, 0.99) * 1e3:8.2f} ms"
           f"  {1 / med:6.0f} steps/s  taken for dead {failed:3d}  agent RSS median "
           f"{statistics.median(rss) if rss else float('nan'):5.1f} MiB", flush=True)
+    if cpu and n >= 50:  # where joining's time goes: two cores give 2 CPU-seconds a second
+        print(f"{'':<44} CPU used by then: agents {cpu['swirl_agent']:.2f} s, world {cpu['swirl_world']:.2f} s, "
+              f"Discovery Server {cpu['fast-discovery-server']:.2f} s", flush=True)
 
 
 def main():
