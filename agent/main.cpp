@@ -120,9 +120,11 @@ struct HostedAgent {
   Clock::time_point last_sensing = Clock::now();
   Clock::time_point next_announce = Clock::now();
   std::int32_t sensing_writers_seen = 0;  ///< writers ever matched on my sensing topic
+  long answers = 0;                       ///< commands written
 };
 
-/// Faults a test can inject (--fault): a stand-in for a one-sided match, and a hung controller.
+/// Faults a test can inject (--fault): a stand-in for a one-sided match, and a controller that hangs after its
+/// first 20 answers.
 enum class Fault { None, UnmatchedCommandWriter, Hung };
 
 /// "0-999", "3", "0-9,20,30-39" into ids; throws CLI::ValidationError naming --ids.
@@ -319,9 +321,10 @@ class AgentHost {
         say(a, "re-planned (" + std::to_string(a.planner->replans()) + ") at step " + std::to_string(in.step));
       swirl::Command c = swirl::computeCommand(a.params, in.position, in.sensing, a.planner.get());
       if (a.planner) c.replans = a.planner->replans();
-      if (fault_ == Fault::Hung) continue;  // the injected hang: it reads, and never answers
+      if (fault_ == Fault::Hung && a.answers >= 20) continue;  // the injected hang: after 20 answers, no more
       swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, in.step, c, false);
       command_->write(&out);
+      ++a.answers;
     }
   }
 
@@ -407,7 +410,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-circulation", no_circulation, "no tangential CRF");
   app.add_flag("--quiet,-q", quiet, "print nothing but errors");
   std::string fault_name;
-  app.add_option("--fault", fault_name, "inject a fault: a first command writer no world hears, or a hang")
+  app.add_option("--fault", fault_name, "inject a fault: a first command writer no world hears, or a hang after 20 answers")
       ->check(CLI::IsMember({"unmatched-command-writer", "hung"}))
       ->group("Testing");
   std::string secure;

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.05, 60.0));
   app.add_option("--rematch-after", o.rematch_after,
                  "an agent silent this long (and two leases) while its participant lives gets a new sensing writer; "
-                 "3 times, then it has failed [s]")
+                 "after 3 of those, an agent heard from before has failed [s]")
       ->check(CLI::Range(0.1, 600.0));
   app.add_option("--failed", failed, "what a failed agent leaves: freeze (a frozen body) or remove")
       ->check(CLI::IsMember({"freeze", "remove"}));

@@ -50,7 +50,8 @@ struct Link {
   /// Since when the world has waited for its answer: set by a sensing sample it has not answered, cleared by
   /// its command. (An agent that answered and waits for the others is not silent.)
   std::optional<Clock::time_point> awaited_since;
-  int rematches = 0;
+  int rematches = 0;   ///< re-made sensing writers since it was last heard
+  bool heard = false;  ///< it has answered at least once: its discovery was complete then
 };
 
 /// Re-made sensing writers before a silent agent whose participant lives is taken for failed.
@@ -387,10 +388,13 @@ class World {
   }
 
   /// The rule for a one-sided match, where discovery says matched but no data flows (seen with many processes
-  /// starting at once): an agent whose participant lives (its lease holds) but whose commands stopped for
-  /// rematch_after gets a new sensing writer. That is a new endpoint, so discovery runs again both ways, and the
-  /// agent, seeing a second writer on its sensing topic, also re-makes its command writer (agent/main.cpp). After
-  /// kMaxRematches silent rounds the agent has failed: a hung agent is noticed too, not waited for forever.
+  /// starting at once): an agent whose participant lives (its lease holds) but whose answer the world has awaited
+  /// for `silence` gets a new sensing writer. That is a new endpoint, so discovery runs again both ways, and the
+  /// agent, seeing a second writer on its sensing topic, also re-makes its command writer (agent/main.cpp).
+  /// - An agent heard before (its discovery was complete) that is silent for three rounds has failed: a hung agent
+  ///   is noticed, not waited for at every step.
+  /// - An agent never heard may still be discovering, which takes seconds on a lossy network: its rounds back off
+  ///   (silence, 2 x, 4 x), and after three it is left to the start timeout and the deadline, as before.
   void reviveSilentLinks() {
     const Clock::time_point now = Clock::now();
     if (now < next_silence_check_) return;
@@ -401,12 +405,14 @@ class World {
     next_silence_check_ = now + std::chrono::milliseconds(100);
     // Only past its lease is a participant known to live: a killed agent is silent too, until its lease ends (and
     // the lease check may be late), so the silence must also last two leases.
-    const auto silence = std::chrono::duration<double>(std::max(options_.rematch_after, 2.0 * options_.liveliness_lease));
+    const double silence = std::max(options_.rematch_after, 2.0 * options_.liveliness_lease);
     for (auto it = links_.begin(); it != links_.end();) {
       const auto next = std::next(it);
       Link& link = it->second;
       const int id = it->first;
-      if (world_.agents()[link.slot].moving() && link.awaited_since && now - *link.awaited_since > silence) {
+      const double waited = link.awaited_since ? std::chrono::duration<double>(now - *link.awaited_since).count() : 0;
+      const double round = link.heard ? silence : silence * (1 << link.rematches);
+      if (world_.agents()[link.slot].moving() && waited > round) {
         if (link.rematches < kMaxRematches) {
           ++link.rematches;
           link.awaited_since = now;
@@ -414,13 +420,13 @@ class World {
           sensing_writers_.erase(id);
           link.sensing = sensingWriter(id);
           world_.note(id, "rematch",
-                      "no command for " + seconds(std::max(options_.rematch_after, 2.0 * options_.liveliness_lease)) +
-                          " while its participant lives: sensing writer re-made (" + std::to_string(link.rematches) +
-                          " of " + std::to_string(kMaxRematches) + ")");
-        } else {
+                      "no command for " + seconds(waited) + " while its participant lives" +
+                          (link.heard ? "" : ", never heard yet") + ": sensing writer re-made (" +
+                          std::to_string(link.rematches) + " of " + std::to_string(kMaxRematches) + ")");
+        } else if (link.heard) {
           world_.markFailed(link.slot, !options_.remove_failed,
-                            "silent for " + seconds(std::max(options_.rematch_after, 2.0 * options_.liveliness_lease)) + " after " +
-                                std::to_string(kMaxRematches) + " re-made sensing writers (its participant lives)");
+                            "silent for " + seconds(waited) + " after " + std::to_string(kMaxRematches) +
+                                " re-made sensing writers (its participant lives)");
           drop(it);
         }
       }
@@ -479,6 +485,8 @@ class World {
       }
       if (!world_.agents()[link.slot].moving()) continue;
       link.awaited_since.reset();
+      link.heard = true;
+      link.rematches = 0;
       if (options_.realtime) {
         link.latest = c.command;
         link.latest_at = Clock::now();

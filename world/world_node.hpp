@@ -18,8 +18,8 @@ struct WorldOptions {
   double start_timeout = 30.0;   ///< wait this long for the scenario's agents before starting without them [s]
   double liveliness_lease = 1.0; ///< an agent whose command writer is silent this long has failed [s]
   /// An admitted agent whose participant lives but whose commands stop this long (and two leases) gets its
-  /// sensing writer re-made (the rule for a one-sided match, docs/reliability.md); after 3 of those it has
-  /// failed [s, wall].
+  /// sensing writer re-made (the rule for a one-sided match, docs/reliability.md); an agent heard from before has
+  /// failed after 3 of those [s, wall].
   double rematch_after = 2.0;
   bool remove_failed = false;    ///< false: a failed agent stays as a frozen body
   double time_scale = 1.0;       ///< realtime: simulated seconds per wall-clock second

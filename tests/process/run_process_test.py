@@ -107,9 +107,9 @@ def test_silent_agent(args, work):
     """The rule for a one-sided match (docs/reliability.md). Agent 2 of Case 1 writes its first commands where no
     world reads them (--fault unmatched-command-writer), so the world hears nothing while agent 2 hears the world.
     The world re-makes agent 2's sensing writer; agent 2 sees the new writer and re-makes its command writer; the
-    run completes with both arrived. Then a hung agent 2 (--fault hung: it reads and never answers, its
-    participant alive) gets three re-made writers and is taken for failed, and agent 1 still arrives. Agent 1,
-    which answers, is never touched, though it waits for agent 2 at every step."""
+    run completes with both arrived. Then a hung agent 2 (--fault hung: after 20 answers it reads and never
+    answers, its participant alive) gets three re-made writers and is taken for failed, and agent 1 still arrives.
+    Agent 1, which answers, is never touched, though it waits for agent 2 at every step."""
     name = scenario(args, "case1-swap")
     for fault in ("unmatched-command-writer", "hung"):
         out = os.path.join(work, fault)
