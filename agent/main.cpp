@@ -502,9 +502,10 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   const int first = agents.front().id;
-  swirl::wire::NodeOptions node{domain, agents.size() == 1 ? "swirl_agent_" + std::to_string(first)
-                                                          : "swirl_agents_" + ids_text,
-                                lease};
+  swirl::wire::NodeOptions node;
+  node.domain = domain;
+  node.name = agents.size() == 1 ? "swirl_agent_" + std::to_string(first) : "swirl_agents_" + ids_text;
+  node.liveliness_lease = lease;
   node.discovery_server = discovery_server;
   if (!secure.empty()) {  // my identity, and my own partition for what I write (docs/security.md)
     node.security_dir = secure;

@@ -129,8 +129,8 @@ void FclProximity::query(const std::vector<Body>& bodies, ProximityAnswer& out) 
   for (auto& list : out.obstacles) list = impl_->walls;  // keeps each list's storage
   // Each obstacle against the body tree: measured faster than FCL's tree-against-tree descent (the obstacles
   // are few and the bodies many).
-  for (const auto& obstacle : impl_->obstacle_objects)
-    impl_->bodies.collide(obstacle.get(), &out.obstacles, [](Object* a, Object* b, void* data) {
+  for (const auto& object : impl_->obstacle_objects)
+    impl_->bodies.collide(object.get(), &out.obstacles, [](Object* a, Object* b, void* data) {
       std::intptr_t body = indexOf(a), obstacle = indexOf(b);
       if (body < 0) std::swap(body, obstacle);
       if (body < 0 || obstacle >= 0) return false;  // not a body-obstacle pair

@@ -64,7 +64,10 @@ std::string seconds(double s) {
 }
 
 wire::NodeOptions nodeOptions(const WorldOptions& o) {
-  wire::NodeOptions n{o.domain, "swirl_world", o.liveliness_lease};
+  wire::NodeOptions n;
+  n.domain = o.domain;
+  n.name = "swirl_world";
+  n.liveliness_lease = o.liveliness_lease;
   n.discovery_server = o.discovery_server;
   if (!o.secure.empty()) {  // agents write in their own partitions agent_<id> (docs/security.md)
     n.security_dir = o.secure;

@@ -87,7 +87,7 @@ Node::Node(const NodeOptions& options) : options_(options) {
     for (const char* file : {"ca.pem", "governance.p7s"})
       if (!std::filesystem::exists(options.security_dir + "/" + file))
         throw std::runtime_error("--secure " + options.security_dir + ": no " + file + " (run scripts/make-security)");
-    for (const std::string file : {options.identity + ".pem", options.identity + ".key", "permissions_" + options.identity + ".p7s"})
+    for (const std::string& file : {options.identity + ".pem", options.identity + ".key", "permissions_" + options.identity + ".p7s"})
       if (!std::filesystem::exists(options.security_dir + "/" + file))
         throw std::runtime_error("--secure " + options.security_dir + ": no " + file + " for identity '" +
                                  options.identity + "' (run scripts/make-security with its id)");

@@ -270,6 +270,24 @@ def case3d(args, work):
     return {"time": s["time"], "min_separation": s["min_separation"], "min_obstacle_clearance": s["min_obstacle_clearance"]}
 
 
+def still_body_pressed(args, work):
+    """The soak's finding (docs/reliability.md): agent 109 holds still and does not react, and agent 117, whose
+    saturated PRF outweighs its CRF at contact, used to press 0.85 m into it. No cooperative agent may press
+    deeper than one step's travel at top speed (1 m/s for dt 0.05 s)."""
+    findings = os.path.join(os.path.dirname(os.path.abspath(args.scenarios)), "findings")
+    s = simulate(args, os.path.join(findings, "still-body-pressed.yaml"), work)
+    rows = trajectories(work)
+    still = {r["step"]: vec(r, "") for r in rows[109]}
+    worst = 0.0
+    for i, path in rows.items():
+        for r in path:
+            if i != 109 and r["step"] in still:
+                worst = max(worst, 1.0 - norm([a - b for a, b in zip(vec(r, ""), still[r["step"]])]))  # radii 0.5, 0.5
+    check(worst <= 0.05, f"no agent pressed into the still body deeper than 0.05 m (deepest {worst:.3f} m)")
+    check(s["min_separation"] > -0.05, f"no pair of discs overlaps by more than 0.05 m ({s['min_separation']:.3f} m)")
+    return {"min_separation": s["min_separation"], "deepest_into_still_body": worst, "overlaps": s["overlaps"]}
+
+
 CASES = {
     "fig8-unknown-clutter": fig8,
     "case7-swap-unknown-clutter": case7,
@@ -288,6 +306,7 @@ CASES = {
     "circle-16": lambda a, w: circle(a, w, 16),
     "circle-32": lambda a, w: circle(a, w, 32),
     "integrators": integrators,
+    "still-body-pressed": still_body_pressed,
 }
 
 

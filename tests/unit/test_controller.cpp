@@ -58,6 +58,28 @@ TEST(Controller, CirculationOffKeepsTheRadialPart) {  // Case 6
   EXPECT_TRUE(off.ucr.isApprox(on.ucr));
 }
 
+TEST(Controller, NoPartOfUPointsIntoADiscItOverlaps) {
+  // The soak's finding: a saturated PRF toward +x and a neighbour behind pushing it on, against a disc 0.3 m deep
+  // in front. Without the guard u points into it; with the barrier's guard it does not, and u is still the sum.
+  AgentParams a = agent();
+  a.radius = 0.5;
+  a.goal = Vec3(20, 0, 0);
+  a.purpose.max_speed = 1.0;
+  a.crf.kr = 0.2;
+  a.crf.kt = 0.1;
+  Sensing s;
+  s.neighbours.push_back({Vec3(0.7, 0.1, 0), 0.5});   // in front, overlapping by 1 - 0.707 = 0.29 m
+  s.neighbours.push_back({Vec3(-1.2, -0.1, 0), 0.5});  // behind, in the shell: pushes towards +x
+  const Command c = computeCommand(a, Vec3::Zero(), s);
+  const Vec3 towards = s.neighbours[0].offset.normalized();
+  EXPECT_LE(c.u.dot(towards), 1e-9);
+  EXPECT_GT(c.u.norm(), 0.1);  // it may still slide past
+  EXPECT_TRUE(c.u.isApprox(c.ug + c.ucr + c.uct + c.uo));
+
+  a.weight.contact = ContactWeight::Paper;  // the paper's weight, without the guard: it presses in
+  EXPECT_GT(computeCommand(a, Vec3::Zero(), s).u.dot(towards), 0.5);
+}
+
 TEST(Controller, SpeedLimitScalesTheSumLast) {
   AgentParams a = agent();
   a.max_speed = 0.5;

@@ -13,7 +13,8 @@ enum class WeightProfile { Linear, Sinusoidal, Exponential };
 /// What sigma does once two discs overlap (centre distance below the sum of radii).
 /// The paper's unit steps make sigma 0 there, so overlapping discs stop repelling (design notes, section 2).
 enum class ContactWeight {
-  Barrier,  ///< default: sigma = 1 + depth/delta, growing with the overlap depth
+  Barrier,  ///< default: sigma = 1 + depth/delta, growing with the overlap depth, and no part of u into a disc
+            ///< the agent overlaps (controller.cpp)
   Paper,    ///< eq. 43 and 45 literally: sigma = 0 inside contact
 };
 
