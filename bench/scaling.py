@@ -39,44 +39,41 @@ def circle(n, steps, dt, path):
         f.write("\n".join(lines) + "\n")
 
 
-def agent_rss_mib(domain):
-    """The RSS of every swirl_agent process on this domain [MiB]."""
-    out = []
+def run_processes(domain):
+    """(program name, pid) of every process of this run: swirl_agent and swirl_world on this domain, and its
+    Discovery Server (port 11811 + domain), from /proc."""
     for pid in os.listdir("/proc"):
         if not pid.isdigit():
             continue
         try:
             with open(f"/proc/{pid}/cmdline", "rb") as f:
                 cmd = f.read().split(b"\0")
-            if not cmd or not cmd[0].endswith(b"swirl_agent") or str(domain).encode() not in cmd:
-                continue
+        except OSError:
+            continue
+        name = os.path.basename(cmd[0]).decode(errors="replace") if cmd else ""
+        mark = str(11811 + domain if name == "fast-discovery-server" else domain).encode()
+        if name in ("swirl_agent", "swirl_world", "fast-discovery-server") and mark in cmd:
+            yield name, pid
+
+
+def agent_rss_mib(domain):
+    """The RSS of every swirl_agent process on this domain [MiB]."""
+    out = []
+    for name, pid in run_processes(domain):
+        try:
             with open(f"/proc/{pid}/status") as f:
-                for line in f:
-                    if line.startswith("VmRSS:"):
-                        out.append(int(line.split()[1]) / 1024)
+                out += [int(line.split()[1]) / 1024 for line in f if name == "swirl_agent" and line.startswith("VmRSS:")]
         except OSError:
             pass
     return out
 
 
 def cpu_seconds(domain):
-    """CPU time [s] used so far by the agent processes, the world and a Discovery Server of this run, from /proc."""
+    """CPU time [s] used so far by the agent processes, the world and the Discovery Server of this run."""
     tick = os.sysconf("SC_CLK_TCK")
     used = {"swirl_agent": 0.0, "swirl_world": 0.0, "fast-discovery-server": 0.0}
-    for pid in os.listdir("/proc"):
-        if not pid.isdigit():
-            continue
+    for name, pid in run_processes(domain):
         try:
-            with open(f"/proc/{pid}/cmdline", "rb") as f:
-                cmd = f.read().split(b"\0")
-            name = os.path.basename(cmd[0]).decode(errors="replace") if cmd else ""
-            if name not in used:
-                continue
-            if name == "fast-discovery-server":
-                if str(11811 + domain).encode() not in cmd:
-                    continue
-            elif str(domain).encode() not in cmd:
-                continue
             with open(f"/proc/{pid}/stat") as f:
                 fields = f.read().rsplit(")", 1)[1].split()
             used[name] += (int(fields[11]) + int(fields[12])) / tick  # utime + stime

@@ -240,7 +240,9 @@ class World {
     const Clock::time_point began = Clock::now();
     const Clock::time_point give_up = after(options_.start_timeout);
     while (!stop_) {
+      const std::size_t before = pending_.size();
       drainAnnouncements();
+      if (pending_.size() != before) flushEvents();  // each join is in events.csv and the log as it happens
       std::set<int> present;
       for (const auto& p : pending_) present.insert(p.first.params.id);
       const bool all = std::all_of(expected_.begin(), expected_.end(), [&](int id) { return present.count(id); });
