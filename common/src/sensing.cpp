@@ -14,8 +14,10 @@ namespace {
 inline std::size_t bucketOf(long long x, long long y, long long z, int bits, bool flat) {
   const int tile_bits = std::min(bits, flat ? 4 : 6);
   const auto u = [](long long v) { return static_cast<std::uint64_t>(v); };
-  std::uint64_t local = (u(x) & 1) | (u(y) & 1) << 1 | (u(x) & 2) << 1 | (u(y) & 2) << 2;
-  if (!flat) local = (u(x) & 1) | (u(y) & 1) << 1 | (u(z) & 1) << 2 | (u(x) & 2) << 2 | (u(y) & 2) << 3 | (u(z) & 2) << 4;
+  // The cell's place in its tile: the low two bits of each coordinate, interleaved.
+  std::uint64_t local = flat ? (u(x) & 1) | (u(y) & 1) << 1 | (u(x) & 2) << 1 | (u(y) & 2) << 2
+                             : (u(x) & 1) | (u(y) & 1) << 1 | (u(z) & 1) << 2 | (u(x) & 2) << 2 | (u(y) & 2) << 3 |
+                                   (u(z) & 2) << 4;
   local &= (std::uint64_t{1} << tile_bits) - 1;
   if (tile_bits == bits) return static_cast<std::size_t>(local);
   const std::uint64_t tile = (u(x >> 2) * 0x9E3779B97F4A7C15ULL) ^ (u(y >> 2) * 0xC2B2AE3D27D4EB4FULL) ^
@@ -45,16 +47,17 @@ void PairFinder::find(const std::vector<Body>& bodies, std::vector<std::pair<int
   const std::size_t buckets = std::size_t{1} << bits;
   bucket_.resize(n), sorted_.resize(n);
   start_.assign(buckets + 1, 0);
-  bool flat = true;
-  for (const Body& body : bodies) flat &= std::floor(body.position.z() / cell) == std::floor(bodies[0].position.z() / cell);
-  const bool flat_scene = flat;
+  bool flat = true;  // all in one layer of cells: a flat (2-D) scene needs only that layer
   for (std::size_t i = 0; i < n; ++i) {
     const Body& body = bodies[i];
     const Vec3& p = body.position;
     sorted_[i] = {p.x(), p.y(), p.z(), body.radius + body.sensing_range, i,
                   static_cast<long long>(std::floor(p.x() / cell)), static_cast<long long>(std::floor(p.y() / cell)),
                   static_cast<long long>(std::floor(p.z() / cell))};
-    bucket_[i] = bucketOf(sorted_[i].kx, sorted_[i].ky, sorted_[i].kz, bits, flat_scene);
+    flat &= sorted_[i].kz == sorted_[0].kz;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    bucket_[i] = bucketOf(sorted_[i].kx, sorted_[i].ky, sorted_[i].kz, bits, flat);
     ++start_[bucket_[i] + 1];
   }
   for (std::size_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
@@ -68,7 +71,7 @@ void PairFinder::find(const std::vector<Body>& bodies, std::vector<std::pair<int
   static constexpr int kForward[13][3] = {{1, 0, 0},   {-1, 1, 0},  {0, 1, 0},  {1, 1, 0},  {-1, -1, 1},
                                           {0, -1, 1},  {1, -1, 1},  {-1, 0, 1}, {0, 0, 1},  {1, 0, 1},
                                           {-1, 1, 1},  {0, 1, 1},   {1, 1, 1}};
-  const int forward = flat ? 4 : 13;  // a flat (2-D) scene needs only its own layer
+  const int forward = flat ? 4 : 13;
   const auto test = [&pairs](const Entry& a, const Entry& b) {
     const double reach = a.reach + b.reach;
     const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
