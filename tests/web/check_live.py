@@ -71,7 +71,9 @@ def main():
                     for status, at in statuses.items():
                         page_saw.setdefault((int(agent), status), at)
                         page_saw.setdefault((int(agent), "present"), at)
-                if (3, "failed") in page_saw and (9, "present") in page_saw and b.evaluate(
+                # Both sides must have seen both events: the page can see one in the poll after ours.
+                wanted = ((3, "failed"), (9, "present"))
+                if all(k in page_saw and k in world_saw for k in wanted) and b.evaluate(
                         "!!document.querySelector('circle.agent.failed[data-id=\"3\"]')"):
                     break
                 time.sleep(0.05)
