@@ -52,6 +52,9 @@ struct Link {
   std::optional<Clock::time_point> awaited_since;
   int rematches = 0;   ///< re-made sensing writers since it was last heard
   bool heard = false;  ///< it has answered at least once: its discovery was complete then
+  /// When its liveliness lapsed before its first answer (a process starved in a start-up storm): it has
+  /// `lapse_grace` to answer before it is taken for failed.
+  std::optional<Clock::time_point> lapsed_at;
 };
 
 /// Re-made sensing writers before a silent agent whose participant lives is taken for failed.
@@ -271,7 +274,7 @@ class World {
       for (auto& [id, link] : links_) {
         wire::dds::PublicationMatchedStatus st;
         link.sensing->get_publication_matched_status(st);
-        all &= st.current_count > 0;
+        all &= st.total_count > 0;  // matched once: one that left has ended (or starves), and has its grace
       }
       // One command writer per agent process: an agent host (swirl_agent --ids) has one for all its agents.
       std::set<std::string> processes;
@@ -374,22 +377,49 @@ class World {
   }
 
   // ---- failing and leaving -------------------------------------------------------------------------------
+  /// A lost writer fails every agent of its process (one, or all those of an agent host, swirl_agent --ids), but
+  /// a loss before an agent's first answer only starts a grace: a process starved past its lease in a start-up
+  /// storm runs on and is discovered again, and Fast DDS never reports a writer that has written nothing alive
+  /// again. Until its first answer the world cannot tell such an agent from a dead one.
   void handleLostWriters() {
-    // Every agent of the process whose writer was lost: one, or all those of an agent host (swirl_agent --ids).
-    for (const auto& handle : command_listener_.takeLostWriters()) {
-      const std::string participant = wire::participantOf(handle);
+    for (const auto& lost : command_listener_.takeLostWriters()) {
+      const std::string participant = wire::participantOf(lost.handle);
       for (auto it = links_.begin(); it != links_.end();) {
         const auto next = std::next(it);
-        if (it->second.participant == participant) {
-          const AgentRecord& a = world_.agents()[it->second.slot];
-          if (a.moving())
-            world_.markFailed(it->second.slot, !options_.remove_failed,
-                              "liveliness lost (no sign of life for " + std::to_string(options_.liveliness_lease) + " s)");
-          drop(it);
+        Link& link = it->second;
+        if (link.participant == participant) {
+          if (!world_.agents()[link.slot].moving()) {
+            drop(it);  // arrived or failed already: only its writers go
+          } else if (link.heard) {
+            failLost(it, "liveliness lost (no sign of life for " + seconds(options_.liveliness_lease) + ")");
+          } else if (!link.lapsed_at) {
+            link.lapsed_at = lost.at;
+            world_.note(it->first, "lapse",
+                        std::string(lost.gone ? "its participant's lease ran out" : "liveliness lost") +
+                            " before its first answer: it has " + seconds(lapseGrace()) +
+                            " to answer before it is taken for failed");
+          }
         }
         it = next;
       }
     }
+    const Clock::time_point now = Clock::now();
+    for (auto it = links_.begin(); it != links_.end();) {
+      const auto next = std::next(it);
+      const Link& link = it->second;
+      if (link.lapsed_at && !link.heard && world_.agents()[link.slot].moving() &&
+          now - *link.lapsed_at > std::chrono::duration<double>(lapseGrace()))
+        failLost(it, "liveliness lost before its first answer, and no answer within " + seconds(lapseGrace()));
+      it = next;
+    }
+  }
+
+  /// As long as the first step waits for a first answer.
+  double lapseGrace() const { return std::max(options_.deadline, options_.start_timeout); }
+
+  void failLost(std::map<int, Link>::iterator it, const std::string& why) {
+    world_.markFailed(it->second.slot, !options_.remove_failed, why);
+    drop(it);
   }
 
   /// The rule for a one-sided match, where discovery says matched but no data flows (seen with many processes
@@ -491,6 +521,7 @@ class World {
       if (!world_.agents()[link.slot].moving()) continue;
       link.awaited_since.reset();
       link.heard = true;
+      link.lapsed_at.reset();
       link.rematches = 0;
       if (options_.realtime) {
         link.latest = c.command;

@@ -14,17 +14,20 @@
 namespace swirl::wire {
 
 void SignallingListener::on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& status) {
-  // A killed process shows as lost liveliness, or as its writer being dropped when the participant's lease ends.
-  if (status.not_alive_count_change > 0 || status.alive_count_change < 0) {
+  // Alive to not alive is a lapse (+1 not alive). A writer that leaves either count without joining the other is
+  // gone: a kill shows as a lapse, then as the writer dropped when its participant's lease ends.
+  const bool lapsed = status.not_alive_count_change > 0;
+  const bool gone = !lapsed && status.alive_count_change + status.not_alive_count_change < 0;
+  if (lapsed || gone) {
     std::lock_guard<std::mutex> lock(mutex_);
-    lost_.push_back(status.last_publication_handle);
+    lost_.push_back({status.last_publication_handle, gone, std::chrono::steady_clock::now()});
   }
   wakeup_.notify();
 }
 
-std::vector<dds::InstanceHandle_t> SignallingListener::takeLostWriters() {
+std::vector<SignallingListener::LostWriter> SignallingListener::takeLostWriters() {
   std::lock_guard<std::mutex> lock(mutex_);
-  std::vector<dds::InstanceHandle_t> out;
+  std::vector<LostWriter> out;
   out.swap(lost_);
   return out;
 }

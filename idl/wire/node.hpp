@@ -88,15 +88,21 @@ class SignallingListener : public dds::DataReaderListener {
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus&) override { wakeup_.notify(); }
   /// A writer that cannot match this reader because of its QoS (a different --liveliness on the two sides).
   void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& status) override;
-  /// Writers whose liveliness was lost since the last call.
-  std::vector<dds::InstanceHandle_t> takeLostWriters();
+  /// A writer lost since the last call: its liveliness lapsed (its process may still run: a starved process
+  /// misses its lease too), or it is gone (removed, or its participant's lease ended).
+  struct LostWriter {
+    dds::InstanceHandle_t handle;
+    bool gone = false;
+    std::chrono::steady_clock::time_point at;  ///< when the reader noticed
+  };
+  std::vector<LostWriter> takeLostWriters();
   /// How many incompatible writers were seen since the last call, and the policy of the last one.
   std::pair<int, dds::QosPolicyId_t> takeIncompatible();
 
  private:
   Wakeup& wakeup_;
   std::mutex mutex_;
-  std::vector<dds::InstanceHandle_t> lost_;
+  std::vector<LostWriter> lost_;
   int incompatible_ = 0;
   dds::QosPolicyId_t incompatible_policy_ = dds::INVALID_QOS_POLICY_ID;
 };

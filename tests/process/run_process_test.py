@@ -144,6 +144,58 @@ def test_silent_agent(args, work):
             check(st[2] == "failed" and st[1] == "arrived", f"{fault}: agent 2 failed and agent 1 arrived ({st})")
 
 
+def test_lapse_before_start(args, work):
+    """A lease that runs out before the first step (docs/reliability.md). Agent 2 of Case 1 announces itself, then
+    is stopped (SIGSTOP) for three of its 1 s leases while the world waits for agent 1, as a starved process is in
+    a start-up storm. It runs again before the start: the world must not fail it, and both arrive. Then the same
+    with agent 2 killed (SIGKILL) instead: the world must take it for failed once its grace (the start timeout,
+    8 s) is over, and agent 1 arrives at a goal that agent 2's removed body no longer blocks."""
+    name = scenario(args, "case1-swap")
+    for fault in ("stopped", "killed"):
+        out = os.path.join(work, fault)
+        with Processes(args.bin, args.domain, os.path.join(work, fault + "-logs")) as ps:
+            world = ps.world(name, out, "--start-timeout", "8", "--liveliness", "1", "--failed", "remove")
+            a2 = ps.agent("agent-2", "--scenario", name, "--id", "2", "--liveliness", "1")
+            if not wait_for(lambda: any(e["event"] == "join" and e["id"] == "2" for e in events(out)), 30,
+                            f"{fault}: agent 2 to join"):
+                return
+            # The world's reader tracks the liveliness of agent 2's command writer once it has heard from its
+            # participant's liveliness protocol, a few announcement periods (a quarter lease each) after the join.
+            time.sleep(1.5)
+            if fault == "stopped":
+                os.killpg(a2.pid, signal.SIGSTOP)
+                # Three leases without a sign of life: the world's reader must have seen the lapse.
+                time.sleep(3.0)
+                os.killpg(a2.pid, signal.SIGCONT)
+            else:
+                os.killpg(a2.pid, signal.SIGKILL)
+                a2.wait()
+                time.sleep(3.0)
+            started = time.monotonic()
+            a1 = ps.agent("agent-1", "--scenario", name, "--id", "1", "--liveliness", "1")
+            check(exited(world, 120), f"{fault}: the world finished")
+            elapsed = time.monotonic() - started
+            check(world.returncode == 0, f"{fault}: the world exited {world.returncode}")
+            check(exited(a1, 10) and a1.returncode == 0, f"{fault}: agent 1 exited {a1.returncode}")
+            exited(a2, 10)
+        ev = events(out)
+        fails = [e["detail"] for e in ev if e["event"] == "fail" and e["id"] == "2"]
+        st = statuses(summary(out))
+        if fault == "stopped":
+            lapses = [e for e in ev if e["event"] == "lapse" and e["id"] == "2"]
+            check(lapses, f"{fault}: the world saw agent 2's lease run out ({len(lapses)} lapse event)")
+            check(not fails, f"{fault}: agent 2 was not taken for failed ({fails})")
+            check(a2.returncode == 0, f"{fault}: agent 2 exited {a2.returncode}")
+            everyone_arrived(summary(out))
+        else:
+            check(len(fails) == 1 and "no answer within 8 s" in fails[0],
+                  f"{fault}: agent 2 was taken for failed, saying why ({fails})")
+            check(st[2] == "failed" and st[1] == "arrived", f"{fault}: agent 2 failed and agent 1 arrived ({st})")
+            # Its grace began at the loss, before agent 1 started: the dead agent holds the run up no longer.
+            check(elapsed < 8 + 13.4 + 5, f"{fault}: the run took {elapsed:.1f} s after agent 1 started "
+                  "(the grace, Case 1's 13.4 s and 5 s of slack)")
+
+
 def test_kill(args, work):
     out = os.path.join(work, "run")
     with Processes(args.bin, args.domain, work) as ps:
@@ -650,6 +702,7 @@ TESTS = {
     "case7-processes": test_case7,
     "kill-detected": test_kill,
     "silent-agent": test_silent_agent,
+    "lapse-before-start": test_lapse_before_start,
     "add-mid-run": test_add,
     "agent-leaves": test_leave,
     "agent-host": test_agent_host,
