@@ -115,17 +115,19 @@ def run(bin_dir, domain, n, label, launch_args, steps=300, dt=0.01, lease=3.0):
     if os.path.exists(times):
         with open(times) as f:
             steps_s = [float(line.split(",")[1]) for line in f if line.strip()][20:]
-    failed = 0
+    failed, lapsed = 0, 0
     ev = os.path.join(out, "events.csv")
     if os.path.exists(ev):
         with open(ev) as f:
-            failed = sum(1 for line in f if ",fail," in line)
+            lines = f.readlines()
+        failed = sum(1 for line in lines if ",fail," in line)
+        lapsed = sum(1 for line in lines if ",lapse," in line)  # leases that ran out before a first answer
     if not steps_s:
         print(f"{label:<44} no steps recorded")
         return
     med = statistics.median(steps_s)
     print(f"{label:<44} join {joined:6.1f} s  step median {med * 1e3:7.2f} ms  p99 {quantile(steps_s, 0.99) * 1e3:8.2f} ms"
-          f"  {1 / med:6.0f} steps/s  taken for dead {failed:3d}  agent RSS median "
+          f"  {1 / med:6.0f} steps/s  taken for dead {failed:3d} (lapsed {lapsed})  agent RSS median "
           f"{statistics.median(rss) if rss else float('nan'):5.1f} MiB", flush=True)
     if cpu and n >= 50:  # where joining's time goes: two cores give 2 CPU-seconds a second
         print(f"{'':<44} CPU used by then: agents {cpu['swirl_agent']:.2f} s, world {cpu['swirl_world']:.2f} s, "
