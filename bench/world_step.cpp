@@ -138,6 +138,20 @@ void worldStep(benchmark::State& state, const std::string& kind, Engine engine) 
   state.counters["neighbours"] = static_cast<double>(neighbours) / (static_cast<double>(steps) * n);
 }
 
+/// The pair search alone (the hash of PairFinder), on the bodies of the same scenes: most of a step at 1k.
+void pairSearch(benchmark::State& state, const std::string& kind) {
+  const int n = static_cast<int>(state.range(0));
+  const swirl::Scenario s = scene(kind, n);
+  std::vector<swirl::Body> bodies;
+  for (const auto& a : s.agents) bodies.push_back({a.start, a.radius, a.sensing_range});
+  swirl::PairFinder finder;
+  std::vector<std::pair<int, int>> pairs;
+  for (auto _ : state) finder.find(bodies, pairs);
+  state.counters["ns_per_body"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["pairs_per_body"] = static_cast<double>(pairs.size()) / n;
+}
+
 /// One agent's computeCommand with a typical ring: three neighbours and one boundary point.
 void controller(benchmark::State& state) {
   swirl::AgentParams p = swirl::defaultAgentParams();
@@ -197,6 +211,12 @@ int main(int argc, char** argv) {
       for (int n : sizes) b->Arg(n);
       b->Unit(benchmark::kMillisecond)->UseRealTime();
     }
+  for (const std::string kind : {"circle", "swap"}) {
+    auto* b = benchmark::RegisterBenchmark(("pair_search/" + kind).c_str(),
+                                           [kind](benchmark::State& st) { pairSearch(st, kind); });
+    for (int n : sizes) b->Arg(n);
+    b->Unit(benchmark::kMicrosecond)->UseRealTime();
+  }
   benchmark::RegisterBenchmark("controller", controller)->Unit(benchmark::kNanosecond);
 
   Summary summary;
@@ -221,6 +241,16 @@ int main(int argc, char** argv) {
     std::printf("%-7s %7s %9.2f %9.2f %9.2f   (log-log slope)\n", "", "slope", slope(fit[kFcl]), slope(fit[kGrid]),
                 slope(fit[kNaive]));
   }
+  std::printf("\npair search alone, median of 5 [ns per body]\n%-7s", "N");
+  for (int n : sizes) std::printf(" %8d", n);
+  for (const std::string kind : {"circle", "swap"}) {
+    std::printf("\n%-7s", kind.c_str());
+    for (int n : sizes) {
+      const auto it = summary.median_ms.find("pair_search/" + kind + "/" + std::to_string(n));
+      std::printf(" %8.1f", it == summary.median_ms.end() ? NAN : it->second * 1e6 / n);
+    }
+  }
+  std::printf("\n");
   if (auto it = summary.median_ms.find("controller/"); it != summary.median_ms.end())
     std::printf("controller: %.0f ns per agent per step (median of 5)\n", it->second * 1e6);
   return 0;

@@ -41,30 +41,30 @@ void PairFinder::find(const std::vector<Body>& bodies, std::vector<std::pair<int
   for (const Body& b : bodies) cell = std::max(cell, b.radius + b.sensing_range);
   cell *= 2.0;  // the largest reach(i) + reach(j): a pair within reach lies in the same or neighbouring cells
   // A spatial hash filled by counting sort (linear): the bodies of bucket b are sorted_[start_[b] .. start_[b + 1]),
-  // copied there compactly so that the search reads them in sequence.
+  // copied there compactly so that the search reads them in sequence. The step's memory outgrows the caches as N
+  // grows, so the table is kept small: 32-bit offsets, and cells recomputed from positions rather than stored.
+  const auto cellOf = [cell](double v) { return static_cast<long long>(std::floor(v / cell)); };
   int bits = 1;
   while ((std::size_t{1} << bits) < 2 * n) ++bits;
   const std::size_t buckets = std::size_t{1} << bits;
-  bucket_.resize(n), sorted_.resize(n);
-  start_.assign(buckets + 1, 0);
   bool flat = true;  // all in one layer of cells: a flat (2-D) scene needs only that layer
+  const long long layer = cellOf(bodies[0].position.z());
+  for (const Body& body : bodies) flat &= cellOf(body.position.z()) == layer;
+  bucket_.resize(n);
+  start_.assign(buckets + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const Body& body = bodies[i];
-    const Vec3& p = body.position;
-    sorted_[i] = {p.x(), p.y(), p.z(), body.radius + body.sensing_range, i,
-                  static_cast<long long>(std::floor(p.x() / cell)), static_cast<long long>(std::floor(p.y() / cell)),
-                  static_cast<long long>(std::floor(p.z() / cell))};
-    flat &= sorted_[i].kz == sorted_[0].kz;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    bucket_[i] = bucketOf(sorted_[i].kx, sorted_[i].ky, sorted_[i].kz, bits, flat);
+    const Vec3& p = bodies[i].position;
+    bucket_[i] = static_cast<std::uint32_t>(bucketOf(cellOf(p.x()), cellOf(p.y()), cellOf(p.z()), bits, flat));
     ++start_[bucket_[i] + 1];
   }
   for (std::size_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
   fill_.assign(start_.begin(), start_.end() - 1);
-  scratch_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) scratch_[fill_[bucket_[i]]++] = sorted_[i];
-  sorted_.swap(scratch_);
+  sorted_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Body& body = bodies[i];
+    sorted_[fill_[bucket_[i]]++] = {body.position.x(), body.position.y(), body.position.z(),
+                                    body.radius + body.sensing_range, static_cast<std::uint32_t>(i)};
+  }
   // Each unordered pair of cells is visited once: a bucket with itself, and every cell with the half of its
   // neighbours that come "after" it (4 in 2-D, 13 in 3-D). That reads 5 (or 14) buckets per body instead of 9
   // (or 27). Cells that share a bucket give a pair twice at most, and sortPairs drops the copy.
@@ -81,9 +81,10 @@ void PairFinder::find(const std::vector<Body>& bodies, std::vector<std::pair<int
   for (std::size_t b = 0; b < buckets; ++b)
     for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
       const Entry& e = sorted_[k];
+      const long long kx = cellOf(e.x), ky = cellOf(e.y), kz = cellOf(e.z);
       for (std::size_t m = k + 1; m < start_[b + 1]; ++m) test(e, sorted_[m]);
       for (int f = 0; f < forward; ++f) {
-        const std::size_t other = bucketOf(e.kx + kForward[f][0], e.ky + kForward[f][1], e.kz + kForward[f][2], bits, flat);
+        const std::size_t other = bucketOf(kx + kForward[f][0], ky + kForward[f][1], kz + kForward[f][2], bits, flat);
         if (other == b) continue;  // already searched whole
         for (std::size_t m = start_[other]; m < start_[other + 1]; ++m) test(e, sorted_[m]);
       }

@@ -6,6 +6,7 @@
 #include "swirl/geometry.hpp"
 
 #include <utility>
+#include <cstdint>
 #include <vector>
 
 namespace swirl {
@@ -34,13 +35,13 @@ class PairFinder {
   void find(const std::vector<Body>& bodies, std::vector<std::pair<int, int>>& pairs);
 
  private:
-  struct Entry {  // a body in bucket order: where it is [m], how far it reaches [m], its index and its cell
+  struct Entry {  // a body in bucket order: where it is [m], how far it reaches [m] and its index (40 bytes)
     double x, y, z, reach;
-    std::size_t index;
-    long long kx, ky, kz;
+    std::uint32_t index;
   };
-  std::vector<std::size_t> bucket_, start_, fill_, sort_start_;
-  std::vector<Entry> sorted_, scratch_;
+  std::vector<std::uint32_t> bucket_, start_, fill_;
+  std::vector<std::size_t> sort_start_;
+  std::vector<Entry> sorted_;
   std::vector<std::pair<int, int>> sort_buffer_;
 };
 
