@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -49,18 +50,21 @@ constexpr double kRadius = 0.5, kRange = 0.8;  // rho and the ring width [m]: a 
 /// circle: N discs 2.6 m apart on a circle, bound for the antipodes (the start of RVO2's benchmark).
 /// swap: N discs at random in a square, about 2.4 neighbours in each ring, with sqrt(N) boxes; pairs trade
 /// places.
-swirl::Scenario scene(const std::string& kind, int n) {
+/// `variant` > 0 gives another scene of the same kind and size: the circle turned by a random angle, the swap
+/// drawn from another seed.
+swirl::Scenario scene(const std::string& kind, int n, int variant = 0) {
   swirl::Scenario s;
   s.name = kind;
   s.run.dt = 0.01;
-  std::mt19937 rng(7);
+  std::mt19937 rng(7 + variant);
+  const double turn = variant == 0 ? 0.0 : std::uniform_real_distribution<double>(0.0, 2.0 * M_PI)(rng);
   std::vector<Vec3> starts;
   if (kind == "circle") {
     const double r = n * 2.6 / (2.0 * M_PI);
     s.workspace_min = Vec3(-r - 5, -r - 5, -1);
     s.workspace_max = Vec3(r + 5, r + 5, 1);
     for (int i = 0; i < n; ++i) {
-      const double a = 2.0 * M_PI * i / n;
+      const double a = 2.0 * M_PI * i / n + turn;
       starts.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
     }
   } else {
@@ -110,16 +114,29 @@ swirl::Scenario scene(const std::string& kind, int n) {
 enum Engine { kFcl, kGrid, kNaive };
 const char* const kEngineNames[] = {"fcl", "grid", "naive"};
 
-void worldStep(benchmark::State& state, const std::string& kind, Engine engine) {
+/// `scenes` > 1 steps that many worlds of the same kind and size in turn (see pairSearch).
+void worldStep(benchmark::State& state, const std::string& kind, Engine engine, int scenes = 1) {
   const int n = static_cast<int>(state.range(0));
-  const swirl::Scenario s = scene(kind, n);
-  swirl::FclProximity fcl(s.obstacles);
-  NaiveProximity naive(s.obstacles.size());
-  swirl::WorldModel world(s, engine == kFcl ? static_cast<swirl::ProximityEngine*>(&fcl)
-                             : engine == kNaive ? static_cast<swirl::ProximityEngine*>(&naive)
-                                                : nullptr);
-  for (const auto& a : s.agents) world.addAgent(a, nullptr, false);
-  world.updateAdmissions();
+  struct One {
+    swirl::Scenario scenario;
+    std::unique_ptr<swirl::FclProximity> fcl;
+    std::unique_ptr<NaiveProximity> naive;
+    std::unique_ptr<swirl::WorldModel> world;
+  };
+  std::vector<std::unique_ptr<One>> worlds;
+  for (int v = 0; v < scenes; ++v) {
+    auto w = std::make_unique<One>();
+    w->scenario = scene(kind, n, v);
+    w->fcl = std::make_unique<swirl::FclProximity>(w->scenario.obstacles);
+    w->naive = std::make_unique<NaiveProximity>(w->scenario.obstacles.size());
+    w->world = std::make_unique<swirl::WorldModel>(
+        w->scenario, engine == kFcl ? static_cast<swirl::ProximityEngine*>(w->fcl.get())
+                     : engine == kNaive ? static_cast<swirl::ProximityEngine*>(w->naive.get())
+                                        : nullptr);
+    for (const auto& a : w->scenario.agents) w->world->addAgent(a, nullptr, false);
+    w->world->updateAdmissions();
+    worlds.push_back(std::move(w));
+  }
   // A small velocity that flips sign every step: the bodies move (the tree is refitted) but stay in place.
   std::mt19937 rng(3);
   std::normal_distribution<double> g(0.0, 0.1);
@@ -127,10 +144,15 @@ void worldStep(benchmark::State& state, const std::string& kind, Engine engine) 
   for (auto& v : velocity) v = Vec3(g(rng), g(rng), 0.0);
   std::vector<swirl::Sensing> sensing;
   long neighbours = 0, steps = 0;
+  int turn = 0;
   for (auto _ : state) {
+    swirl::WorldModel& world = *worlds[turn]->world;
     world.senseAll(sensing);
-    world.step(velocity, s.run.dt);
-    for (auto& v : velocity) v = -v;
+    world.step(velocity, worlds[turn]->scenario.run.dt);
+    if (++turn == scenes) {  // every world has made this step: flip for the next round
+      turn = 0;
+      for (auto& v : velocity) v = -v;
+    }
     world.takeEvents();
     for (const auto& x : sensing) neighbours += static_cast<long>(x.neighbours.size());
     ++steps;
@@ -138,17 +160,21 @@ void worldStep(benchmark::State& state, const std::string& kind, Engine engine) 
   state.counters["neighbours"] = static_cast<double>(neighbours) / (static_cast<double>(steps) * n);
 }
 
-/// The pair search alone (the hash of PairFinder), on the bodies of the same scenes: most of a step at 1k.
-void pairSearch(benchmark::State& state, const std::string& kind) {
+/// The pair search alone (PairFinder), on the bodies of the same scenes: most of a step at 1k. With `scenes` > 1
+/// it takes `scenes` different scenes in turn: a scene replayed call after call lets the branch predictor learn
+/// a small scene's whole pattern (docs/performance.md), which no moving run repeats.
+void pairSearch(benchmark::State& state, const std::string& kind, int scenes) {
   const int n = static_cast<int>(state.range(0));
-  const swirl::Scenario s = scene(kind, n);
-  std::vector<swirl::Body> bodies;
-  for (const auto& a : s.agents) bodies.push_back({a.start, a.radius, a.sensing_range});
+  std::vector<std::vector<swirl::Body>> bodies(scenes);
+  for (int v = 0; v < scenes; ++v)
+    for (const auto& a : scene(kind, n, v).agents) bodies[v].push_back({a.start, a.radius, a.sensing_range});
   swirl::PairFinder finder;
   std::vector<std::pair<int, int>> pairs;
-  for (auto _ : state) finder.find(bodies, pairs);
-  state.counters["ns_per_body"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  int turn = 0;
+  for (auto _ : state) {
+    finder.find(bodies[turn], pairs);
+    turn = (turn + 1) % scenes;
+  }
   state.counters["pairs_per_body"] = static_cast<double>(pairs.size()) / n;
 }
 
@@ -212,11 +238,18 @@ int main(int argc, char** argv) {
       b->Unit(benchmark::kMillisecond)->UseRealTime();
     }
   for (const std::string kind : {"circle", "swap"}) {
-    auto* b = benchmark::RegisterBenchmark(("pair_search/" + kind).c_str(),
-                                           [kind](benchmark::State& st) { pairSearch(st, kind); });
+    auto* b = benchmark::RegisterBenchmark(("world_step_4_scenes/" + kind + "/fcl").c_str(),
+                                           [kind](benchmark::State& st) { worldStep(st, kind, kFcl, 4); });
     for (int n : sizes) b->Arg(n);
-    b->Unit(benchmark::kMicrosecond)->UseRealTime();
+    b->Unit(benchmark::kMillisecond)->UseRealTime();
   }
+  for (const std::string kind : {"circle", "swap"})
+    for (int scenes : {1, 16}) {
+      auto* b = benchmark::RegisterBenchmark(("pair_search/" + kind + "/" + std::to_string(scenes)).c_str(),
+                                             [kind, scenes](benchmark::State& st) { pairSearch(st, kind, scenes); });
+      for (int n : sizes) b->Arg(n);
+      b->Unit(benchmark::kMicrosecond)->UseRealTime();
+    }
   benchmark::RegisterBenchmark("controller", controller)->Unit(benchmark::kNanosecond);
 
   Summary summary;
@@ -241,15 +274,43 @@ int main(int argc, char** argv) {
     std::printf("%-7s %7s %9.2f %9.2f %9.2f   (log-log slope)\n", "", "slope", slope(fit[kFcl]), slope(fit[kGrid]),
                 slope(fit[kNaive]));
   }
-  std::printf("\npair search alone, median of 5 [ns per body]\n%-7s", "N");
+  std::printf("\nworld step (fcl), median of 5 [ms]: one world replayed, or 4 worlds of the same size in turn\n%-16s", "N");
   for (int n : sizes) std::printf(" %8d", n);
-  for (const std::string kind : {"circle", "swap"}) {
-    std::printf("\n%-7s", kind.c_str());
-    for (int n : sizes) {
-      const auto it = summary.median_ms.find("pair_search/" + kind + "/" + std::to_string(n));
-      std::printf(" %8.1f", it == summary.median_ms.end() ? NAN : it->second * 1e6 / n);
+  std::printf("    slope");
+  for (const std::string kind : {"circle", "swap"})
+    for (const std::string name : {"world_step/" + kind + "/fcl/", "world_step_4_scenes/" + kind + "/fcl/"}) {
+      std::printf("\n%-7s %-8s", kind.c_str(), name.rfind("world_step/", 0) == 0 ? "1 world" : "4 worlds");
+      std::vector<std::pair<double, double>> fit;
+      for (int n : sizes) {
+        const auto it = summary.median_ms.find(name + std::to_string(n));
+        const double ms = it == summary.median_ms.end() ? NAN : it->second;
+        if (std::isfinite(ms)) fit.push_back({static_cast<double>(n), ms});
+        std::printf(" %8.3f", ms);
+      }
+      std::printf(" %8.2f", slope(fit));
     }
+  std::printf("\n");
+  std::printf("\npair search alone, median of 5 [ns per body]; one scene replayed, or 16 in turn\n%-16s", "N");
+  for (int n : sizes) std::printf(" %8d", n);
+  std::printf("    slope");
+  for (const std::string kind : {"circle", "swap"}) {
+    auto* b = benchmark::RegisterBenchmark(("world_step_4_scenes/" + kind + "/fcl").c_str(),
+                                           [kind](benchmark::State& st) { worldStep(st, kind, kFcl, 4); });
+    for (int n : sizes) b->Arg(n);
+    b->Unit(benchmark::kMillisecond)->UseRealTime();
   }
+  for (const std::string kind : {"circle", "swap"})
+    for (int scenes : {1, 16}) {
+      std::printf("\n%-7s %2d scene%s", kind.c_str(), scenes, scenes > 1 ? "s" : " ");
+      std::vector<std::pair<double, double>> fit;
+      for (int n : sizes) {
+        const auto it = summary.median_ms.find("pair_search/" + kind + "/" + std::to_string(scenes) + "/" + std::to_string(n));
+        const double ms = it == summary.median_ms.end() ? NAN : it->second;
+        if (std::isfinite(ms)) fit.push_back({static_cast<double>(n), ms});
+        std::printf(" %8.1f", ms * 1e6 / n);
+      }
+      std::printf(" %8.2f", slope(fit));
+    }
   std::printf("\n");
   if (auto it = summary.median_ms.find("controller/"); it != summary.median_ms.end())
     std::printf("controller: %.0f ns per agent per step (median of 5)\n", it->second * 1e6);

@@ -40,9 +40,9 @@ void PairFinder::find(const std::vector<Body>& bodies, std::vector<std::pair<int
   double cell = 0.0;
   for (const Body& b : bodies) cell = std::max(cell, b.radius + b.sensing_range);
   cell *= 2.0;  // the largest reach(i) + reach(j): a pair within reach lies in the same or neighbouring cells
-  // A spatial hash filled by counting sort (linear): the bodies of bucket b are sorted_[start_[b] .. start_[b + 1]),
-  // copied there compactly so that the search reads them in sequence. The step's memory outgrows the caches as N
-  // grows, so the table is kept small: 32-bit offsets, and cells recomputed from positions rather than stored.
+  if (sweep(bodies, cell, pairs)) return;
+  // Bodies spread over more cells than a 64-bit number counts: a spatial hash, filled by counting sort (linear).
+  // The bodies of bucket b are sorted_[start_[b] .. start_[b + 1]), copied there compactly.
   const auto cellOf = [cell](double v) { return static_cast<long long>(std::floor(v / cell)); };
   int bits = 1;
   while ((std::size_t{1} << bits) < 2 * n) ++bits;
@@ -90,6 +90,86 @@ void PairFinder::find(const std::vector<Body>& bodies, std::vector<std::pair<int
       }
     }
   sortPairs(pairs, n, sort_buffer_, sort_start_);
+}
+
+/// Sort and sweep: the bodies sorted by the row-major number of their cell (a radix sort, linear), then each run of
+/// one cell against the runs of its forward neighbours (1 and a row of 3 in 2-D; 1 and 4 rows of 3 in 3-D), found
+/// by pointers that only move forward. Every memory access is sequential, where a hash's neighbour lookups jump
+/// about the table, and that is what kept the time per body growing with N (docs/performance.md).
+bool PairFinder::sweep(const std::vector<Body>& bodies, double cell, std::vector<std::pair<int, int>>& pairs) {
+  const std::size_t n = bodies.size();
+  const auto cellOf = [cell](double v) { return static_cast<long long>(std::floor(v / cell)); };
+  long long lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = cellOf(bodies[0].position[a]);
+  for (const Body& b : bodies)
+    for (int a = 0; a < 3; ++a) {
+      const long long k = cellOf(b.position[a]);
+      lo[a] = std::min(lo[a], k), hi[a] = std::max(hi[a], k);
+    }
+  // One empty cell of margin on each side in x and y, so that x - 1, x + 1 and y - 1 never wrap into another row.
+  const double wx = static_cast<double>(hi[0] - lo[0]) + 3, wy = static_cast<double>(hi[1] - lo[1]) + 3,
+               wz = static_cast<double>(hi[2] - lo[2]) + 1;
+  if (wx * wy * wz > 0x1p62) return false;
+  const std::uint64_t W = static_cast<std::uint64_t>(wx), WH = W * static_cast<std::uint64_t>(wy);
+  keyed_.resize(n), keyed_scratch_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& p = bodies[i].position;
+    keyed_[i] = {static_cast<std::uint64_t>(cellOf(p.z()) - lo[2]) * WH +
+                     static_cast<std::uint64_t>(cellOf(p.y()) - lo[1] + 1) * W +
+                     static_cast<std::uint64_t>(cellOf(p.x()) - lo[0] + 1),
+                 static_cast<std::uint32_t>(i)};
+  }
+  // LSD radix sort, 11 bits a pass (a 2,048-entry count fits the L1 cache), as many passes as the largest key needs.
+  const std::uint64_t top = WH * static_cast<std::uint64_t>(wz);
+  std::size_t count[2049];
+  for (int shift = 0; shift < 64 && (top >> shift) > 0; shift += 11) {
+    std::fill(std::begin(count), std::end(count), 0);
+    for (const Keyed& k : keyed_) ++count[((k.key >> shift) & 2047) + 1];
+    for (int d = 0; d < 2048; ++d) count[d + 1] += count[d];
+    for (const Keyed& k : keyed_) keyed_scratch_[count[(k.key >> shift) & 2047]++] = k;
+    keyed_.swap(keyed_scratch_);
+  }
+  sorted_.resize(n), keys_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    // Bodies given in no spatial order are a random gather: ask for them ahead of time.
+    if (k + 16 < n) __builtin_prefetch(&bodies[keyed_[k + 16].index]);
+    const Body& body = bodies[keyed_[k].index];
+    sorted_[k] = {body.position.x(), body.position.y(), body.position.z(), body.radius + body.sensing_range,
+                  keyed_[k].index};
+    keys_[k] = keyed_[k].key;
+  }
+  const bool flat = hi[2] == lo[2];
+  // The forward neighbours of cell K: K + 1, and rows of three cells starting at K + offset - 1.
+  const std::uint64_t rows[4] = {W, WH - W, WH, WH + W};
+  const int row_count = flat ? 1 : 4;
+  std::size_t next = 0, row_at[4] = {0, 0, 0, 0};
+  const auto test = [&](std::size_t a, std::size_t b) {
+    const Entry &p = sorted_[a], &q = sorted_[b];
+    const double reach = p.reach + q.reach;
+    const double dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
+    if (dx * dx + dy * dy + dz * dz < reach * reach)
+      pairs.emplace_back(static_cast<int>(std::min(p.index, q.index)), static_cast<int>(std::max(p.index, q.index)));
+  };
+  for (std::size_t a = 0; a < n;) {
+    const std::uint64_t K = keys_[a];
+    std::size_t b = a;
+    while (b < n && keys_[b] == K) ++b;  // the run [a, b) of cell K
+    for (std::size_t i = a; i < b; ++i)
+      for (std::size_t j = i + 1; j < b; ++j) test(i, j);
+    next = std::max(next, b);
+    for (std::size_t j = next; j < n && keys_[j] == K + 1; ++j)
+      for (std::size_t i = a; i < b; ++i) test(i, j);
+    for (int r = 0; r < row_count; ++r) {
+      const std::uint64_t first = K + rows[r] - 1, last = K + rows[r] + 1;
+      std::size_t& at = row_at[r];
+      while (at < n && keys_[at] < first) ++at;
+      for (std::size_t j = at; j < n && keys_[j] <= last; ++j)
+        for (std::size_t i = a; i < b; ++i) test(i, j);
+    }
+    a = b;
+  }
+  sortPairs(pairs, n, sort_buffer_, sort_start_);
+  return true;
 }
 
 void sortPairs(std::vector<std::pair<int, int>>& pairs, std::size_t n) {

@@ -51,8 +51,8 @@ std::vector<std::pair<int, int>> brutePairs(const std::vector<Body>& bodies) {
 }
 
 TEST(Sensing, OnePairFinderGivesTheBruteForcePairsCallAfterCall) {
-  // The finder keeps its buffers between calls: a big 3-D crowd, a line of bodies one cell apart along x (each
-  // in its own tile row of the hash), then a small flat crowd must all come out as from scratch.
+  // The finder keeps its buffers between calls: a big 3-D crowd, a line of bodies one cell apart along x (a long
+  // row of cells), then a small flat crowd must all come out as from scratch.
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> pos(-20.0, 20.0);
   std::vector<Body> crowd, line, small;
@@ -67,6 +67,24 @@ TEST(Sensing, OnePairFinderGivesTheBruteForcePairsCallAfterCall) {
     EXPECT_FALSE(brute.empty());
     EXPECT_EQ(pairs, brute) << bodies->size() << " bodies";
   }
+}
+
+TEST(Sensing, AWorkspaceTooWideForOneCellNumberStillGivesTheBruteForcePairs) {
+  // Tiny bodies 2,000 km apart: 5e8 cells a side, too many for the sort-and-sweep's 64-bit cell number, so the
+  // finder falls back to its hash. Two crowds, one at each corner, with pairs in each.
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> near(0.0, 0.01);
+  std::vector<Body> bodies;
+  for (int i = 0; i < 300; ++i) {
+    const double side = i % 2 ? 1e6 : -1e6;
+    bodies.push_back({Vec3(side + near(rng), side + near(rng), side + near(rng)), 0.001, 0.001});
+  }
+  PairFinder finder;
+  std::vector<std::pair<int, int>> pairs;
+  finder.find(bodies, pairs);
+  const auto brute = brutePairs(bodies);
+  EXPECT_GT(brute.size(), 10u);
+  EXPECT_EQ(pairs, brute);
 }
 
 TEST(Sensing, SortPairsSortsAndDropsDuplicates) {

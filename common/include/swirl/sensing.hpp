@@ -24,7 +24,8 @@ struct Body {
 void senseSurface(const Body& body, const Obstacle& obstacle, int dimension, std::vector<Vec3>& out);
 
 /// Pairs (i, j), i < j, whose centres are closer than `reach(i) + reach(j)`, with
-/// reach = radius + sensing_range, sorted. A uniform grid makes it linear in the number of bodies.
+/// reach = radius + sensing_range, sorted. A uniform grid of cells, sorted and swept, makes it linear in the
+/// number of bodies.
 std::vector<std::pair<int, int>> candidatePairs(const std::vector<Body>& bodies);
 
 /// candidatePairs() with its buffers kept from one call to the next: once warm, a step allocates nothing. (Fresh
@@ -39,8 +40,16 @@ class PairFinder {
     double x, y, z, reach;
     std::uint32_t index;
   };
+  struct Keyed {  // a body's cell as one number (row-major over the occupied box of cells) and its index
+    std::uint64_t key;
+    std::uint32_t index;
+  };
+  /// The sort-and-sweep search; false (and nothing written) when the box of cells is too large for a 64-bit key.
+  bool sweep(const std::vector<Body>& bodies, double cell, std::vector<std::pair<int, int>>& pairs);
   std::vector<std::uint32_t> bucket_, start_, fill_;
   std::vector<std::size_t> sort_start_;
+  std::vector<Keyed> keyed_, keyed_scratch_;
+  std::vector<std::uint64_t> keys_;
   std::vector<Entry> sorted_;
   std::vector<std::pair<int, int>> sort_buffer_;
 };
