@@ -5,6 +5,9 @@
 
 #include "swirl/harmonic.hpp"
 
+#include <iostream>  // Eigen's MetisSupport uses std::cerr without including it
+#include <Eigen/MetisSupport>
+#include <Eigen/SparseCholesky>
 #include <xmmintrin.h>
 
 #include <algorithm>
@@ -135,6 +138,63 @@ Result sor(const std::vector<std::uint8_t>& wall, int n, int nz, double tol, boo
 
 }  // namespace
 
+template <class Ordering>
+void factorCostsWith(const char* name, int n, const Eigen::SparseMatrix<double>& m, int source);
+
+/// What a factor-based update would cost: the parts of the direct solve on the free cells of a rooms map, with
+/// Eigen directly (METIS order, as swirl_core). Any re-solve that reuses the factor (a low-rank update, a
+/// warm-started refinement) needs at least one solve with it, so that solve bounds such a re-solve from below.
+void factorCosts(int n) {
+  const auto wall = roomsMap(n, 1, 32);
+  std::vector<int> number(wall.size(), -1);
+  int unknowns = 0;
+  for (std::size_t k = 0; k < wall.size(); ++k)
+    if (!wall[k]) number[k] = unknowns++;
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int i = number[static_cast<std::size_t>(y) * n + x];
+      if (i < 0) continue;
+      entries.emplace_back(i, i, 4.0);  // walls and the outer boundary are u = 0
+      const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (const auto& s : d) {
+        const int a = x + s[0], b = y + s[1];
+        if (a < 0 || b < 0 || a >= n || b >= n) continue;
+        const int j = number[static_cast<std::size_t>(b) * n + a];
+        if (j >= 0 && j > i) entries.emplace_back(j, i, -1.0);
+      }
+    }
+  Eigen::SparseMatrix<double> m(unknowns, unknowns);
+  m.setFromTriplets(entries.begin(), entries.end());
+  factorCostsWith<Eigen::AMDOrdering<int>>("AMD (swirl's)", n, m, number[static_cast<std::size_t>(n / 2 + 3) * n + n / 2 + 3]);
+  factorCostsWith<Eigen::MetisOrdering<int>>("METIS", n, m, number[static_cast<std::size_t>(n / 2 + 3) * n + n / 2 + 3]);
+}
+
+template <class Ordering>
+void factorCostsWith(const char* name, int n, const Eigen::SparseMatrix<double>& m, int source) {
+  const auto unknowns = m.rows();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Ordering> ldlt;
+  Clock::time_point t = Clock::now();
+  ldlt.analyzePattern(m);
+  const double analyse = seconds(t);
+  t = Clock::now();
+  ldlt.factorize(m);
+  const double factor = seconds(t);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
+  rhs[source] = 1.0;
+  std::vector<double> solves;
+  for (int rep = 0; rep < 5; ++rep) {
+    t = Clock::now();
+    const Eigen::VectorXd u = ldlt.solve(rhs);
+    solves.push_back(seconds(t));
+    if (!(u.sum() > 0.0)) std::printf("(the solve failed)\n");
+  }
+  std::sort(solves.begin(), solves.end());
+  std::printf("| %d^2 | %s | %ld | %.0f ms | %.0f ms | %.1f ms | %.1f million |\n", n, name, static_cast<long>(unknowns),
+              analyse * 1e3, factor * 1e3,
+              solves[2] * 1e3, static_cast<double>(ldlt.matrixL().nestedExpression().nonZeros()) / 1e6);
+}
+
 int main(int argc, char** argv) {
   const bool full = argc > 1 && std::strcmp(argv[1], "--full") == 0;
   // Flush denormals to zero: the iterative baseline runs about 100 times slower on them (design notes).
@@ -178,5 +238,9 @@ int main(int argc, char** argv) {
     }
     std::fflush(stdout);
   }
+  std::printf("\nThe direct solve's parts on the free cells (a factor-based re-solve needs at least one solve):\n"
+              "| grid | ordering | unknowns | analysis | numeric factorization | one solve with the factor (median of 5) "
+              "| nonzeros of L |\n|---|---|---|---|---|---|---|\n");
+  for (int n : {128, 256, 512}) factorCosts(n);
   return 0;
 }

@@ -16,10 +16,7 @@ add_library(swirl_core
 target_include_directories(swirl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-find_library(METIS_LIBRARY metis REQUIRED)
-find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
-target_include_directories(swirl_core PRIVATE ${METIS_INCLUDE_DIR})
-target_link_libraries(swirl_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ${METIS_LIBRARY} $<BUILD_INTERFACE:swirl_warnings>)
+target_link_libraries(swirl_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp $<BUILD_INTERFACE:swirl_warnings>)
 set_target_properties(swirl_core PROPERTIES EXPORT_NAME core)
 add_library(swirl::core ALIAS swirl_core)
 

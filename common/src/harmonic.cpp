@@ -1,7 +1,6 @@
 #include "swirl/harmonic.hpp"
 
-#include <iostream>  // Eigen's MetisSupport uses std::cerr without including it
-#include <Eigen/MetisSupport>
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -26,12 +25,14 @@ GridSpec GridSpec::over(const Vec3& min, const Vec3& max, double cell, int dimen
 
 struct HarmonicField::Solver {
   Eigen::SparseMatrix<double> matrix;
-  // Nested dissection (METIS) orders a grid graph with far less fill than AMD: 2.4 times faster numeric
-  // factorizations at 512^2 (docs/performance.md).
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> ldlt;
+  // The unknowns are the free cells joined to the goal, so walls split the graph and a room's door is a small
+  // separator. On those, AMD orders a 512^2 rooms map in a tenth of METIS's time with as little fill
+  // (docs/performance.md).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+  std::vector<int> number;  ///< the unknown of each cell in the analysed pattern, or -1
+  int unknowns = 0;
   bool analysed = false;
 };
-
 HarmonicField::HarmonicField(const GridSpec& grid, const Vec3& goal, ObstacleCondition condition)
     : grid_(grid), goal_(goal), condition_(condition), solver_(std::make_unique<Solver>()) {
   if (grid.cells() <= 0 || grid.cells() > 200'000'000) throw std::invalid_argument("grid has no cells or too many");
@@ -111,17 +112,34 @@ void HarmonicField::solve() {
     });
   }
 
-  // The whole grid's 5- or 7-point pattern, always the same; decoupled entries are explicit zeros.
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(n) * (dim == 3 ? 4 : 3));
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-  for (std::int64_t k = 0; k < n; ++k) {
+  // The unknowns are numbered once per analysis. A discovery only pins cells (the reachable set shrinks), and a
+  // pinned cell keeps its place in the pattern as a decoupled row with explicit zeros, so only the numeric
+  // factorization is redone. Once a tenth of the unknowns are pinned, a fresh analysis drops them from the pattern.
+  Solver& s = *solver_;
+  std::int64_t pinned = 0;
+  bool renumber = !s.analysed;
+  for (std::int64_t k = 0; k < n && !renumber; ++k) {
     const bool unknown = reach[k] && k != goal_cell_;
-    if (!unknown) {
-      entries.emplace_back(k, k, 1.0);
-      if (k == goal_cell_) rhs[k] = 1.0;
+    if (unknown && s.number[k] < 0) renumber = true;  // cannot happen while obstacles are only added
+    pinned += !unknown && s.number[k] >= 0;
+  }
+  if (renumber || pinned * 10 > s.unknowns) {
+    s.number.assign(static_cast<std::size_t>(n), -1);
+    s.unknowns = 0;
+    for (std::int64_t k = 0; k < n; ++k)
+      if (reach[k] && k != goal_cell_) s.number[k] = s.unknowns++;
+    s.analysed = false;
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(s.unknowns) * (dim == 3 ? 4 : 3));
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(s.unknowns);
+  for (std::int64_t k = 0; k < n; ++k) {
+    const int i = s.number[k];
+    if (i < 0) continue;
+    if (!reach[k] || k == goal_cell_) {  // pinned since the analysis: u = 0
+      entries.emplace_back(i, i, 1.0);
       neighbours(k, [&](std::int64_t m, bool inside) {
-        if (inside && m > k) entries.emplace_back(m, k, 0.0);
+        if (inside && s.number[m] > i) entries.emplace_back(s.number[m], i, 0.0);
       });
       continue;
     }
@@ -132,32 +150,33 @@ void HarmonicField::solve() {
         diagonal += 1.0;
         return;
       }
+      const int j = s.number[m];
       if (obstacle_[m]) {
         if (condition_ == ObstacleCondition::Dirichlet) diagonal += 1.0;  // u = 0 there
-        if (m > k) entries.emplace_back(m, k, 0.0);
-        return;
+      } else {
+        diagonal += 1.0;
+        if (m == goal_cell_) rhs[i] += 1.0;  // u = 1 at the goal, moved to the right-hand side
       }
-      diagonal += 1.0;
-      if (m == goal_cell_) {
-        rhs[k] += 1.0;  // u = 1 at the goal, moved to the right-hand side
-        if (m > k) entries.emplace_back(m, k, 0.0);
-      } else if (m > k) {
-        entries.emplace_back(m, k, reach[m] ? -1.0 : 0.0);
-      }
+      // Numbering follows cell order, so j > i is the lower triangle; a pinned neighbour is an explicit zero.
+      if (j > i) entries.emplace_back(j, i, reach[m] && !obstacle_[m] ? -1.0 : 0.0);
     });
-    entries.emplace_back(k, k, diagonal);
+    entries.emplace_back(i, i, diagonal);
   }
-  Solver& s = *solver_;
-  s.matrix.resize(n, n);
+  s.matrix.resize(s.unknowns, s.unknowns);
   s.matrix.setFromTriplets(entries.begin(), entries.end());  // lower triangle; explicit zeros stay
-  if (!s.analysed) {
-    s.ldlt.analyzePattern(s.matrix);
-    s.analysed = true;
+  std::fill(u_.begin(), u_.end(), 0.0);
+  u_[goal_cell_] = 1.0;
+  if (s.unknowns > 0) {
+    if (!s.analysed) {
+      s.ldlt.analyzePattern(s.matrix);
+      s.analysed = true;
+    }
+    s.ldlt.factorize(s.matrix);
+    if (s.ldlt.info() != Eigen::Success) throw std::runtime_error("harmonic field: factorization failed");
+    const Eigen::VectorXd u = s.ldlt.solve(rhs);
+    for (std::int64_t k = 0; k < n; ++k)
+      if (s.number[k] >= 0 && reach[k] && k != goal_cell_) u_[k] = std::max(0.0, u[s.number[k]]);
   }
-  s.ldlt.factorize(s.matrix);
-  if (s.ldlt.info() != Eigen::Success) throw std::runtime_error("harmonic field: factorization failed");
-  const Eigen::VectorXd u = s.ldlt.solve(rhs);
-  for (std::int64_t k = 0; k < n; ++k) u_[k] = reach[k] ? std::max(0.0, u[k]) : 0.0;
   ++solves_;
 }
 
@@ -251,7 +270,7 @@ Vec3 HarmonicField::direction(const Vec3& x) const {
 std::size_t HarmonicField::memoryBytes() const {
   std::size_t bytes = obstacle_.size() + u_.size() * sizeof(double);
   const Solver& s = *solver_;
-  bytes += static_cast<std::size_t>(s.matrix.nonZeros()) * (sizeof(double) + sizeof(int));
+  bytes += s.number.size() * sizeof(int) + static_cast<std::size_t>(s.matrix.nonZeros()) * (sizeof(double) + sizeof(int));
   if (s.analysed) bytes += static_cast<std::size_t>(s.ldlt.matrixL().nestedExpression().nonZeros()) * (sizeof(double) + sizeof(int));
   return bytes;
 }

@@ -223,6 +223,53 @@ TEST(Harmonic, ReSolvingAfterADiscoveryMatchesAFreshSolve) {
     for (int x = 0; x < m.width(); ++x) EXPECT_NEAR(f.u(x, y), fresh.u(x, y), 1e-13 * std::max(1e-300, fresh.u(x, y)));
 }
 
+TEST(Harmonic, AnUnknownMapDiscoveredInStagesMatchesAFreshSolveAtEveryStage) {
+  // The unknown-map mode: the first solve sees no walls. Then the walls arrive in three stages: a few cells (the
+  // pattern is kept, the pinned cells decoupled), then most of them (a fresh analysis), then a wall that cuts a
+  // room off (u = 0 there). After each stage the field must equal a fresh solve of what is known.
+  const Map full = rooms(3, 3, 10, 2);
+  Map known{std::vector<std::string>(full.rows.size(), std::string(full.rows[0].size(), '.'))};
+  for (int y = 0; y < full.height(); ++y)
+    for (int x = 0; x < full.width(); ++x)
+      if (full.rows[y][x] == 'G') known.rows[y][x] = 'G';
+  HarmonicField f = fieldOf(known);
+  const auto reveal = [&](int count) {
+    int added = 0;
+    for (int y = 0; y < full.height() && added < count; ++y)
+      for (int x = 0; x < full.width() && added < count; ++x)
+        if (full.wall(x, y) && !known.wall(x, y)) {
+          known.rows[known.height() - 1 - y][x] = '#';
+          EXPECT_TRUE(f.markObstacle(Vec3(x + 0.5, y + 0.5, 0)));
+          ++added;
+        }
+    return added;
+  };
+  const auto expectFresh = [&](const std::string& stage) {
+    f.solve();
+    const HarmonicField fresh = fieldOf(known);
+    long differ = 0;
+    for (int y = 0; y < known.height(); ++y)
+      for (int x = 0; x < known.width(); ++x)
+        differ += std::abs(f.u(x, y) - fresh.u(x, y)) > 1e-12 * std::max(1e-300, fresh.u(x, y));
+    EXPECT_EQ(differ, 0) << stage;
+  };
+  EXPECT_EQ(reveal(5), 5);
+  expectFresh("five cells");
+  EXPECT_GT(reveal(100000), 100);
+  expectFresh("every wall");
+  // Close the doors of the room at the top right: it is cut off from the goal.
+  const int right = known.width() - 1, top = known.height() - 1;
+  for (int y = 0; y <= top; ++y)
+    for (int x = 0; x <= right; ++x)
+      if (!known.wall(x, y) && (x == right - 11 || y == top - 11) && x >= right - 11 && y >= top - 11) {
+        known.rows[known.height() - 1 - y][x] = '#';
+        f.markObstacle(Vec3(x + 0.5, y + 0.5, 0));
+      }
+  expectFresh("a room cut off");
+  EXPECT_EQ(f.u(right - 5, top - 5), 0.0) << "no path joins the cut-off room to the goal";
+  EXPECT_GT(f.u(5, 5), 0.0);
+}
+
 TEST(Harmonic, ThreeDGridHasNoTrapsAroundBoxes) {
   GridSpec g = GridSpec::over(Vec3(-6, -6, -6), Vec3(6, 6, 6), 0.5, 3);
   HarmonicField f(g, Vec3(5, 5, 5));

@@ -3,10 +3,11 @@
 // Gamma'_i and on the workspace's outer boundary, and V = 0 at the goal C_i.
 //
 // Numerics: far from the goal in a corridor 1 - V decays like exp(-pi L / w) and underflows when V is stored, so we
-// solve for u = 1 - V (u = 1 at the goal, 0 on the boundary). The matrix of the free cells is a symmetric M-matrix;
-// Eigen's SimplicialLDLT (METIS nested-dissection ordering) factorizes it, and its triangular solves add only non-negative terms, so u
-// stays accurate relative to its own size down to about 1e-300. The sparsity pattern is that of the whole grid,
-// with decoupled cells kept as explicit zeros, so after a discovery only the numeric factorization is redone.
+// solve for u = 1 - V (u = 1 at the goal, 0 on the boundary). The unknowns are the free cells joined to the goal,
+// whose matrix is a symmetric M-matrix; Eigen's SimplicialLDLT (AMD ordering) factorizes it, and its triangular
+// solves add only non-negative terms, so u stays accurate relative to its own size down to about 1e-300. A cell
+// pinned by a discovery stays in the pattern as a decoupled row with explicit zeros, so after a discovery only the
+// numeric factorization is redone, until a tenth of the unknowns are pinned and the pattern is analysed afresh.
 
 #include "swirl/geometry.hpp"
 
