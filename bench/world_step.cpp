@@ -293,12 +293,6 @@ int main(int argc, char** argv) {
   std::printf("\npair search alone, median of 5 [ns per body]; one scene replayed, or 16 in turn\n%-16s", "N");
   for (int n : sizes) std::printf(" %8d", n);
   std::printf("    slope");
-  for (const std::string kind : {"circle", "swap"}) {
-    auto* b = benchmark::RegisterBenchmark(("world_step_4_scenes/" + kind + "/fcl").c_str(),
-                                           [kind](benchmark::State& st) { worldStep(st, kind, kFcl, 4); });
-    for (int n : sizes) b->Arg(n);
-    b->Unit(benchmark::kMillisecond)->UseRealTime();
-  }
   for (const std::string kind : {"circle", "swap"})
     for (int scenes : {1, 16}) {
       std::printf("\n%-7s %2d scene%s", kind.c_str(), scenes, scenes > 1 ? "s" : " ");
