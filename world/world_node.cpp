@@ -53,7 +53,7 @@ struct Link {
   int rematches = 0;   ///< re-made sensing writers since it was last heard
   bool heard = false;  ///< it has answered at least once: its discovery was complete then
   /// When its liveliness lapsed before its first answer (a process starved in a start-up storm): it has
-  /// `lapse_grace` to answer before it is taken for failed.
+  /// lapseGrace() to answer before it is taken for failed.
   std::optional<Clock::time_point> lapsed_at;
 };
 
@@ -403,15 +403,6 @@ class World {
         it = next;
       }
     }
-    const Clock::time_point now = Clock::now();
-    for (auto it = links_.begin(); it != links_.end();) {
-      const auto next = std::next(it);
-      const Link& link = it->second;
-      if (link.lapsed_at && !link.heard && world_.agents()[link.slot].moving() &&
-          now - *link.lapsed_at > std::chrono::duration<double>(lapseGrace()))
-        failLost(it, "liveliness lost before its first answer, and no answer within " + seconds(lapseGrace()));
-      it = next;
-    }
   }
 
   /// As long as the first step waits for a first answer.
@@ -430,6 +421,7 @@ class World {
   ///   is noticed, not waited for at every step.
   /// - An agent never heard may still be discovering, which takes seconds on a lossy network: its rounds back off
   ///   (silence, 2 x, 4 x), and after three it is left to the start timeout and the deadline, as before.
+  /// It also fails an agent whose lease lapsed before its first answer once its grace is over (handleLostWriters).
   void reviveSilentLinks() {
     const Clock::time_point now = Clock::now();
     if (now < next_silence_check_) return;
@@ -445,6 +437,12 @@ class World {
       const auto next = std::next(it);
       Link& link = it->second;
       const int id = it->first;
+      if (link.lapsed_at && world_.agents()[link.slot].moving() &&
+          now - *link.lapsed_at > std::chrono::duration<double>(lapseGrace())) {
+        failLost(it, "liveliness lost before its first answer, and no answer within " + seconds(lapseGrace()));
+        it = next;
+        continue;
+      }
       const double waited = link.awaited_since ? std::chrono::duration<double>(now - *link.awaited_since).count() : 0;
       const double round = link.heard ? silence : silence * (1 << link.rematches);
       if (world_.agents()[link.slot].moving() && waited > round) {

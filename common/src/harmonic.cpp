@@ -33,6 +33,7 @@ struct HarmonicField::Solver {
   int unknowns = 0;
   bool analysed = false;
 };
+
 HarmonicField::HarmonicField(const GridSpec& grid, const Vec3& goal, ObstacleCondition condition)
     : grid_(grid), goal_(goal), condition_(condition), solver_(std::make_unique<Solver>()) {
   if (grid.cells() <= 0 || grid.cells() > 200'000'000) throw std::invalid_argument("grid has no cells or too many");

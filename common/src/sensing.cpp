@@ -142,7 +142,7 @@ bool PairFinder::sweep(const std::vector<Body>& bodies, double cell, std::vector
   // The forward neighbours of cell K: K + 1, and rows of three cells starting at K + offset - 1.
   const std::uint64_t rows[4] = {W, WH - W, WH, WH + W};
   const int row_count = flat ? 1 : 4;
-  std::size_t next = 0, row_at[4] = {0, 0, 0, 0};
+  std::size_t row_at[4] = {0, 0, 0, 0};
   const auto test = [&](std::size_t a, std::size_t b) {
     const Entry &p = sorted_[a], &q = sorted_[b];
     const double reach = p.reach + q.reach;
@@ -156,8 +156,7 @@ bool PairFinder::sweep(const std::vector<Body>& bodies, double cell, std::vector
     while (b < n && keys_[b] == K) ++b;  // the run [a, b) of cell K
     for (std::size_t i = a; i < b; ++i)
       for (std::size_t j = i + 1; j < b; ++j) test(i, j);
-    next = std::max(next, b);
-    for (std::size_t j = next; j < n && keys_[j] == K + 1; ++j)
+    for (std::size_t j = b; j < n && keys_[j] == K + 1; ++j)
       for (std::size_t i = a; i < b; ++i) test(i, j);
     for (int r = 0; r < row_count; ++r) {
       const std::uint64_t first = K + rows[r] - 1, last = K + rows[r] + 1;
