@@ -142,7 +142,7 @@ template <class Ordering>
 void factorCostsWith(const char* name, int n, const Eigen::SparseMatrix<double>& m, int source);
 
 /// What a factor-based update would cost: the parts of the direct solve on the free cells of a rooms map, with
-/// Eigen directly (METIS order, as swirl_core). Any re-solve that reuses the factor (a low-rank update, a
+/// Eigen directly, in swirl_core's AMD order and in METIS's. Any re-solve that reuses the factor (a low-rank update, a
 /// warm-started refinement) needs at least one solve with it, so that solve bounds such a re-solve from below.
 void factorCosts(int n) {
   const auto wall = roomsMap(n, 1, 32);
@@ -166,8 +166,9 @@ void factorCosts(int n) {
     }
   Eigen::SparseMatrix<double> m(unknowns, unknowns);
   m.setFromTriplets(entries.begin(), entries.end());
-  factorCostsWith<Eigen::AMDOrdering<int>>("AMD (swirl's)", n, m, number[static_cast<std::size_t>(n / 2 + 3) * n + n / 2 + 3]);
-  factorCostsWith<Eigen::MetisOrdering<int>>("METIS", n, m, number[static_cast<std::size_t>(n / 2 + 3) * n + n / 2 + 3]);
+  const int source = number[static_cast<std::size_t>(n / 2 + 3) * n + n / 2 + 3];  // a free cell near the centre
+  factorCostsWith<Eigen::AMDOrdering<int>>("AMD (swirl's)", n, m, source);
+  factorCostsWith<Eigen::MetisOrdering<int>>("METIS", n, m, source);
 }
 
 template <class Ordering>

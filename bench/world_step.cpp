@@ -274,37 +274,35 @@ int main(int argc, char** argv) {
     std::printf("%-7s %7s %9.2f %9.2f %9.2f   (log-log slope)\n", "", "slope", slope(fit[kFcl]), slope(fit[kGrid]),
                 slope(fit[kNaive]));
   }
-  std::printf("\nworld step (fcl), median of 5 [ms]: one world replayed, or 4 worlds of the same size in turn\n%-16s", "N");
-  for (int n : sizes) std::printf(" %8d", n);
-  std::printf("    slope");
-  for (const std::string kind : {"circle", "swap"})
-    for (const std::string name : {"world_step/" + kind + "/fcl/", "world_step_4_scenes/" + kind + "/fcl/"}) {
-      std::printf("\n%-7s %-8s", kind.c_str(), name.rfind("world_step/", 0) == 0 ? "1 world" : "4 worlds");
-      std::vector<std::pair<double, double>> fit;
-      for (int n : sizes) {
-        const auto it = summary.median_ms.find(name + std::to_string(n));
-        const double ms = it == summary.median_ms.end() ? NAN : it->second;
-        if (std::isfinite(ms)) fit.push_back({static_cast<double>(n), ms});
-        std::printf(" %8.3f", ms);
-      }
-      std::printf(" %8.2f", slope(fit));
+  // One row of medians over the sizes, with its log-log slope; `per_body` prints ns per body instead of ms.
+  const auto row = [&](const std::string& label, const std::string& prefix, bool per_body) {
+    std::printf("\n%-16s", label.c_str());
+    std::vector<std::pair<double, double>> fit;
+    for (int n : sizes) {
+      const auto it = summary.median_ms.find(prefix + std::to_string(n));
+      const double ms = it == summary.median_ms.end() ? NAN : it->second;
+      if (std::isfinite(ms)) fit.push_back({static_cast<double>(n), ms});
+      if (per_body) std::printf(" %8.1f", ms * 1e6 / n);
+      else std::printf(" %8.3f", ms);
     }
+    std::printf(" %8.2f", slope(fit));
+  };
+  const auto header = [&](const char* title) {
+    std::printf("\n%s\n%-16s", title, "N");
+    for (int n : sizes) std::printf(" %8d", n);
+    std::printf("    slope");
+  };
+  header("world step (fcl), median of 5 [ms]: one world replayed, or 4 worlds of the same size in turn");
+  for (const std::string kind : {"circle", "swap"}) {
+    row(kind + "  1 world", "world_step/" + kind + "/fcl/", false);
+    row(kind + "  4 worlds", "world_step_4_scenes/" + kind + "/fcl/", false);
+  }
   std::printf("\n");
-  std::printf("\npair search alone, median of 5 [ns per body]; one scene replayed, or 16 in turn\n%-16s", "N");
-  for (int n : sizes) std::printf(" %8d", n);
-  std::printf("    slope");
+  header("pair search alone, median of 5 [ns per body]; one scene replayed, or 16 in turn");
   for (const std::string kind : {"circle", "swap"})
-    for (int scenes : {1, 16}) {
-      std::printf("\n%-7s %2d scene%s", kind.c_str(), scenes, scenes > 1 ? "s" : " ");
-      std::vector<std::pair<double, double>> fit;
-      for (int n : sizes) {
-        const auto it = summary.median_ms.find("pair_search/" + kind + "/" + std::to_string(scenes) + "/" + std::to_string(n));
-        const double ms = it == summary.median_ms.end() ? NAN : it->second;
-        if (std::isfinite(ms)) fit.push_back({static_cast<double>(n), ms});
-        std::printf(" %8.1f", ms * 1e6 / n);
-      }
-      std::printf(" %8.2f", slope(fit));
-    }
+    for (int scenes : {1, 16})
+      row(kind + " " + std::to_string(scenes) + (scenes > 1 ? " scenes" : " scene"),
+          "pair_search/" + kind + "/" + std::to_string(scenes) + "/", true);
   std::printf("\n");
   if (auto it = summary.median_ms.find("controller/"); it != summary.median_ms.end())
     std::printf("controller: %.0f ns per agent per step (median of 5)\n", it->second * 1e6);
