@@ -1,5 +1,6 @@
-// swirl_bench_harmonic: the harmonic purpose field's solver (sparse LDLT on u = 1 - V, fixed pattern) against a
-// red-black SOR with the optimal omega, run in the same process on the same maps. Both are scored by the no-trap
+// swirl_bench_harmonic: the harmonic purpose field's solver (sparse LDL' on u = 1 - V over the free cells, in
+// slice-dissection order; a re-solve recomputes only the changed columns of the factor) against a red-black SOR with
+// the optimal omega, run in the same process on the same maps. Both are scored by the no-trap
 // test: from every free cell joined to the goal, some neighbour must have a strictly larger u.
 //   swirl_bench_harmonic [--full]     --full adds 1024^2, 40^3 and the slow SOR runs (several minutes)
 
@@ -23,9 +24,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 
-/// Rooms with doors over an n^2 (or n^3) grid: walls every `room` cells, a door in each wall.
+/// Rooms with doors over an n^2 (or n^3) grid: walls every `room` cells, a door in each wall. room = 0: no walls
+/// (the unknown-map mode's first solve).
 std::vector<std::uint8_t> roomsMap(int n, int nz, int room) {
   std::vector<std::uint8_t> wall(static_cast<std::size_t>(n) * n * nz, 0);
+  if (room == 0) return wall;
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
@@ -141,9 +144,9 @@ Result sor(const std::vector<std::uint8_t>& wall, int n, int nz, double tol, boo
 template <class Ordering>
 void factorCostsWith(const char* name, int n, const Eigen::SparseMatrix<double>& m, int source);
 
-/// What a factor-based update would cost: the parts of the direct solve on the free cells of a rooms map, with
-/// Eigen directly, in swirl_core's AMD order and in METIS's. Any re-solve that reuses the factor (a low-rank update, a
-/// warm-started refinement) needs at least one solve with it, so that solve bounds such a re-solve from below.
+/// Two other orderings, for comparison: the parts of the direct solve on the free cells of a rooms map with Eigen's
+/// SimplicialLDLT in AMD order (swirl's before its slice dissection) and in METIS's. Any re-solve that reuses a factor
+/// needs at least one solve with it, so that solve bounds such a re-solve from below.
 void factorCosts(int n) {
   const auto wall = roomsMap(n, 1, 32);
   std::vector<int> number(wall.size(), -1);
@@ -167,8 +170,8 @@ void factorCosts(int n) {
   Eigen::SparseMatrix<double> m(unknowns, unknowns);
   m.setFromTriplets(entries.begin(), entries.end());
   const int source = number[static_cast<std::size_t>(n / 2 + 3) * n + n / 2 + 3];  // a free cell near the centre
-  factorCostsWith<Eigen::AMDOrdering<int>>("AMD (swirl's)", n, m, source);
-  factorCostsWith<Eigen::MetisOrdering<int>>("METIS", n, m, source);
+  factorCostsWith<Eigen::AMDOrdering<int>>("Eigen, AMD", n, m, source);
+  factorCostsWith<Eigen::MetisOrdering<int>>("Eigen, METIS", n, m, source);
 }
 
 template <class Ordering>
@@ -200,19 +203,20 @@ int main(int argc, char** argv) {
   const bool full = argc > 1 && std::strcmp(argv[1], "--full") == 0;
   // Flush denormals to zero: the iterative baseline runs about 100 times slower on them (design notes).
   _mm_setcsr(_mm_getcsr() | 0x8040);
-  std::printf("| grid | cells | LDLT full solve | re-solve after 5 new cells | LDLT no-trap | smallest u | memory | "
-              "SOR, absolute 1e-6 | its no-trap | SOR, relative 1e-6 | its no-trap | relative SOR / LDLT |\n"
+  std::printf("| grid | cells | LDL' full solve | re-solve after 5 new cells | LDL' no-trap | smallest u | memory | "
+              "SOR, absolute 1e-6 | its no-trap | SOR, relative 1e-6 | its no-trap | relative SOR / LDL' |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Case {
     int n, nz;
     bool sor;  ///< run the relative-tolerance SOR too (slow)
     bool run;
+    bool open = false;  ///< no walls
   };
-  const Case cases[] = {{128, 1, true, true}, {256, 1, true, true},  {512, 1, full, true},
+  const Case cases[] = {{128, 1, true, true},   {256, 1, true, true},   {512, 1, full, true}, {512, 1, false, true, true},
                         {1024, 1, false, full}, {24, 24, true, true}, {40, 40, full, full}};
   for (const Case& c : cases) {
     if (!c.run) continue;
-    const auto wall = roomsMap(c.n, c.nz, c.nz == 1 ? 32 : 16);
+    const auto wall = roomsMap(c.n, c.nz, c.open ? 0 : c.nz == 1 ? 32 : 16);
     double best = 1e9, resolve = 0.0;
     std::size_t bytes = 0;
     Result l{};
@@ -225,7 +229,7 @@ int main(int argc, char** argv) {
         resolve = rs;
       }
     }
-    const std::string grid = c.nz == 1 ? std::to_string(c.n) + "^2" : std::to_string(c.n) + "^3";
+    const std::string grid = (c.nz == 1 ? std::to_string(c.n) + "^2" : std::to_string(c.n) + "^3") + (c.open ? " open" : "");
     std::printf("| %s | %zu | %.3f s | %.1f ms | %s (%ld trapped) | %.2g | %.0f MiB |", grid.c_str(), wall.size(),
                 l.seconds, resolve * 1e3, l.trapped ? "fails" : "passes", l.trapped, l.smallest, bytes / 1048576.0);
     const Result a = sor(wall, c.n, c.nz, 1e-6, false);
@@ -239,7 +243,7 @@ int main(int argc, char** argv) {
     }
     std::fflush(stdout);
   }
-  std::printf("\nThe direct solve's parts on the free cells (a factor-based re-solve needs at least one solve):\n"
+  std::printf("\nOther orderings, with Eigen's SimplicialLDLT (a factor-based re-solve needs at least one solve):\n"
               "| grid | ordering | unknowns | analysis | numeric factorization | one solve with the factor (median of 5) "
               "| nonzeros of L |\n|---|---|---|---|---|---|---|\n");
   for (int n : {128, 256, 512}) factorCosts(n);

@@ -1,12 +1,13 @@
 #include "swirl/harmonic.hpp"
 
-#include <Eigen/OrderingMethods>
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
+#include <suitesparse/amd.h>
+extern "C" {
+#include <suitesparse/ldl.h>  // a C header without extern "C" of its own
+}
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <deque>
 #include <stdexcept>
 
 namespace swirl {
@@ -23,16 +24,262 @@ GridSpec GridSpec::over(const Vec3& min, const Vec3& max, double cell, int dimen
   return g;
 }
 
+/// The free cells' elimination order: nested dissection by grid slices. A box of unknowns is split by the row,
+/// column or (in 3-D) plane with the fewest unknowns among those that leave at least a fifth on each side, so a
+/// wall with a door is a separator of a few cells; the two halves come first and the slice last. With the 5-point
+/// (7-point) stencil a whole slice separates its two sides. Small boxes are ordered by AMD. About 20 ms at 512^2,
+/// where AMD on the whole map takes 95 ms and METIS 834 ms (docs/performance.md).
+class SliceDissection {
+ public:
+  SliceDissection(const std::vector<int>& number, int nx, int ny, int nz) : number_(number), size_{nx, ny, nz} {}
+
+  /// The cells of the unknowns (number >= 0), in elimination order.
+  std::vector<std::int64_t> order() {
+    order_.clear();
+    order_.reserve(number_.size());
+    split({0, 0, 0}, {size_[0], size_[1], size_[2]});
+    return std::move(order_);
+  }
+
+ private:
+  using Box = std::array<int, 3>;
+  /// Boxes with at most this many unknowns (a room of the bench's rooms map) are ordered by AMD: on small pieces
+  /// minimum degree finds less fill than dissection (512^2 rooms: 3.9 against 4.8 million nonzeros in L).
+  /// Boxes with at most this many unknowns (about a room of the bench's rooms map) are ordered by AMD: on small
+  /// pieces minimum degree finds less fill than dissection (512^2 rooms: 3.0 against 4.1 million nonzeros in L).
+  static constexpr int kLeaf = 1000;
+
+  std::int64_t index(int x, int y, int z) const { return (static_cast<std::int64_t>(z) * size_[1] + y) * size_[0] + x; }
+
+  template <class Visit>
+  void forEach(const Box& lo, const Box& hi, Visit&& visit) const {
+    for (int z = lo[2]; z < hi[2]; ++z)
+      for (int y = lo[1]; y < hi[1]; ++y)
+        for (int x = lo[0]; x < hi[0]; ++x)
+          if (number_[index(x, y, z)] >= 0) visit(x, y, z);
+  }
+
+  void split(Box lo, Box hi) {
+    std::array<std::vector<int>, 3> count;
+    for (int a = 0; a < 3; ++a) count[a].assign(static_cast<std::size_t>(hi[a] - lo[a]), 0);
+    int total = 0;
+    forEach(lo, hi, [&](int x, int y, int z) {
+      ++count[0][x - lo[0]];
+      ++count[1][y - lo[1]];
+      ++count[2][z - lo[2]];
+      ++total;
+    });
+    if (total == 0) return;
+    if (total > kLeaf) {
+      int best_axis = -1, best_slice = 0, best_cost = 0, best_off = 0;
+      for (int a = 0; a < 3; ++a) {
+        const int extent = hi[a] - lo[a];
+        int before = 0;
+        for (int s = 0; s < extent; ++s) {
+          const int after = total - before - count[a][s];
+          // Balanced: at least a fifth of the unknowns on each side; then the fewest in the slice, then the middle.
+          if (5 * before >= total && 5 * after >= total) {
+            const int off = std::abs(2 * s - extent);
+            if (best_axis < 0 || count[a][s] < best_cost || (count[a][s] == best_cost && off < best_off)) {
+              best_axis = a;
+              best_slice = lo[a] + s;
+              best_cost = count[a][s];
+              best_off = off;
+            }
+          }
+          before += count[a][s];
+        }
+      }
+      if (best_axis >= 0) {
+        Box left_hi = hi, right_lo = lo, slice_lo = lo, slice_hi = hi;
+        left_hi[best_axis] = best_slice;
+        right_lo[best_axis] = best_slice + 1;
+        slice_lo[best_axis] = best_slice;
+        slice_hi[best_axis] = best_slice + 1;
+        split(lo, left_hi);
+        split(right_lo, hi);
+        forEach(slice_lo, slice_hi, [&](int x, int y, int z) { order_.push_back(index(x, y, z)); });
+        return;
+      }
+    }
+    leaf(lo, hi);
+  }
+
+  /// A small box: AMD on its cells' graph.
+  void leaf(const Box& lo, const Box& hi) {
+    cells_.clear();
+    forEach(lo, hi, [&](int x, int y, int z) { cells_.push_back(index(x, y, z)); });  // ascending
+    const int count = static_cast<int>(cells_.size());
+    if (local_.empty()) local_.assign(number_.size(), -1);
+    for (int i = 0; i < count; ++i) local_[cells_[i]] = i;
+    const auto local = [&](std::int64_t c) { return local_[c]; };
+    start_.assign(static_cast<std::size_t>(count) + 1, 0);
+    row_.clear();
+    const std::int64_t step[3] = {1, size_[0], static_cast<std::int64_t>(size_[0]) * size_[1]};
+    for (int i = 0; i < count; ++i) {
+      const std::int64_t c = cells_[i];
+      const int at[3] = {static_cast<int>(c % size_[0]), static_cast<int>((c / size_[0]) % size_[1]),
+                         static_cast<int>(c / step[2])};
+      for (int a = 2; a >= 0; --a)  // ascending neighbours: -z, -y, -x, then +x, +y, +z
+        if (at[a] > lo[a]) {
+          const int j = local(c - step[a]);
+          if (j >= 0) row_.push_back(j);
+        }
+      for (int a = 0; a < 3; ++a)
+        if (at[a] + 1 < hi[a]) {
+          const int j = local(c + step[a]);
+          if (j >= 0) row_.push_back(j);
+        }
+      start_[i + 1] = static_cast<int>(row_.size());
+    }
+    for (const std::int64_t c : cells_) local_[c] = -1;
+    permutation_.resize(static_cast<std::size_t>(count));
+    if (count > 2 && amd_order(count, start_.data(), row_.data(), permutation_.data(), nullptr, nullptr) >= AMD_OK) {
+      for (const int i : permutation_) order_.push_back(cells_[i]);
+    } else {
+      for (const std::int64_t c : cells_) order_.push_back(c);
+    }
+  }
+
+  const std::vector<int>& number_;
+  const std::array<int, 3> size_;
+  std::vector<std::int64_t> order_;
+  std::vector<std::int64_t> cells_;
+  std::vector<int> start_, row_, permutation_;
+  std::vector<int> local_;  ///< a leaf's own number of each of its cells, else -1
+};
+
+/// The sparse LDL' factorization of the free cells' M-matrix (SuiteSparse's LDL for the symbolic analysis, the full
+/// factorization and the solves), with a partial refactorization after a discovery: a column of L changes only if
+/// its column of the matrix changed or one below it in the elimination tree did, so only the changed columns and
+/// their ancestors are recomputed (left-looking). Off the diagonal an M-matrix's factorization only adds terms of one
+/// sign, and the triangular solves only add non-negative terms, so u stays accurate relative to its own size.
 struct HarmonicField::Solver {
-  Eigen::SparseMatrix<double> matrix;
-  // The unknowns are the free cells joined to the goal, so walls split the graph and a room's door is a small
-  // separator. On those, AMD orders a 512^2 rooms map in a tenth of METIS's time with as little fill
-  // (docs/performance.md).
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
-  std::vector<int> number;  ///< the unknown of each cell in the analysed pattern, or -1
+  std::vector<int> number;            ///< the unknown of each cell in the analysed pattern, or -1
+  std::vector<std::int64_t> cell_of;  ///< the cell of each unknown
+  std::vector<std::uint8_t> reach;    ///< cells a path of free cells joins to the goal
+  struct Cell {
+    std::int64_t k;
+    int x, y, z;
+  };
+  std::vector<Cell> queue;            ///< the breadth-first search of reach
+  std::vector<std::uint8_t> pinned;   ///< unknowns pinned (u = 0) since the analysis
+  int pinned_count = 0;
   int unknowns = 0;
   bool analysed = false;
+
+  // The matrix twice: its upper triangle (LDL's input) and its lower triangle (the partial refactorization's), in
+  // compressed columns with ascending rows, and the lower values the factor was last computed from.
+  std::vector<int> upper_start, upper_row, lower_start, lower_row;
+  std::vector<double> upper_value, lower_value;
+  // L (unit diagonal, strictly lower, compressed columns with ascending rows), D and the elimination tree.
+  std::vector<int> l_start, l_row, parent, column_count, flag, pattern, visited;
+  std::vector<double> l_value, d, work;
+  std::vector<std::uint8_t> stale;           ///< scratch marks on columns, all clear between calls
+  int epoch = 0;
+
+  void analyse();
+  void factorize();
+  void refactorize(const std::vector<int>& changed);
+  void recomputeColumn(int j);
+  void solve(std::vector<double>& x);
 };
+
+void HarmonicField::Solver::analyse() {
+  const int n = unknowns;
+  l_start.assign(static_cast<std::size_t>(n) + 1, 0);
+  parent.assign(n, -1);
+  column_count.assign(n, 0);
+  flag.assign(n, 0);
+  ldl_symbolic(n, upper_start.data(), upper_row.data(), l_start.data(), parent.data(), column_count.data(), flag.data(),
+               nullptr, nullptr);
+  l_row.assign(static_cast<std::size_t>(l_start[n]), 0);
+  l_value.assign(static_cast<std::size_t>(l_start[n]), 0.0);
+  d.assign(n, 0.0);
+  work.assign(n, 0.0);
+  pattern.assign(n, 0);
+  visited.assign(n, 0);
+  stale.assign(n, 0);
+  epoch = 0;
+  analysed = true;
+}
+
+void HarmonicField::Solver::factorize() {
+  const int n = unknowns;
+  if (ldl_numeric(n, upper_start.data(), upper_row.data(), upper_value.data(), l_start.data(), parent.data(),
+                  column_count.data(), l_row.data(), l_value.data(), d.data(), work.data(), pattern.data(), flag.data(),
+                  nullptr, nullptr) != n)
+    throw std::runtime_error("harmonic field: factorization failed (a zero pivot)");
+}
+
+void HarmonicField::Solver::refactorize(const std::vector<int>& changed) {
+  // The changed columns and every ancestor of theirs.
+  std::vector<int> columns;
+  for (const int j : changed)
+    for (int k = j; k >= 0 && !stale[k]; k = parent[k]) {
+      stale[k] = 1;
+      columns.push_back(k);
+    }
+  std::sort(columns.begin(), columns.end());
+  for (const int j : columns) {
+    recomputeColumn(j);
+    stale[j] = 0;
+  }
+}
+
+void HarmonicField::Solver::recomputeColumn(int j) {
+  // The columns k < j with L(j, k) != 0: the elimination-tree paths up from the upper column j's rows.
+  if (++epoch == 0) {
+    std::fill(visited.begin(), visited.end(), 0);
+    epoch = 1;
+  }
+  visited[j] = epoch;
+  int count = 0;
+  for (int q = upper_start[j]; q < upper_start[j + 1]; ++q)
+    for (int i = upper_row[q]; visited[i] != epoch; i = parent[i]) {
+      visited[i] = epoch;
+      pattern[count++] = i;
+    }
+  for (int q = lower_start[j]; q < lower_start[j + 1]; ++q) work[lower_row[q]] = lower_value[q];
+  for (int c = 0; c < count; ++c) {
+    const int k = pattern[c];
+    const int* const begin = l_row.data() + l_start[k];
+    const int* const end = l_row.data() + l_start[k + 1];
+    const int at = static_cast<int>(std::lower_bound(begin, end, j) - l_row.data());
+    const double ljk = l_value[at], scaled = ljk * d[k];
+    work[j] -= ljk * scaled;
+    for (int q = at + 1; q < l_start[k + 1]; ++q) work[l_row[q]] -= l_value[q] * scaled;
+  }
+  d[j] = work[j];
+  work[j] = 0.0;
+  if (!(d[j] > 0.0)) throw std::runtime_error("harmonic field: refactorization failed (a zero pivot)");
+  for (int q = l_start[j]; q < l_start[j + 1]; ++q) {
+    l_value[q] = work[l_row[q]] / d[j];
+    work[l_row[q]] = 0.0;
+  }
+}
+
+void HarmonicField::Solver::solve(std::vector<double>& x) {
+  const int n = unknowns;
+  // Forward: L y = b is non-zero only on the elimination-tree paths up from b's few non-zeros (the goal's
+  // neighbours), since L(i, j) != 0 makes i an ancestor of j. So only those columns are visited.
+  std::vector<int> path;
+  for (int j = 0; j < n; ++j)
+    if (x[j] != 0.0)
+      for (int k = j; k >= 0 && !stale[k]; k = parent[k]) {
+        stale[k] = 1;
+        path.push_back(k);
+      }
+  std::sort(path.begin(), path.end());
+  for (const int j : path) {
+    stale[j] = 0;
+    const double xj = x[j];
+    if (xj != 0.0)
+      for (int q = l_start[j]; q < l_start[j + 1]; ++q) x[l_row[q]] -= l_value[q] * xj;
+  }
+  ldl_dsolve(n, x.data(), d.data());
+  ldl_ltsolve(n, x.data(), l_start.data(), l_row.data(), l_value.data());
+}
 
 HarmonicField::HarmonicField(const GridSpec& grid, const Vec3& goal, ObstacleCondition condition)
     : grid_(grid), goal_(goal), condition_(condition), solver_(std::make_unique<Solver>()) {
@@ -64,6 +311,7 @@ bool HarmonicField::markObstacle(const Vec3& point) {
   if (k == goal_cell_ || obstacle_[k]) return false;
   obstacle_[k] = 1;
   ++obstacle_count_;
+  discovered_.push_back(k);
   return true;
 }
 
@@ -86,97 +334,148 @@ void HarmonicField::solve() {
   const std::int64_t n = grid_.cells();
   const int dim = grid_.dimension();
   const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
-  // Only the free cells a path joins to the goal are unknowns; every other cell is pinned (u = 0, or 1 at the goal).
-  std::vector<std::uint8_t> reach(static_cast<std::size_t>(n), 0);
-  std::deque<std::int64_t> queue{goal_cell_};
-  reach[goal_cell_] = 1;
-  const auto neighbours = [&](std::int64_t k, auto&& visit) {
-    const int ix = static_cast<int>(k % nx), iy = static_cast<int>((k / nx) % ny), iz = static_cast<int>(k / (static_cast<std::int64_t>(nx) * ny));
+  const std::int64_t layer = static_cast<std::int64_t>(nx) * ny;
+  // visit(m, inside) for the 2 * dim face neighbours of cell k at (ix, iy, iz); m = -1 outside the grid.
+  const auto neighbours = [&](std::int64_t k, int ix, int iy, int iz, auto&& visit) {
     if (ix > 0) visit(k - 1, true); else visit(-1, false);
     if (ix < nx - 1) visit(k + 1, true); else visit(-1, false);
     if (iy > 0) visit(k - nx, true); else visit(-1, false);
     if (iy < ny - 1) visit(k + nx, true); else visit(-1, false);
     if (dim == 3) {
-      const std::int64_t layer = static_cast<std::int64_t>(nx) * ny;
       if (iz > 0) visit(k - layer, true); else visit(-1, false);
       if (iz < nz - 1) visit(k + layer, true); else visit(-1, false);
     }
   };
-  while (!queue.empty()) {
-    const std::int64_t k = queue.front();
-    queue.pop_front();
-    neighbours(k, [&](std::int64_t m, bool inside) {
-      if (inside && !obstacle_[m] && !reach[m]) {
-        reach[m] = 1;
-        queue.push_back(m);
-      }
-    });
-  }
+  const auto neighboursOf = [&](std::int64_t k, auto&& visit) {
+    neighbours(k, static_cast<int>(k % nx), static_cast<int>((k / nx) % ny), static_cast<int>(k / layer), visit);
+  };
 
-  // The unknowns are numbered once per analysis. A discovery only pins cells (the reachable set shrinks), and a
-  // pinned cell keeps its place in the pattern as a decoupled row with explicit zeros, so only the numeric
-  // factorization is redone. Once a tenth of the unknowns are pinned, a fresh analysis drops them from the pattern.
+  // The unknowns are the free cells a path joined to the goal at the last analysis, numbered in elimination order.
+  // A discovery pins the unknowns it turns into obstacles: each stays in the pattern as a decoupled row (u = 0) with
+  // explicit zeros, so only the changed part of the factor is recomputed. A region a discovery cuts off keeps its
+  // unknowns; with no source left, its u solves to exactly 0 (every term joining it to the goal is an exact zero).
+  // Once a tenth of the unknowns are pinned, a fresh analysis drops the pinned and the cut-off cells.
   Solver& s = *solver_;
-  std::int64_t pinned = 0;
-  bool renumber = !s.analysed;
-  for (std::int64_t k = 0; k < n && !renumber; ++k) {
-    const bool unknown = reach[k] && k != goal_cell_;
-    if (unknown && s.number[k] < 0) renumber = true;  // cannot happen while obstacles are only added
-    pinned += !unknown && s.number[k] >= 0;
-  }
-  if (renumber || pinned * 10 > s.unknowns) {
+  std::vector<int> newly_pinned;
+  if (s.analysed)
+    for (const std::int64_t k : discovered_) {
+      const int i = s.number[k];
+      if (i >= 0 && !s.pinned[i]) {
+        s.pinned[i] = 1;
+        newly_pinned.push_back(i);
+      }
+    }
+  discovered_.clear();
+  s.pinned_count += static_cast<int>(newly_pinned.size());
+  if (!s.analysed || static_cast<std::int64_t>(s.pinned_count) * 10 > s.unknowns) {
+    std::vector<std::uint8_t>& reach = s.reach;
+    reach.assign(static_cast<std::size_t>(n), 0);
+    s.queue.clear();
+    const auto enqueue = [&](std::int64_t k, int ix, int iy, int iz) {
+      reach[k] = 1;
+      s.queue.push_back({k, ix, iy, iz});
+    };
+    int gx, gy, gz;
+    cellOf(goal_, gx, gy, gz);
+    enqueue(goal_cell_, gx, gy, gz);
+    for (std::size_t head = 0; head < s.queue.size(); ++head) {
+      const Solver::Cell c = s.queue[head];
+      const auto visit = [&](std::int64_t m, int mx, int my, int mz) {
+        if (!obstacle_[m] && !reach[m]) enqueue(m, mx, my, mz);
+      };
+      if (c.x > 0) visit(c.k - 1, c.x - 1, c.y, c.z);
+      if (c.x < nx - 1) visit(c.k + 1, c.x + 1, c.y, c.z);
+      if (c.y > 0) visit(c.k - nx, c.x, c.y - 1, c.z);
+      if (c.y < ny - 1) visit(c.k + nx, c.x, c.y + 1, c.z);
+      if (c.z > 0) visit(c.k - layer, c.x, c.y, c.z - 1);
+      if (c.z < nz - 1) visit(c.k + layer, c.x, c.y, c.z + 1);
+    }
     s.number.assign(static_cast<std::size_t>(n), -1);
-    s.unknowns = 0;
-    for (std::int64_t k = 0; k < n; ++k)
-      if (reach[k] && k != goal_cell_) s.number[k] = s.unknowns++;
+    for (std::int64_t k = 0; k < n; ++k) s.number[k] = reach[k] && k != goal_cell_ ? 0 : -1;
+    s.cell_of = SliceDissection(s.number, nx, ny, nz).order();
+    s.unknowns = static_cast<int>(s.cell_of.size());
+    for (int i = 0; i < s.unknowns; ++i) s.number[s.cell_of[i]] = i;
+    s.pinned.assign(static_cast<std::size_t>(s.unknowns), 0);
+    s.pinned_count = 0;
+    newly_pinned.clear();
+    // The pattern: both triangles, column by column, with ascending rows.
+    s.upper_start.assign(static_cast<std::size_t>(s.unknowns) + 1, 0);
+    s.lower_start.assign(static_cast<std::size_t>(s.unknowns) + 1, 0);
+    s.upper_row.clear();
+    s.lower_row.clear();
+    for (int i = 0; i < s.unknowns; ++i) {
+      std::array<int, 6> coupled;
+      int couplings = 0;
+      neighboursOf(s.cell_of[i], [&](std::int64_t m, bool inside) {
+        if (inside && s.number[m] >= 0) coupled[couplings++] = s.number[m];
+      });
+      for (int c = 1; c < couplings; ++c)  // ascending (insertion sort of at most six)
+        for (int e = c; e > 0 && coupled[e - 1] > coupled[e]; --e) std::swap(coupled[e - 1], coupled[e]);
+      for (int c = 0; c < couplings && coupled[c] < i; ++c) s.upper_row.push_back(coupled[c]);
+      s.upper_row.push_back(i);
+      s.lower_row.push_back(i);
+      for (int c = 0; c < couplings; ++c)
+        if (coupled[c] > i) s.lower_row.push_back(coupled[c]);
+      s.upper_start[i + 1] = static_cast<int>(s.upper_row.size());
+      s.lower_start[i + 1] = static_cast<int>(s.lower_row.size());
+    }
+    s.upper_value.assign(s.upper_row.size(), 0.0);
+    s.lower_value.assign(s.lower_row.size(), 0.0);
     s.analysed = false;
   }
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(s.unknowns) * (dim == 3 ? 4 : 3));
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(s.unknowns);
-  for (std::int64_t k = 0; k < n; ++k) {
-    const int i = s.number[k];
-    if (i < 0) continue;
-    if (!reach[k] || k == goal_cell_) {  // pinned since the analysis: u = 0
-      entries.emplace_back(i, i, 1.0);
-      neighbours(k, [&](std::int64_t m, bool inside) {
-        if (inside && s.number[m] > i) entries.emplace_back(s.number[m], i, 0.0);
-      });
-      continue;
+
+  // The values. A free cell's diagonal counts its 2 * dim faces, less (with Neumann obstacles) the faces on known
+  // obstacles; a coupling of two free unknowns is -1. A cell pinned since the analysis (u = 0) is a decoupled row:
+  // diagonal 1, couplings explicit zeros. Outside the grid is the outer boundary, V = 1 (u = 0): Dirichlet always.
+  const int unknowns = s.unknowns;
+  const auto diagonalOf = [&](int i) {
+    if (s.pinned[i]) return 1.0;
+    double diagonal = 2.0 * dim;
+    if (condition_ == ObstacleCondition::Neumann)
+      neighboursOf(s.cell_of[i], [&](std::int64_t m, bool inside) { diagonal -= inside && obstacle_[m] ? 1.0 : 0.0; });
+    return diagonal;
+  };
+  const auto valuesOf = [&](int i, const std::vector<int>& start, const std::vector<int>& row, std::vector<double>& value) {
+    const double diagonal = diagonalOf(i);
+    for (int q = start[i]; q < start[i + 1]; ++q) {
+      const int j = row[q];
+      value[q] = j == i ? diagonal : (s.pinned[i] || s.pinned[j] ? 0.0 : -1.0);
     }
-    double diagonal = 0.0;
-    neighbours(k, [&](std::int64_t m, bool inside) {
-      // Outside the grid is the outer boundary, V = 1 (u = 0): Dirichlet always.
-      if (!inside) {
-        diagonal += 1.0;
-        return;
-      }
-      const int j = s.number[m];
-      if (obstacle_[m]) {
-        if (condition_ == ObstacleCondition::Dirichlet) diagonal += 1.0;  // u = 0 there
-      } else {
-        diagonal += 1.0;
-        if (m == goal_cell_) rhs[i] += 1.0;  // u = 1 at the goal, moved to the right-hand side
-      }
-      // Numbering follows cell order, so j > i is the lower triangle; a pinned neighbour is an explicit zero.
-      if (j > i) entries.emplace_back(j, i, reach[m] && !obstacle_[m] ? -1.0 : 0.0);
-    });
-    entries.emplace_back(i, i, diagonal);
+  };
+  // After a discovery only the columns of the newly pinned cells and of their neighbours change (the couplings, and
+  // the diagonals with Neumann obstacles). Only the lower triangle is updated: the upper one is LDL's input to a
+  // full factorization, which follows an analysis, which sets every value.
+  std::vector<int> changed;
+  if (s.analysed) {
+    for (const int i : newly_pinned) {
+      changed.push_back(i);
+      for (int q = s.lower_start[i] + 1; q < s.lower_start[i + 1]; ++q) changed.push_back(s.lower_row[q]);
+      for (int q = s.upper_start[i]; q < s.upper_start[i + 1] - 1; ++q) changed.push_back(s.upper_row[q]);
+    }
+    for (const int i : changed) valuesOf(i, s.lower_start, s.lower_row, s.lower_value);
+  } else {
+    for (int i = 0; i < unknowns; ++i) {
+      valuesOf(i, s.lower_start, s.lower_row, s.lower_value);
+      valuesOf(i, s.upper_start, s.upper_row, s.upper_value);
+    }
   }
-  s.matrix.resize(s.unknowns, s.unknowns);
-  s.matrix.setFromTriplets(entries.begin(), entries.end());  // lower triangle; explicit zeros stay
+  std::vector<double> x(static_cast<std::size_t>(unknowns), 0.0);
+  neighboursOf(goal_cell_, [&](std::int64_t m, bool inside) {  // u = 1 at the goal, moved to the right-hand side
+    if (inside && s.number[m] >= 0 && !s.pinned[s.number[m]]) x[s.number[m]] += 1.0;
+  });
+
   std::fill(u_.begin(), u_.end(), 0.0);
   u_[goal_cell_] = 1.0;
-  if (s.unknowns > 0) {
+  if (unknowns > 0) {
     if (!s.analysed) {
-      s.ldlt.analyzePattern(s.matrix);
-      s.analysed = true;
+      s.analyse();
+      s.factorize();
+    } else {
+      s.refactorize(changed);
     }
-    s.ldlt.factorize(s.matrix);
-    if (s.ldlt.info() != Eigen::Success) throw std::runtime_error("harmonic field: factorization failed");
-    const Eigen::VectorXd u = s.ldlt.solve(rhs);
-    for (std::int64_t k = 0; k < n; ++k)
-      if (s.number[k] >= 0 && reach[k] && k != goal_cell_) u_[k] = std::max(0.0, u[s.number[k]]);
+    s.solve(x);
+    for (int i = 0; i < unknowns; ++i)
+      if (!s.pinned[i]) u_[s.cell_of[i]] = std::max(0.0, x[i]);
   }
   ++solves_;
 }
@@ -269,11 +568,13 @@ Vec3 HarmonicField::direction(const Vec3& x) const {
 }
 
 std::size_t HarmonicField::memoryBytes() const {
-  std::size_t bytes = obstacle_.size() + u_.size() * sizeof(double);
+  const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   const Solver& s = *solver_;
-  bytes += s.number.size() * sizeof(int) + static_cast<std::size_t>(s.matrix.nonZeros()) * (sizeof(double) + sizeof(int));
-  if (s.analysed) bytes += static_cast<std::size_t>(s.ldlt.matrixL().nestedExpression().nonZeros()) * (sizeof(double) + sizeof(int));
-  return bytes;
+  return bytes(obstacle_) + bytes(u_) + bytes(s.number) + bytes(s.cell_of) + bytes(s.reach) + bytes(s.queue) + bytes(s.pinned) +
+         bytes(s.upper_start) + bytes(s.upper_row) + bytes(s.upper_value) + bytes(s.lower_start) + bytes(s.lower_row) +
+         bytes(s.lower_value) + bytes(s.l_start) + bytes(s.l_row) + bytes(s.parent) +
+         bytes(s.column_count) + bytes(s.flag) + bytes(s.pattern) + bytes(s.visited) + bytes(s.l_value) + bytes(s.d) +
+         bytes(s.work) + bytes(s.stale);
 }
 
 }  // namespace swirl

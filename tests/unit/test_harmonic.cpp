@@ -223,6 +223,40 @@ TEST(Harmonic, ReSolvingAfterADiscoveryMatchesAFreshSolve) {
     for (int x = 0; x < m.width(); ++x) EXPECT_NEAR(f.u(x, y), fresh.u(x, y), 1e-13 * std::max(1e-300, fresh.u(x, y)));
 }
 
+TEST(Harmonic, ReSolvingMatchesAFreshSolveWithNeumannObstaclesAndIn3D) {
+  // With Neumann obstacles a discovery also changes its neighbours' diagonals; in 3-D it has six neighbours. Both
+  // go through the partial refactorization, which must still equal a fresh factorization.
+  Map m = rooms(3, 3, 10, 2);
+  HarmonicField f = fieldOf(m, ObstacleCondition::Neumann);
+  for (int x = 15; x < 19; ++x) {
+    m.rows[m.height() - 1 - 5][x] = '#';
+    EXPECT_TRUE(f.markObstacle(Vec3(x + 0.5, 5.5, 0)));
+  }
+  f.solve();
+  const HarmonicField fresh = fieldOf(m, ObstacleCondition::Neumann);
+  long differ = 0;
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < m.width(); ++x) differ += std::abs(f.u(x, y) - fresh.u(x, y)) > 1e-12 * std::max(1e-300, fresh.u(x, y));
+  EXPECT_EQ(differ, 0) << "Neumann";
+
+  const GridSpec g = GridSpec::over(Vec3(-4, -4, -4), Vec3(4, 4, 4), 0.5, 3);
+  const std::vector<Obstacle> boxes = {Box{Vec3(-2, -4, -4), Vec3(0, 2, 4)}};
+  const std::vector<Obstacle> more = {Box{Vec3(-2, -4, -4), Vec3(0, 2, 4)}, Box{Vec3(1, -1, -1), Vec3(2, 1, 1)}};
+  HarmonicField staged(g, Vec3(3, 3, 3)), whole(g, Vec3(3, 3, 3));
+  staged.markObstacles(boxes);
+  staged.solve();
+  EXPECT_GT(staged.markObstacles(more), 0);
+  staged.solve();
+  whole.markObstacles(more);
+  whole.solve();
+  differ = 0;
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x)
+        differ += std::abs(staged.u(x, y, z) - whole.u(x, y, z)) > 1e-12 * std::max(1e-300, whole.u(x, y, z));
+  EXPECT_EQ(differ, 0) << "3-D";
+}
+
 TEST(Harmonic, AnUnknownMapDiscoveredInStagesMatchesAFreshSolveAtEveryStage) {
   // The unknown-map mode: the first solve sees no walls. Then the walls arrive in three stages: a few cells (the
   // pattern is kept, the pinned cells decoupled), then most of them (a fresh analysis), then a wall that cuts a

@@ -4,10 +4,12 @@
 //
 // Numerics: far from the goal in a corridor 1 - V decays like exp(-pi L / w) and underflows when V is stored, so we
 // solve for u = 1 - V (u = 1 at the goal, 0 on the boundary). The unknowns are the free cells joined to the goal,
-// whose matrix is a symmetric M-matrix; Eigen's SimplicialLDLT (AMD ordering) factorizes it, and its triangular
-// solves add only non-negative terms, so u stays accurate relative to its own size down to about 1e-300. A cell
-// pinned by a discovery stays in the pattern as a decoupled row with explicit zeros, so after a discovery only the
-// numeric factorization is redone, until a tenth of the unknowns are pinned and the pattern is analysed afresh.
+// whose matrix is a symmetric M-matrix. A sparse LDL' (SuiteSparse's LDL) factorizes it in a nested-dissection
+// order by grid slices, where walls with doors are small separators; off the diagonal its updates, and in the
+// triangular solves all terms, have one sign, so u stays accurate relative to its own size down to about 1e-300. A
+// cell pinned by a discovery stays in the pattern as a decoupled row with explicit zeros, so a re-solve recomputes
+// only the columns of L that changed (those of the changed cells and their elimination-tree ancestors), until a
+// tenth of the unknowns are pinned and the pattern is analysed afresh.
 
 #include "swirl/geometry.hpp"
 
@@ -50,7 +52,7 @@ class HarmonicField {
   int markObstacles(const std::vector<Obstacle>& obstacles, double clearance = 0.0);
 
   /// Solves eq. 13 for u = 1 - V with the boundary known now. The first call analyses the pattern; later calls
-  /// only refactorize.
+  /// recompute only the changed part of the factor.
   void solve();
 
   /// u at a cell (0 for obstacle cells and cells no path joins to the goal).
@@ -81,6 +83,7 @@ class HarmonicField {
   std::vector<std::uint8_t> obstacle_;
   std::vector<double> u_;
   std::unique_ptr<Solver> solver_;
+  std::vector<std::int64_t> discovered_;  ///< cells marked since the last solve
   std::int64_t obstacle_count_ = 0;
   int solves_ = 0;
 };
