@@ -199,6 +199,20 @@ void factorCostsWith(const char* name, int n, const Eigen::SparseMatrix<double>&
               solves[2] * 1e3, static_cast<double>(ldlt.matrixL().nestedExpression().nonZeros()) / 1e6);
 }
 
+/// The machine's cost of touching fresh memory, against memory already touched: a first solve allocates its factor,
+/// so on a machine with slow page faults (a VM) that cost is part of it.
+void firstTouch() {
+  constexpr std::size_t bytes = 64u << 20;
+  Clock::time_point t = Clock::now();
+  std::vector<char> fresh(bytes, 1);  // fresh pages, touched once
+  const double first = seconds(t);
+  t = Clock::now();
+  std::memset(fresh.data(), 2, bytes);
+  const double again = seconds(t);
+  std::printf("\nThis machine writes 64 MiB of fresh memory in %.0f ms (%.2f ms per MiB), and the same memory again in "
+              "%.1f ms.\n", first * 1e3, first * 1e3 / 64, again * 1e3);
+}
+
 int main(int argc, char** argv) {
   const bool full = argc > 1 && std::strcmp(argv[1], "--full") == 0;
   // Flush denormals to zero: the iterative baseline runs about 100 times slower on them (design notes).
@@ -247,5 +261,6 @@ int main(int argc, char** argv) {
               "| grid | ordering | unknowns | analysis | numeric factorization | one solve with the factor (median of 5) "
               "| nonzeros of L |\n|---|---|---|---|---|---|---|\n");
   for (int n : {128, 256, 512}) factorCosts(n);
+  firstTouch();
   return 0;
 }

@@ -1,6 +1,8 @@
-# swirl_core: the pure core. Eigen, SuiteSparse's LDL (the harmonic field's sparse factorization) and yaml-cpp (the
-# scenario loader) only: no DDS, no FCL, no threads, no clocks. Time is passed in.
+# swirl_core: the pure core. Eigen, SuiteSparse's LDL and AMD (the harmonic field's sparse factorization and the
+# ordering of its small pieces) and yaml-cpp (the scenario loader) only: no DDS, no FCL, no threads, no clocks.
+# Time is passed in.
 find_library(LDL_LIBRARY ldl REQUIRED)
+find_library(AMD_LIBRARY amd REQUIRED)
 find_path(LDL_INCLUDE_DIR suitesparse/ldl.h REQUIRED)
 add_library(swirl_core
   src/geometry.cpp
@@ -19,7 +21,7 @@ target_include_directories(swirl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(swirl_core SYSTEM PRIVATE ${LDL_INCLUDE_DIR})
-target_link_libraries(swirl_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ${LDL_LIBRARY} amd $<BUILD_INTERFACE:swirl_warnings>)
+target_link_libraries(swirl_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ${LDL_LIBRARY} ${AMD_LIBRARY} $<BUILD_INTERFACE:swirl_warnings>)
 set_target_properties(swirl_core PROPERTIES EXPORT_NAME core)
 add_library(swirl::core ALIAS swirl_core)
 
