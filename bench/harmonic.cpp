@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,47 @@ std::vector<std::uint8_t> roomsMap(int n, int nz, int room) {
                           (y % room == 0 && (x % room) > room / 2 - 3 && (x % room) < room / 2 + 3);
         wall[(static_cast<std::size_t>(z) * n + y) * n + x] = on && !door;
       }
+  return wall;
+}
+
+/// A maze over an n^2 grid: `m` by `m` square cells (walls one grid cell thick, corridors about (n - 1) / m - 1
+/// wide) carved by a depth-first search from a fixed seed, so every run sees the same maze.
+std::vector<std::uint8_t> mazeMap(int n, int m) {
+  std::vector<std::uint8_t> wall(static_cast<std::size_t>(n) * n, 1);
+  const auto edge = [&](int i) { return i * (n - 1) / m; };  // the wall line before maze cell i
+  const auto open = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) wall[static_cast<std::size_t>(y) * n + x] = 0;
+  };
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(m) * m, 0);
+  std::vector<int> stack{0};
+  seen[0] = 1;
+  std::mt19937 random(1);
+  while (!stack.empty()) {
+    const int c = stack.back(), cx = c % m, cy = c / m;
+    open(edge(cx) + 1, edge(cy) + 1, edge(cx + 1), edge(cy + 1));
+    int next[4], count = 0;
+    const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& s : d) {
+      const int ax = cx + s[0], ay = cy + s[1];
+      if (ax >= 0 && ay >= 0 && ax < m && ay < m && !seen[ay * m + ax]) next[count++] = ay * m + ax;
+    }
+    if (count == 0) {
+      stack.pop_back();
+      continue;
+    }
+    const int to = next[std::uniform_int_distribution<int>(0, count - 1)(random)], tx = to % m, ty = to / m;
+    // The wall between the two cells, opened along the whole side.
+    if (tx != cx) {
+      const int x = edge(std::max(cx, tx));
+      open(x, edge(cy) + 1, x + 1, edge(cy + 1));
+    } else {
+      const int y = edge(std::max(cy, ty));
+      open(edge(cx) + 1, y, edge(cx + 1), y + 1);
+    }
+    seen[to] = 1;
+    stack.push_back(to);
+  }
   return wall;
 }
 
@@ -224,13 +266,14 @@ int main(int argc, char** argv) {
     int n, nz;
     bool sor;  ///< run the relative-tolerance SOR too (slow)
     bool run;
-    bool open = false;  ///< no walls
+    int map = 0;  ///< 0: rooms with doors, 1: no walls, 2: a maze
   };
-  const Case cases[] = {{128, 1, true, true},   {256, 1, true, true},   {512, 1, full, true}, {512, 1, false, true, true},
-                        {1024, 1, false, full}, {24, 24, true, true}, {40, 40, full, full}};
+  const Case cases[] = {{128, 1, true, true},      {256, 1, true, true},   {512, 1, full, true},
+                        {512, 1, false, true, 1},  {512, 1, false, true, 2}, {1024, 1, false, full},
+                        {24, 24, true, true},      {40, 40, full, full}};
   for (const Case& c : cases) {
     if (!c.run) continue;
-    const auto wall = roomsMap(c.n, c.nz, c.open ? 0 : c.nz == 1 ? 32 : 16);
+    const auto wall = c.map == 2 ? mazeMap(c.n, 16) : roomsMap(c.n, c.nz, c.map == 1 ? 0 : c.nz == 1 ? 32 : 16);
     double best = 1e9, resolve = 0.0;
     std::size_t bytes = 0;
     Result l{};
@@ -243,7 +286,7 @@ int main(int argc, char** argv) {
         resolve = rs;
       }
     }
-    const std::string grid = (c.nz == 1 ? std::to_string(c.n) + "^2" : std::to_string(c.n) + "^3") + (c.open ? " open" : "");
+    const std::string grid = (c.nz == 1 ? std::to_string(c.n) + "^2" : std::to_string(c.n) + "^3") + (c.map == 1 ? ", no walls" : c.map == 2 ? ", maze" : "");
     std::printf("| %s | %zu | %.3f s | %.1f ms | %s (%ld trapped) | %.2g | %.0f MiB |", grid.c_str(), wall.size(),
                 l.seconds, resolve * 1e3, l.trapped ? "fails" : "passes", l.trapped, l.smallest, bytes / 1048576.0);
     const Result a = sor(wall, c.n, c.nz, 1e-6, false);
