@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
   const bool full = argc > 1 && std::strcmp(argv[1], "--full") == 0;
   // Flush denormals to zero: the iterative baseline runs about 100 times slower on them (design notes).
   _mm_setcsr(_mm_getcsr() | 0x8040);
-  std::printf("| grid | cells | LDL' full solve | re-solve after 5 new cells | LDL' no-trap | smallest u | memory | "
+  std::printf("| grid | cells | LDL' full solve (median of 5) | re-solve after 5 new cells (median of 5) | LDL' no-trap | smallest u | memory | "
               "SOR, absolute 1e-6 | its no-trap | SOR, relative 1e-6 | its no-trap | relative SOR / LDL' |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Case {
@@ -274,18 +274,20 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     if (!c.run) continue;
     const auto wall = c.map == 2 ? mazeMap(c.n, 16) : roomsMap(c.n, c.nz, c.map == 1 ? 0 : c.nz == 1 ? 32 : 16);
-    double best = 1e9, resolve = 0.0;
+    // Medians of five fields built afresh: the machine is shared, and one sample moves by half.
+    std::vector<double> fulls, resolves;
     std::size_t bytes = 0;
     Result l{};
-    for (int rep = 0; rep < 3; ++rep) {  // the median of three
+    for (int rep = 0; rep < 5; ++rep) {
       double rs;
-      Result r = ldlt(wall, c.n, c.nz, &rs, &bytes);
-      if (rep == 0 || r.seconds < best) {
-        best = r.seconds;
-        l = r;
-        resolve = rs;
-      }
+      l = ldlt(wall, c.n, c.nz, &rs, &bytes);  // the same map each time, so the same traps
+      fulls.push_back(l.seconds);
+      resolves.push_back(rs);
     }
+    std::sort(fulls.begin(), fulls.end());
+    std::sort(resolves.begin(), resolves.end());
+    l.seconds = fulls[2];
+    const double resolve = resolves[2];
     const std::string grid = (c.nz == 1 ? std::to_string(c.n) + "^2" : std::to_string(c.n) + "^3") + (c.map == 1 ? ", no walls" : c.map == 2 ? ", maze" : "");
     std::printf("| %s | %zu | %.3f s | %.1f ms | %s (%ld trapped) | %.2g | %.0f MiB |", grid.c_str(), wall.size(),
                 l.seconds, resolve * 1e3, l.trapped ? "fails" : "passes", l.trapped, l.smallest, bytes / 1048576.0);

@@ -27,7 +27,7 @@ GridSpec GridSpec::over(const Vec3& min, const Vec3& max, double cell, int dimen
 /// The free cells' elimination order: nested dissection by grid slices. A box of unknowns is split by the row,
 /// column or (in 3-D) plane with the fewest unknowns among those that leave at least a fifth on each side, so a
 /// wall with a door is a separator of a few cells; the two halves come first and the slice last. With the 5-point
-/// (7-point) stencil a whole slice separates its two sides. Small boxes are ordered by AMD. About 20 ms at 512^2,
+/// (7-point) stencil a whole slice separates its two sides. Small boxes are ordered by AMD. About 40 ms at 512^2,
 /// where AMD on the whole map takes 95 ms and METIS 834 ms (docs/performance.md).
 class SliceDissection {
  public:
@@ -43,8 +43,6 @@ class SliceDissection {
 
  private:
   using Box = std::array<int, 3>;
-  /// Boxes with at most this many unknowns (a room of the bench's rooms map) are ordered by AMD: on small pieces
-  /// minimum degree finds less fill than dissection (512^2 rooms: 3.9 against 4.8 million nonzeros in L).
   /// Boxes with at most this many unknowns (about a room of the bench's rooms map) are ordered by AMD: on small
   /// pieces minimum degree finds less fill than dissection (512^2 rooms: 3.0 against 4.1 million nonzeros in L).
   static constexpr int kLeaf = 1000;
@@ -112,7 +110,6 @@ class SliceDissection {
     const int count = static_cast<int>(cells_.size());
     if (local_.empty()) local_.assign(number_.size(), -1);
     for (int i = 0; i < count; ++i) local_[cells_[i]] = i;
-    const auto local = [&](std::int64_t c) { return local_[c]; };
     start_.assign(static_cast<std::size_t>(count) + 1, 0);
     row_.clear();
     const std::int64_t step[3] = {1, size_[0], static_cast<std::int64_t>(size_[0]) * size_[1]};
@@ -122,12 +119,12 @@ class SliceDissection {
                          static_cast<int>(c / step[2])};
       for (int a = 2; a >= 0; --a)  // ascending neighbours: -z, -y, -x, then +x, +y, +z
         if (at[a] > lo[a]) {
-          const int j = local(c - step[a]);
+          const int j = local_[c - step[a]];
           if (j >= 0) row_.push_back(j);
         }
       for (int a = 0; a < 3; ++a)
         if (at[a] + 1 < hi[a]) {
-          const int j = local(c + step[a]);
+          const int j = local_[c + step[a]];
           if (j >= 0) row_.push_back(j);
         }
       start_[i + 1] = static_cast<int>(row_.size());
@@ -157,19 +154,13 @@ class SliceDissection {
 struct HarmonicField::Solver {
   std::vector<int> number;            ///< the unknown of each cell in the analysed pattern, or -1
   std::vector<std::int64_t> cell_of;  ///< the cell of each unknown
-  std::vector<std::uint8_t> reach;    ///< cells a path of free cells joins to the goal
-  struct Cell {
-    std::int64_t k;
-    int x, y, z;
-  };
-  std::vector<Cell> queue;            ///< the breadth-first search of reach
   std::vector<std::uint8_t> pinned;   ///< unknowns pinned (u = 0) since the analysis
   int pinned_count = 0;
   int unknowns = 0;
   bool analysed = false;
 
   // The matrix twice: its upper triangle (LDL's input) and its lower triangle (the partial refactorization's), in
-  // compressed columns with ascending rows, and the lower values the factor was last computed from.
+  // compressed columns with ascending rows.
   std::vector<int> upper_start, upper_row, lower_start, lower_row;
   std::vector<double> upper_value, lower_value;
   // L (unit diagonal, strictly lower, compressed columns with ascending rows), D and the elimination tree.
@@ -182,7 +173,8 @@ struct HarmonicField::Solver {
   void factorize();
   void refactorize(const std::vector<int>& changed);
   void recomputeColumn(int j);
-  void solve(std::vector<double>& x);
+  /// Solves A x = b in place; `support` holds b's non-zeros.
+  void solve(std::vector<double>& x, const std::vector<int>& support);
 };
 
 void HarmonicField::Solver::analyse() {
@@ -259,17 +251,16 @@ void HarmonicField::Solver::recomputeColumn(int j) {
   }
 }
 
-void HarmonicField::Solver::solve(std::vector<double>& x) {
+void HarmonicField::Solver::solve(std::vector<double>& x, const std::vector<int>& support) {
   const int n = unknowns;
-  // Forward: L y = b is non-zero only on the elimination-tree paths up from b's few non-zeros (the goal's
-  // neighbours), since L(i, j) != 0 makes i an ancestor of j. So only those columns are visited.
+  // Forward: L y = b is non-zero only on the elimination-tree paths up from b's non-zeros (the goal's neighbours),
+  // since L(i, j) != 0 makes i an ancestor of j. So only those columns are visited.
   std::vector<int> path;
-  for (int j = 0; j < n; ++j)
-    if (x[j] != 0.0)
-      for (int k = j; k >= 0 && !stale[k]; k = parent[k]) {
-        stale[k] = 1;
-        path.push_back(k);
-      }
+  for (const int j : support)
+    for (int k = j; k >= 0 && !stale[k]; k = parent[k]) {
+      stale[k] = 1;
+      path.push_back(k);
+    }
   std::sort(path.begin(), path.end());
   for (const int j : path) {
     stale[j] = 0;
@@ -368,30 +359,18 @@ void HarmonicField::solve() {
   discovered_.clear();
   s.pinned_count += static_cast<int>(newly_pinned.size());
   if (!s.analysed || static_cast<std::int64_t>(s.pinned_count) * 10 > s.unknowns) {
-    std::vector<std::uint8_t>& reach = s.reach;
-    reach.assign(static_cast<std::size_t>(n), 0);
-    s.queue.clear();
-    const auto enqueue = [&](std::int64_t k, int ix, int iy, int iz) {
-      reach[k] = 1;
-      s.queue.push_back({k, ix, iy, iz});
-    };
-    int gx, gy, gz;
-    cellOf(goal_, gx, gy, gz);
-    enqueue(goal_cell_, gx, gy, gz);
-    for (std::size_t head = 0; head < s.queue.size(); ++head) {
-      const Solver::Cell c = s.queue[head];
-      const auto visit = [&](std::int64_t m, int mx, int my, int mz) {
-        if (!obstacle_[m] && !reach[m]) enqueue(m, mx, my, mz);
-      };
-      if (c.x > 0) visit(c.k - 1, c.x - 1, c.y, c.z);
-      if (c.x < nx - 1) visit(c.k + 1, c.x + 1, c.y, c.z);
-      if (c.y > 0) visit(c.k - nx, c.x, c.y - 1, c.z);
-      if (c.y < ny - 1) visit(c.k + nx, c.x, c.y + 1, c.z);
-      if (c.z > 0) visit(c.k - layer, c.x, c.y, c.z - 1);
-      if (c.z < nz - 1) visit(c.k + layer, c.x, c.y, c.z + 1);
-    }
+    // The free cells joined to the goal (a breadth-first search); they are the unknowns, the goal excepted.
     s.number.assign(static_cast<std::size_t>(n), -1);
-    for (std::int64_t k = 0; k < n; ++k) s.number[k] = reach[k] && k != goal_cell_ ? 0 : -1;
+    std::vector<std::int64_t> queue{goal_cell_};
+    s.number[goal_cell_] = 0;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+      neighboursOf(queue[head], [&](std::int64_t m, bool inside) {
+        if (inside && !obstacle_[m] && s.number[m] < 0) {
+          s.number[m] = 0;
+          queue.push_back(m);
+        }
+      });
+    s.number[goal_cell_] = -1;
     s.cell_of = SliceDissection(s.number, nx, ny, nz).order();
     s.unknowns = static_cast<int>(s.cell_of.size());
     for (int i = 0; i < s.unknowns; ++i) s.number[s.cell_of[i]] = i;
@@ -460,8 +439,12 @@ void HarmonicField::solve() {
     }
   }
   std::vector<double> x(static_cast<std::size_t>(unknowns), 0.0);
+  std::vector<int> support;
   neighboursOf(goal_cell_, [&](std::int64_t m, bool inside) {  // u = 1 at the goal, moved to the right-hand side
-    if (inside && s.number[m] >= 0 && !s.pinned[s.number[m]]) x[s.number[m]] += 1.0;
+    if (inside && s.number[m] >= 0 && !s.pinned[s.number[m]]) {
+      x[s.number[m]] += 1.0;
+      support.push_back(s.number[m]);
+    }
   });
 
   std::fill(u_.begin(), u_.end(), 0.0);
@@ -473,7 +456,7 @@ void HarmonicField::solve() {
     } else {
       s.refactorize(changed);
     }
-    s.solve(x);
+    s.solve(x, support);
     for (int i = 0; i < unknowns; ++i)
       if (!s.pinned[i]) u_[s.cell_of[i]] = std::max(0.0, x[i]);
   }
@@ -570,7 +553,7 @@ Vec3 HarmonicField::direction(const Vec3& x) const {
 std::size_t HarmonicField::memoryBytes() const {
   const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   const Solver& s = *solver_;
-  return bytes(obstacle_) + bytes(u_) + bytes(s.number) + bytes(s.cell_of) + bytes(s.reach) + bytes(s.queue) + bytes(s.pinned) +
+  return bytes(obstacle_) + bytes(u_) + bytes(s.number) + bytes(s.cell_of) + bytes(s.pinned) +
          bytes(s.upper_start) + bytes(s.upper_row) + bytes(s.upper_value) + bytes(s.lower_start) + bytes(s.lower_row) +
          bytes(s.lower_value) + bytes(s.l_start) + bytes(s.l_row) + bytes(s.parent) +
          bytes(s.column_count) + bytes(s.flag) + bytes(s.pattern) + bytes(s.visited) + bytes(s.l_value) + bytes(s.d) +
