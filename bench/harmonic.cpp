@@ -9,6 +9,7 @@
 #include <iostream>  // Eigen's MetisSupport uses std::cerr without including it
 #include <Eigen/MetisSupport>
 #include <Eigen/SparseCholesky>
+#include <sys/mman.h>
 #include <xmmintrin.h>
 
 #include <algorithm>
@@ -242,23 +243,28 @@ void factorCostsWith(const char* name, int n, const Eigen::SparseMatrix<double>&
 }
 
 /// The machine's cost of touching fresh memory, against memory already touched: a first solve allocates its factor,
-/// so on a machine with slow page faults (a VM) that cost is part of it.
+/// so on a machine with slow page faults (a VM) that cost is part of it. A private anonymous mapping is fresh pages.
 void firstTouch() {
   constexpr std::size_t bytes = 64u << 20;
+  void* const map = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (map == MAP_FAILED) return;
+  char* const fresh = static_cast<char*>(map);
   Clock::time_point t = Clock::now();
-  std::vector<char> fresh(bytes, 1);  // fresh pages, touched once
+  std::memset(fresh, 1, bytes);
   const double first = seconds(t);
   t = Clock::now();
-  std::memset(fresh.data(), 2, bytes);
+  std::memset(fresh, 2, bytes);
   const double again = seconds(t);
-  std::printf("\nThis machine writes 64 MiB of fresh memory in %.0f ms (%.2f ms per MiB), and the same memory again in "
-              "%.1f ms.\n", first * 1e3, first * 1e3 / 64, again * 1e3);
+  munmap(map, bytes);
+  std::printf("This machine writes 64 MiB of fresh memory in %.0f ms (%.2f ms per MiB), and the same memory again in "
+              "%.1f ms.\n\n", first * 1e3, first * 1e3 / 64, again * 1e3);
 }
 
 int main(int argc, char** argv) {
   const bool full = argc > 1 && std::strcmp(argv[1], "--full") == 0;
   // Flush denormals to zero: the iterative baseline runs about 100 times slower on them (design notes).
   _mm_setcsr(_mm_getcsr() | 0x8040);
+  firstTouch();  // first, before the solves have touched and freed memory of their own
   std::printf("| grid | cells | LDL' full solve (median of 5) | re-solve after 5 new cells (median of 5) | LDL' no-trap | smallest u | memory | "
               "SOR, absolute 1e-6 | its no-trap | SOR, relative 1e-6 | its no-trap | relative SOR / LDL' |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -306,6 +312,5 @@ int main(int argc, char** argv) {
               "| grid | ordering | unknowns | analysis | numeric factorization | one solve with the factor (median of 5) "
               "| nonzeros of L |\n|---|---|---|---|---|---|---|\n");
   for (int n : {128, 256, 512}) factorCosts(n);
-  firstTouch();
   return 0;
 }
