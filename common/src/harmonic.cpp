@@ -166,11 +166,14 @@ struct HarmonicField::Solver {
   // L (unit diagonal, strictly lower, compressed columns with ascending rows), D and the elimination tree.
   std::vector<int> l_start, l_row, parent, column_count, flag, pattern, visited;
   std::vector<double> l_value, d, work;
-  std::vector<std::uint8_t> stale;           ///< scratch marks on columns, all clear between calls
+  std::vector<std::uint8_t> mark;  ///< scratch marks on columns, all clear between calls
   int epoch = 0;
 
   void analyse();
   void factorize();
+  /// The columns on the elimination-tree paths from `from` to the root, ascending.
+  std::vector<int> pathsUp(const std::vector<int>& from);
+  /// Recomputes the changed columns of L and their ancestors (the only columns a change reaches).
   void refactorize(const std::vector<int>& changed);
   void recomputeColumn(int j);
   /// Solves A x = b in place; `support` holds b's non-zeros.
@@ -191,7 +194,7 @@ void HarmonicField::Solver::analyse() {
   work.assign(n, 0.0);
   pattern.assign(n, 0);
   visited.assign(n, 0);
-  stale.assign(n, 0);
+  mark.assign(n, 0);
   epoch = 0;
   analysed = true;
 }
@@ -204,19 +207,20 @@ void HarmonicField::Solver::factorize() {
     throw std::runtime_error("harmonic field: factorization failed (a zero pivot)");
 }
 
-void HarmonicField::Solver::refactorize(const std::vector<int>& changed) {
-  // The changed columns and every ancestor of theirs.
+std::vector<int> HarmonicField::Solver::pathsUp(const std::vector<int>& from) {
   std::vector<int> columns;
-  for (const int j : changed)
-    for (int k = j; k >= 0 && !stale[k]; k = parent[k]) {
-      stale[k] = 1;
+  for (const int j : from)
+    for (int k = j; k >= 0 && !mark[k]; k = parent[k]) {
+      mark[k] = 1;
       columns.push_back(k);
     }
+  for (const int k : columns) mark[k] = 0;
   std::sort(columns.begin(), columns.end());
-  for (const int j : columns) {
-    recomputeColumn(j);
-    stale[j] = 0;
-  }
+  return columns;
+}
+
+void HarmonicField::Solver::refactorize(const std::vector<int>& changed) {
+  for (const int j : pathsUp(changed)) recomputeColumn(j);
 }
 
 void HarmonicField::Solver::recomputeColumn(int j) {
@@ -255,15 +259,7 @@ void HarmonicField::Solver::solve(std::vector<double>& x, const std::vector<int>
   const int n = unknowns;
   // Forward: L y = b is non-zero only on the elimination-tree paths up from b's non-zeros (the goal's neighbours),
   // since L(i, j) != 0 makes i an ancestor of j. So only those columns are visited.
-  std::vector<int> path;
-  for (const int j : support)
-    for (int k = j; k >= 0 && !stale[k]; k = parent[k]) {
-      stale[k] = 1;
-      path.push_back(k);
-    }
-  std::sort(path.begin(), path.end());
-  for (const int j : path) {
-    stale[j] = 0;
+  for (const int j : pathsUp(support)) {
     const double xj = x[j];
     if (xj != 0.0)
       for (int q = l_start[j]; q < l_start[j + 1]; ++q) x[l_row[q]] -= l_value[q] * xj;
@@ -557,7 +553,7 @@ std::size_t HarmonicField::memoryBytes() const {
          bytes(s.upper_start) + bytes(s.upper_row) + bytes(s.upper_value) + bytes(s.lower_start) + bytes(s.lower_row) +
          bytes(s.lower_value) + bytes(s.l_start) + bytes(s.l_row) + bytes(s.parent) +
          bytes(s.column_count) + bytes(s.flag) + bytes(s.pattern) + bytes(s.visited) + bytes(s.l_value) + bytes(s.d) +
-         bytes(s.work) + bytes(s.stale);
+         bytes(s.work) + bytes(s.mark);
 }
 
 }  // namespace swirl
