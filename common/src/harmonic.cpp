@@ -322,8 +322,9 @@ void HarmonicField::solve() {
   const int dim = grid_.dimension();
   const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
   const std::int64_t layer = static_cast<std::int64_t>(nx) * ny;
-  // visit(m, inside) for the 2 * dim face neighbours of cell k at (ix, iy, iz); m = -1 outside the grid.
-  const auto neighbours = [&](std::int64_t k, int ix, int iy, int iz, auto&& visit) {
+  // visit(m, inside) for the 2 * dim face neighbours of cell k; m = -1 outside the grid.
+  const auto neighboursOf = [&](std::int64_t k, auto&& visit) {
+    const int ix = static_cast<int>(k % nx), iy = static_cast<int>((k / nx) % ny), iz = static_cast<int>(k / layer);
     if (ix > 0) visit(k - 1, true); else visit(-1, false);
     if (ix < nx - 1) visit(k + 1, true); else visit(-1, false);
     if (iy > 0) visit(k - nx, true); else visit(-1, false);
@@ -332,9 +333,6 @@ void HarmonicField::solve() {
       if (iz > 0) visit(k - layer, true); else visit(-1, false);
       if (iz < nz - 1) visit(k + layer, true); else visit(-1, false);
     }
-  };
-  const auto neighboursOf = [&](std::int64_t k, auto&& visit) {
-    neighbours(k, static_cast<int>(k % nx), static_cast<int>((k / nx) % ny), static_cast<int>(k / layer), visit);
   };
 
   // The unknowns are the free cells a path joined to the goal at the last analysis, numbered in elimination order.
@@ -410,8 +408,8 @@ void HarmonicField::solve() {
       neighboursOf(s.cell_of[i], [&](std::int64_t m, bool inside) { diagonal -= inside && obstacle_[m] ? 1.0 : 0.0; });
     return diagonal;
   };
-  const auto valuesOf = [&](int i, const std::vector<int>& start, const std::vector<int>& row, std::vector<double>& value) {
-    const double diagonal = diagonalOf(i);
+  const auto valuesOf = [&](int i, double diagonal, const std::vector<int>& start, const std::vector<int>& row,
+                            std::vector<double>& value) {
     for (int q = start[i]; q < start[i + 1]; ++q) {
       const int j = row[q];
       value[q] = j == i ? diagonal : (s.pinned[i] || s.pinned[j] ? 0.0 : -1.0);
@@ -427,11 +425,12 @@ void HarmonicField::solve() {
       for (int q = s.lower_start[i] + 1; q < s.lower_start[i + 1]; ++q) changed.push_back(s.lower_row[q]);
       for (int q = s.upper_start[i]; q < s.upper_start[i + 1] - 1; ++q) changed.push_back(s.upper_row[q]);
     }
-    for (const int i : changed) valuesOf(i, s.lower_start, s.lower_row, s.lower_value);
+    for (const int i : changed) valuesOf(i, diagonalOf(i), s.lower_start, s.lower_row, s.lower_value);
   } else {
     for (int i = 0; i < unknowns; ++i) {
-      valuesOf(i, s.lower_start, s.lower_row, s.lower_value);
-      valuesOf(i, s.upper_start, s.upper_row, s.upper_value);
+      const double diagonal = diagonalOf(i);
+      valuesOf(i, diagonal, s.lower_start, s.lower_row, s.lower_value);
+      valuesOf(i, diagonal, s.upper_start, s.upper_row, s.upper_value);
     }
   }
   std::vector<double> x(static_cast<std::size_t>(unknowns), 0.0);
