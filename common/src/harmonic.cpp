@@ -8,9 +8,55 @@ extern "C" {
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <stdexcept>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace swirl {
+
+namespace {
+
+/// An allocator whose large blocks (2 MiB and up) are 2 MiB aligned and, on Linux, advised as transparent huge
+/// pages. The factor is written once into fresh memory; with 4 KiB pages a first touch costs about 3 ms per MiB on
+/// the project's VMs (half of a 512^2 solve), with huge pages 0.06 (docs/performance.md). Only a hint: without it
+/// the memory is ordinary.
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t kHuge = std::size_t{2} << 20;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+  T* allocate(std::size_t count) {
+    const std::size_t bytes = count * sizeof(T);
+    void* p = nullptr;
+    if (bytes >= kHuge) {
+      const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+      p = std::aligned_alloc(kHuge, rounded);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+      if (p != nullptr) madvise(p, rounded, MADV_HUGEPAGE);
+#endif
+    } else {
+      p = std::malloc(bytes == 0 ? 1 : bytes);
+    }
+    if (p == nullptr) throw std::bad_alloc();
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t) noexcept { std::free(p); }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
+  template <class U>
+  bool operator!=(const HugePageAllocator<U>&) const noexcept { return false; }
+};
+
+template <class T>
+using Big = std::vector<T, HugePageAllocator<T>>;
+
+}  // namespace
 
 GridSpec GridSpec::over(const Vec3& min, const Vec3& max, double cell, int dimension) {
   if (!(cell > 0.0)) throw std::invalid_argument("grid cell size must be > 0");
@@ -31,10 +77,10 @@ GridSpec GridSpec::over(const Vec3& min, const Vec3& max, double cell, int dimen
 /// where AMD on the whole map takes 95 ms and METIS 834 ms (docs/performance.md).
 class SliceDissection {
  public:
-  SliceDissection(const std::vector<int>& number, int nx, int ny, int nz) : number_(number), size_{nx, ny, nz} {}
+  SliceDissection(const Big<int>& number, int nx, int ny, int nz) : number_(number), size_{nx, ny, nz} {}
 
   /// The cells of the unknowns (number >= 0), in elimination order.
-  std::vector<std::int64_t> order() {
+  Big<std::int64_t> order() {
     order_.clear();
     order_.reserve(number_.size());
     split({0, 0, 0}, {size_[0], size_[1], size_[2]});
@@ -138,9 +184,9 @@ class SliceDissection {
     }
   }
 
-  const std::vector<int>& number_;
+  const Big<int>& number_;
   const std::array<int, 3> size_;
-  std::vector<std::int64_t> order_;
+  Big<std::int64_t> order_;
   std::vector<std::int64_t> cells_;
   std::vector<int> start_, row_, permutation_;
   std::vector<int> local_;  ///< a leaf's own number of each of its cells, else -1
@@ -152,21 +198,21 @@ class SliceDissection {
 /// their ancestors are recomputed (left-looking). Off the diagonal an M-matrix's factorization only adds terms of one
 /// sign, and the triangular solves only add non-negative terms, so u stays accurate relative to its own size.
 struct HarmonicField::Solver {
-  std::vector<int> number;            ///< the unknown of each cell in the analysed pattern, or -1
-  std::vector<std::int64_t> cell_of;  ///< the cell of each unknown
-  std::vector<std::uint8_t> pinned;   ///< unknowns pinned (u = 0) since the analysis
+  Big<int> number;            ///< the unknown of each cell in the analysed pattern, or -1
+  Big<std::int64_t> cell_of;  ///< the cell of each unknown
+  Big<std::uint8_t> pinned;   ///< unknowns pinned (u = 0) since the analysis
   int pinned_count = 0;
   int unknowns = 0;
   bool analysed = false;
 
   // The matrix twice: its upper triangle (LDL's input) and its lower triangle (the partial refactorization's), in
   // compressed columns with ascending rows.
-  std::vector<int> upper_start, upper_row, lower_start, lower_row;
-  std::vector<double> upper_value, lower_value;
+  Big<int> upper_start, upper_row, lower_start, lower_row;
+  Big<double> upper_value, lower_value;
   // L (unit diagonal, strictly lower, compressed columns with ascending rows), D and the elimination tree.
-  std::vector<int> l_start, l_row, parent, column_count, flag, pattern, visited;
-  std::vector<double> l_value, d, work;
-  std::vector<std::uint8_t> mark;  ///< scratch marks on columns, all clear between calls
+  Big<int> l_start, l_row, parent, column_count, flag, pattern, visited;
+  Big<double> l_value, d, work;
+  Big<std::uint8_t> mark;  ///< scratch marks on columns, all clear between calls
   int epoch = 0;
 
   void analyse();
@@ -177,7 +223,7 @@ struct HarmonicField::Solver {
   void refactorize(const std::vector<int>& changed);
   void recomputeColumn(int j);
   /// Solves A x = b in place; `support` holds b's non-zeros.
-  void solve(std::vector<double>& x, const std::vector<int>& support);
+  void solve(Big<double>& x, const std::vector<int>& support);
 };
 
 void HarmonicField::Solver::analyse() {
@@ -255,7 +301,7 @@ void HarmonicField::Solver::recomputeColumn(int j) {
   }
 }
 
-void HarmonicField::Solver::solve(std::vector<double>& x, const std::vector<int>& support) {
+void HarmonicField::Solver::solve(Big<double>& x, const std::vector<int>& support) {
   const int n = unknowns;
   // Forward: L y = b is non-zero only on the elimination-tree paths up from b's non-zeros (the goal's neighbours),
   // since L(i, j) != 0 makes i an ancestor of j. So only those columns are visited.
@@ -408,8 +454,7 @@ void HarmonicField::solve() {
       neighboursOf(s.cell_of[i], [&](std::int64_t m, bool inside) { diagonal -= inside && obstacle_[m] ? 1.0 : 0.0; });
     return diagonal;
   };
-  const auto valuesOf = [&](int i, double diagonal, const std::vector<int>& start, const std::vector<int>& row,
-                            std::vector<double>& value) {
+  const auto valuesOf = [&](int i, double diagonal, const Big<int>& start, const Big<int>& row, Big<double>& value) {
     for (int q = start[i]; q < start[i + 1]; ++q) {
       const int j = row[q];
       value[q] = j == i ? diagonal : (s.pinned[i] || s.pinned[j] ? 0.0 : -1.0);
@@ -433,7 +478,7 @@ void HarmonicField::solve() {
       valuesOf(i, diagonal, s.upper_start, s.upper_row, s.upper_value);
     }
   }
-  std::vector<double> x(static_cast<std::size_t>(unknowns), 0.0);
+  Big<double> x(static_cast<std::size_t>(unknowns), 0.0);
   std::vector<int> support;
   neighboursOf(goal_cell_, [&](std::int64_t m, bool inside) {  // u = 1 at the goal, moved to the right-hand side
     if (inside && s.number[m] >= 0 && !s.pinned[s.number[m]]) {
