@@ -13,6 +13,7 @@ add_library(swirl_core
   src/world_model.cpp
   src/simulator.cpp
   src/harmonic.cpp
+  src/multigrid.cpp
   src/planner.cpp
   src/validation.cpp
   src/generators.cpp

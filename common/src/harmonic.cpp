@@ -1,5 +1,8 @@
 #include "swirl/harmonic.hpp"
 
+#include "huge_pages.hpp"
+#include "multigrid.hpp"
+
 #include <suitesparse/amd.h>
 extern "C" {
 #include <suitesparse/ldl.h>  // a C header without extern "C" of its own
@@ -8,55 +11,24 @@ extern "C" {
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <stdexcept>
-
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 namespace swirl {
 
+using detail::Big;
+
 namespace {
-
-/// An allocator whose large blocks (2 MiB and up) are 2 MiB aligned and, on Linux, advised as transparent huge
-/// pages. The factor is written once into fresh memory; with 4 KiB pages a first touch costs about 3 ms per MiB on
-/// the project's VMs (half of a 512^2 solve), with huge pages 0.06 (docs/performance.md). Only a hint: without it
-/// the memory is ordinary.
-template <class T>
-struct HugePageAllocator {
-  using value_type = T;
-  static constexpr std::size_t kHuge = std::size_t{2} << 20;
-  HugePageAllocator() = default;
-  template <class U>
-  HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
-  T* allocate(std::size_t count) {
-    const std::size_t bytes = count * sizeof(T);
-    void* p = nullptr;
-    if (bytes >= kHuge) {
-      const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
-      p = std::aligned_alloc(kHuge, rounded);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-      if (p != nullptr) madvise(p, rounded, MADV_HUGEPAGE);
-#endif
-    } else {
-      p = std::malloc(bytes == 0 ? 1 : bytes);
-    }
-    if (p == nullptr) throw std::bad_alloc();
-    return static_cast<T*>(p);
-  }
-  void deallocate(T* p, std::size_t) noexcept { std::free(p); }
-  template <class U>
-  bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
-  template <class U>
-  bool operator!=(const HugePageAllocator<U>&) const noexcept { return false; }
-};
-
-template <class T>
-using Big = std::vector<T, HugePageAllocator<T>>;
-
+/// Automatic: 3-D maps with at least this many free cells are solved by multigrid.
+constexpr std::int64_t kMultigrid3dFrom = 20'000;
+/// Automatic, 2-D: maps with at least this many unknowns whose factor would hold more than kDenseFactor nonzeros per
+/// unknown are solved by multigrid.
+constexpr int kMultigrid2dFrom = 65'536;
+constexpr std::int64_t kDenseFactor = 25;
+/// Multigrid gives up after this many peels; Automatic leaves it after a field that needed more than kPeelsWorthIt.
+constexpr int kMaxPeels = 64;
+constexpr int kPeelsWorthIt = 4;
 }  // namespace
+
 
 GridSpec GridSpec::over(const Vec3& min, const Vec3& max, double cell, int dimension) {
   if (!(cell > 0.0)) throw std::invalid_argument("grid cell size must be > 0");
@@ -234,6 +206,12 @@ void HarmonicField::Solver::analyse() {
   flag.assign(n, 0);
   ldl_symbolic(n, upper_start.data(), upper_row.data(), l_start.data(), parent.data(), column_count.data(), flag.data(),
                nullptr, nullptr);
+  analysed = true;
+}
+
+void HarmonicField::Solver::factorize() {
+  const int n = unknowns;
+  // Allocated here, not at the analysis: Automatic may choose multigrid from the analysis alone.
   l_row.assign(static_cast<std::size_t>(l_start[n]), 0);
   l_value.assign(static_cast<std::size_t>(l_start[n]), 0.0);
   d.assign(n, 0.0);
@@ -242,11 +220,6 @@ void HarmonicField::Solver::analyse() {
   visited.assign(n, 0);
   mark.assign(n, 0);
   epoch = 0;
-  analysed = true;
-}
-
-void HarmonicField::Solver::factorize() {
-  const int n = unknowns;
   if (ldl_numeric(n, upper_start.data(), upper_row.data(), upper_value.data(), l_start.data(), parent.data(),
                   column_count.data(), l_row.data(), l_value.data(), d.data(), work.data(), pattern.data(), flag.data(),
                   nullptr, nullptr) != n)
@@ -363,7 +336,123 @@ int HarmonicField::markObstacles(const std::vector<Obstacle>& obstacles, double 
   return added;
 }
 
+bool HarmonicField::solveByMultigrid() {
+  const std::int64_t n = grid_.cells();
+  const int dim = grid_.dimension();
+  const std::int64_t step[3] = {1, grid_.nx, static_cast<std::int64_t>(grid_.nx) * grid_.ny};
+  const int size[3] = {grid_.nx, grid_.ny, grid_.nz};
+  // visit(m) for each face neighbour m of cell k inside the grid, in ascending order; outside(), once per face on
+  // the outer boundary.
+  const auto neighboursOf = [&](std::int64_t k, auto&& visit, auto&& outside) {
+    const int at[3] = {static_cast<int>(k % size[0]), static_cast<int>((k / size[0]) % size[1]),
+                       static_cast<int>(k / step[2])};
+    for (int a = dim - 1; a >= 0; --a) {
+      if (at[a] > 0) visit(k - step[a]); else outside();
+    }
+    for (int a = 0; a < dim; ++a) {
+      if (at[a] + 1 < size[a]) visit(k + step[a]); else outside();
+    }
+  };
+  const auto none = [] {};
+  // The unknowns: the free cells joined to the goal, the goal excepted, in ascending cell order.
+  Big<int> number(static_cast<std::size_t>(n), -1);
+  Big<std::int64_t> queue{goal_cell_};
+  number[goal_cell_] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head)
+    neighboursOf(queue[head], [&](std::int64_t m) {
+      if (!obstacle_[m] && number[m] < 0) {
+        number[m] = 0;
+        queue.push_back(m);
+      }
+    }, none);
+  number[goal_cell_] = -1;
+  detail::GridProblem problem;
+  problem.size = {grid_.nx, grid_.ny, grid_.nz};
+  for (std::int64_t k = 0; k < n; ++k)
+    if (number[k] >= 0) {
+      number[k] = static_cast<int>(problem.cell.size());
+      problem.cell.push_back(k);
+    }
+  const int unknowns = static_cast<int>(problem.cell.size());
+  Big<double> b(unknowns, 0.0);
+  detail::RowMatrix& a = problem.a;
+  a.column.reserve(static_cast<std::size_t>(unknowns) * (2 * dim + 1));
+  a.value.reserve(a.column.capacity());
+  for (int i = 0; i < unknowns; ++i) {
+    const std::int64_t k = problem.cell[i];
+    double diagonal = 2.0 * dim;
+    bool placed = false;
+    const auto place = [&] {
+      a.column.push_back(i);
+      a.value.push_back(0.0);  // set below
+      placed = true;
+    };
+    std::size_t at_diagonal = 0;
+    neighboursOf(k, [&](std::int64_t m) {
+      if (!placed && m > k) {
+        at_diagonal = a.column.size();
+        place();
+      }
+      if (number[m] >= 0) {
+        a.column.push_back(number[m]);
+        a.value.push_back(-1.0);
+      } else if (m == goal_cell_) {
+        b[i] += 1.0;  // u = 1 at the goal, moved to the right-hand side
+      } else if (condition_ == ObstacleCondition::Neumann) {
+        diagonal -= 1.0;  // a face on a known obstacle reflects
+      }
+    }, none);
+    if (!placed) {
+      at_diagonal = a.column.size();
+      place();
+    }
+    a.value[at_diagonal] = diagonal;
+    a.start.push_back(static_cast<int>(a.column.size()));
+  }
+  Big<double> x;
+  detail::PeelingStats stats;
+  const bool finished = detail::solveByPeeling(problem, b, x, kMaxPeels, &stats);
+  last_peels_ = stats.peels;
+  if (!finished) return false;
+  // The field is kept only if it has no trap: every unknown has u > 0 and a face neighbour with a larger u.
+  std::fill(u_.begin(), u_.end(), 0.0);
+  u_[goal_cell_] = 1.0;
+  for (int i = 0; i < unknowns; ++i) u_[problem.cell[i]] = x[i];
+  for (int i = 0; i < unknowns; ++i) {
+    const double here = x[i];
+    bool up = false;
+    neighboursOf(problem.cell[i], [&](std::int64_t m) { up = up || u_[m] > here; }, none);
+    if (!(here > 0.0) || !up) return false;
+  }
+  return true;
+}
+
+/// A multigrid solve; on success the direct solver's pattern no longer follows the map (a later direct solve
+/// analyses afresh). In Automatic mode, a field that needed many peels (a cluttered map, where the direct solve is
+/// cheap) or failed sends the later solves to the direct solver.
+bool HarmonicField::multigridSolve() {
+  const bool ok = solveByMultigrid();
+  solver_ = std::make_unique<Solver>();
+  discovered_.clear();
+  if (choice_ == HarmonicSolver::Automatic && (!ok || last_peels_ > kPeelsWorthIt)) automatic_multigrid_ = false;
+  if (!ok) return false;
+  last_solver_ = HarmonicSolver::Multigrid;
+  ++solves_;
+  return true;
+}
+
 void HarmonicField::solve() {
+  // Automatic (docs/performance.md): in 3-D the direct factor's work grows as N^2, so large 3-D maps go to
+  // multigrid; in 2-D the choice waits for the direct solver's analysis (below).
+  if (choice_ == HarmonicSolver::Automatic && !decided_ && grid_.dimension() == 3 &&
+      grid_.cells() - obstacle_count_ >= kMultigrid3dFrom) {
+    decided_ = true;
+    automatic_multigrid_ = true;
+  }
+  if ((choice_ == HarmonicSolver::Multigrid || (choice_ == HarmonicSolver::Automatic && automatic_multigrid_)) &&
+      multigridSolve())
+    return;
+  last_solver_ = HarmonicSolver::Direct;
   const std::int64_t n = grid_.cells();
   const int dim = grid_.dimension();
   const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
@@ -492,6 +581,17 @@ void HarmonicField::solve() {
   if (unknowns > 0) {
     if (!s.analysed) {
       s.analyse();
+      // Automatic, 2-D: multigrid where the factor would be dense, as in open space (512^2 with no walls: 39
+      // nonzeros of L per unknown, against 12 for rooms and 18 for a maze), if the map is large.
+      if (choice_ == HarmonicSolver::Automatic && !decided_) {
+        decided_ = true;
+        if (unknowns >= kMultigrid2dFrom && s.l_start[unknowns] > kDenseFactor * static_cast<std::int64_t>(unknowns)) {
+          automatic_multigrid_ = true;
+          if (!multigridSolve()) solve();  // failed: now the direct solve, analysed afresh
+          return;                           // either way `s` is gone
+
+        }
+      }
       s.factorize();
     } else {
       s.refactorize(changed);

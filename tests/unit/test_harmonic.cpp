@@ -85,7 +85,8 @@ Map serpentine(int length, int turns, int w) {
   return m;
 }
 
-HarmonicField fieldOf(const Map& m, ObstacleCondition condition = ObstacleCondition::Dirichlet) {
+HarmonicField fieldOf(const Map& m, ObstacleCondition condition = ObstacleCondition::Dirichlet,
+                      HarmonicSolver solver = HarmonicSolver::Automatic) {
   GridSpec g;
   g.nx = m.width();
   g.ny = m.height();
@@ -96,6 +97,7 @@ HarmonicField fieldOf(const Map& m, ObstacleCondition condition = ObstacleCondit
     for (int x = 0; x < m.width(); ++x)
       if (m.rows[m.height() - 1 - y][x] == 'G') goal = Vec3(x + 0.5, y + 0.5, 0);
   HarmonicField f(g, goal, condition);
+  f.setSolver(solver);
   for (int y = 0; y < m.height(); ++y)
     for (int x = 0; x < m.width(); ++x)
       if (m.wall(x, y)) f.markObstacle(Vec3(x + 0.5, y + 0.5, 0));
@@ -331,6 +333,99 @@ TEST(Harmonic, ThreeDGridHasNoTrapsAroundBoxes) {
   Vec3 p(-5.5, -5.5, 0.0);
   for (int k = 0; k < 4000 && (p - f.goal()).norm() > 0.5; ++k) p += 0.05 * f.direction(p);
   EXPECT_LT((p - f.goal()).norm(), 0.5);
+}
+
+}  // namespace
+}  // namespace swirl
+
+namespace swirl {
+namespace {
+
+/// Cells where two fields differ by more than `tolerance` of the second one's value.
+long cellsThatDiffer(const HarmonicField& a, const HarmonicField& b, double tolerance) {
+  const GridSpec& g = b.grid();
+  long differ = 0;
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x)
+        differ += std::abs(a.u(x, y, z) - b.u(x, y, z)) > tolerance * std::max(1e-300, b.u(x, y, z));
+  return differ;
+}
+
+/// An open square, `n` cells a side, with the goal near a corner and a few boxes.
+Map openSquare(int n, bool boxes) {
+  Map m{std::vector<std::string>(n, std::string(n, '.'))};
+  if (boxes)
+    for (int b = 0; b < 4; ++b)
+      for (int y = 20 + 25 * b; y < 30 + 25 * b && y < n; ++y)
+        for (int x = 30; x < 36; ++x) m.rows[y][x] = '#';
+  m.rows[3][n - 4] = 'G';
+  return m;
+}
+
+TEST(HarmonicMultigrid, MatchesTheDirectSolveRelativelyInOpenSpaceWithBothConditions) {
+  // 129^2 is coarsened three times before the direct coarsest solve, so the whole hierarchy is used.
+  for (const ObstacleCondition condition : {ObstacleCondition::Dirichlet, ObstacleCondition::Neumann}) {
+    const Map m = openSquare(129, true);
+    const HarmonicField mg = fieldOf(m, condition, HarmonicSolver::Multigrid);
+    const HarmonicField direct = fieldOf(m, condition, HarmonicSolver::Direct);
+    ASSERT_EQ(mg.lastSolver(), HarmonicSolver::Multigrid) << "it must not have fallen back";
+    EXPECT_EQ(direct.lastSolver(), HarmonicSolver::Direct);
+    EXPECT_EQ(cellsThatDiffer(mg, direct, 1e-9), 0);
+    expectNoTraps(mg, m, "multigrid, open square");
+  }
+}
+
+TEST(HarmonicMultigrid, PeelingKeepsUAccurateRelativeToItsOwnSizeBelow1e100) {
+  // The serpentine: one multigrid solve is accurate only to about 1e-12 of max u, so alone it would leave most of
+  // the corridor trapped (and the field would fall back to the direct solve). Each peel solves the cells left below
+  // 1e-6 of its largest u again, with the kept cells as data.
+  const Map m = serpentine(60, 12, 4);
+  const HarmonicField mg = fieldOf(m, ObstacleCondition::Dirichlet, HarmonicSolver::Multigrid);
+  ASSERT_EQ(mg.lastSolver(), HarmonicSolver::Multigrid) << "it fell back to the direct solve";
+  EXPECT_GT(mg.lastPeels(), 10);
+  EXPECT_LT(expectNoTraps(mg, m, "multigrid, serpentine"), 1e-100);
+  const HarmonicField direct = fieldOf(m, ObstacleCondition::Dirichlet, HarmonicSolver::Direct);
+  EXPECT_EQ(cellsThatDiffer(mg, direct, 1e-5), 0);
+}
+
+TEST(HarmonicMultigrid, ReSolvesAfterADiscoveryAndIn3D) {
+  Map m = openSquare(129, false);
+  HarmonicField f = fieldOf(m, ObstacleCondition::Dirichlet, HarmonicSolver::Multigrid);
+  for (int x = 40; x < 90; ++x) {  // a wall discovered across the middle, with a gap
+    if (x > 60 && x < 66) continue;
+    m.rows[m.height() - 1 - 64][x] = '#';
+    EXPECT_TRUE(f.markObstacle(Vec3(x + 0.5, 64.5, 0)));
+  }
+  f.solve();
+  EXPECT_EQ(f.lastSolver(), HarmonicSolver::Multigrid);
+  EXPECT_EQ(cellsThatDiffer(f, fieldOf(m, ObstacleCondition::Dirichlet, HarmonicSolver::Direct), 1e-9), 0);
+
+  const GridSpec g = GridSpec::over(Vec3(-8, -8, -8), Vec3(8, 8, 8), 0.5, 3);  // 32^3
+  const std::vector<Obstacle> boxes = {Box{Vec3(-3, -8, -8), Vec3(-1, 4, 8)}, Box{Vec3(2, -4, -8), Vec3(4, 8, 8)}};
+  HarmonicField mg(g, Vec3(7, 7, 7)), direct(g, Vec3(7, 7, 7));
+  mg.setSolver(HarmonicSolver::Multigrid);
+  direct.setSolver(HarmonicSolver::Direct);
+  mg.markObstacles(boxes);
+  direct.markObstacles(boxes);
+  mg.solve();
+  direct.solve();
+  EXPECT_EQ(mg.lastSolver(), HarmonicSolver::Multigrid);
+  EXPECT_EQ(cellsThatDiffer(mg, direct, 1e-9), 0) << "3-D";
+}
+
+TEST(HarmonicMultigrid, AutomaticTakesMultigridInLargeOpenSpaceAndTheDirectSolveAmongRooms) {
+  // 300^2: large enough for multigrid. With no walls the factor would hold about 35 nonzeros per unknown; with
+  // rooms, about 12.
+  HarmonicField open = fieldOf(openSquare(300, false));
+  EXPECT_EQ(open.lastSolver(), HarmonicSolver::Multigrid);
+  const HarmonicField rooms_field = fieldOf(rooms(10, 10, 29, 4));
+  EXPECT_EQ(rooms_field.lastSolver(), HarmonicSolver::Direct);
+  // A 3-D map of 20,000 free cells or more goes to multigrid.
+  const GridSpec g = GridSpec::over(Vec3(-8, -8, -8), Vec3(8, 8, 8), 0.5, 3);
+  HarmonicField space(g, Vec3(7, 7, 7));
+  space.solve();
+  EXPECT_EQ(space.lastSolver(), HarmonicSolver::Multigrid);
 }
 
 }  // namespace

@@ -37,6 +37,13 @@ enum class ObstacleCondition {
   Neumann,    ///< dV/dn = 0 on obstacles: they reflect the field; the outer boundary stays at V = 1
 };
 
+/// How eq. 13 is solved (docs/performance.md, "The harmonic field's solver").
+enum class HarmonicSolver {
+  Automatic,  ///< the direct solve, or multigrid on large maps where the factor would be dense (open space, 3-D)
+  Direct,     ///< sparse LDL' with partial refactorization: exact up to rounding, cheap where separators are small
+  Multigrid,  ///< multigrid-preconditioned CG with peeling; falls back to the direct solve if its field has a trap
+};
+
 class HarmonicField {
  public:
   HarmonicField(const GridSpec& grid, const Vec3& goal, ObstacleCondition condition = ObstacleCondition::Dirichlet);
@@ -54,6 +61,11 @@ class HarmonicField {
   /// Solves eq. 13 for u = 1 - V with the boundary known now. The first call analyses the pattern; later calls
   /// recompute only the changed part of the factor.
   void solve();
+  /// Chooses the solver of the next solves (Automatic by default).
+  void setSolver(HarmonicSolver choice) { choice_ = choice; }
+  /// The solver that produced the last solve's field (Direct or Multigrid), and with multigrid its peels.
+  HarmonicSolver lastSolver() const { return last_solver_; }
+  int lastPeels() const { return last_peels_; }
 
   /// u at a cell (0 for obstacle cells and cells no path joins to the goal).
   double u(int ix, int iy, int iz = 0) const;
@@ -76,6 +88,8 @@ class HarmonicField {
 
  private:
   struct Solver;
+  bool solveByMultigrid();
+  bool multigridSolve();
   GridSpec grid_;
   Vec3 goal_;
   ObstacleCondition condition_;
@@ -86,6 +100,11 @@ class HarmonicField {
   std::vector<std::int64_t> discovered_;  ///< cells marked since the last solve
   std::int64_t obstacle_count_ = 0;
   int solves_ = 0;
+  HarmonicSolver choice_ = HarmonicSolver::Automatic;
+  HarmonicSolver last_solver_ = HarmonicSolver::Direct;
+  int last_peels_ = 0;
+  bool decided_ = false;               ///< Automatic has chosen
+  bool automatic_multigrid_ = false;   ///< and chose multigrid
 };
 
 }  // namespace swirl

@@ -1,0 +1,44 @@
+#pragma once
+// The harmonic field's iterative solver for open maps: conjugate gradients preconditioned by a Galerkin geometric
+// multigrid V-cycle, with "peeling" for accuracy relative to u's own size. Internal to swirl_core (harmonic.cpp).
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "huge_pages.hpp"
+
+namespace swirl::detail {
+
+/// A square sparse matrix in compressed rows with ascending columns.
+struct RowMatrix {
+  Big<int> start{0}, column;
+  Big<double> value;
+  int rows() const { return static_cast<int>(start.size()) - 1; }
+};
+
+/// A symmetric positive definite M-matrix over some cells of a grid (face couplings only): unknown i is the cell
+/// cell[i] of the nx x ny x nz grid `size`, with cell[] ascending.
+struct GridProblem {
+  std::array<int, 3> size{1, 1, 1};
+  Big<std::int64_t> cell;
+  RowMatrix a;
+};
+
+struct PeelingStats {
+  int peels = 0;       ///< solves, each over the cells the ones before left below their threshold
+  int iterations = 0;  ///< conjugate-gradient iterations over all peels
+  int levels = 0;      ///< multigrid levels of the first peel
+};
+
+/// Solves a u = b (b >= 0, so u >= 0) to accuracy relative to each u_i's own size, not only to max u:
+///  1. multigrid-preconditioned CG to the rounding floor, accurate to about 1e-12 of max u;
+///  2. the cells with u_i >= 1e-6 max u are kept (relative error below about 1e-6);
+///  3. the others are solved again with the kept values as Dirichlet data (the restriction of the exact solution
+///     solves that smaller problem, and b >= 0 makes its error relative to the data's);
+///  so each peel reaches six more orders of magnitude. Cells no kept cell reaches get 0, as do cells below about
+/// 1e-290. Returns false after `max_peels` without finishing.
+bool solveByPeeling(const GridProblem& problem, const Big<double>& b, Big<double>& u, int max_peels,
+                    PeelingStats* stats);
+
+}  // namespace swirl::detail
