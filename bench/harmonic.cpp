@@ -87,6 +87,8 @@ struct Result {
   double seconds;
   long trapped;
   double smallest;
+  swirl::HarmonicSolver used = swirl::HarmonicSolver::Direct;
+  int peels = 0;
 };
 
 long countTraps(const std::vector<double>& u, const std::vector<std::uint8_t>& wall, int n, int nz, std::size_t goal,
@@ -112,7 +114,9 @@ long countTraps(const std::vector<double>& u, const std::vector<std::uint8_t>& w
   return trapped;
 }
 
-Result ldlt(const std::vector<std::uint8_t>& wall, int n, int nz, double* resolve, std::size_t* bytes) {
+/// A full solve and a re-solve after five new boundary cells, by `solver`.
+Result harmonic(const std::vector<std::uint8_t>& wall, int n, int nz, swirl::HarmonicSolver solver, double* resolve,
+                std::size_t* bytes) {
   swirl::GridSpec g;
   g.nx = g.ny = n;
   g.nz = nz;
@@ -120,13 +124,14 @@ Result ldlt(const std::vector<std::uint8_t>& wall, int n, int nz, double* resolv
   g.origin = swirl::Vec3(0, 0, nz == 1 ? -0.5 : 0.0);
   const swirl::Vec3 goal(n - 1.5, n - 1.5, nz == 1 ? 0.0 : nz - 1.5);
   swirl::HarmonicField f(g, goal);
+  f.setSolver(solver);
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x)
         if (wall[(static_cast<std::size_t>(z) * n + y) * n + x]) f.markObstacle(swirl::Vec3(x + 0.5, y + 0.5, nz == 1 ? 0.0 : z + 0.5));
   const auto t0 = Clock::now();
   f.solve();
-  Result r{seconds(t0), 0, 0.0};
+  Result r{seconds(t0), 0, 0.0, f.lastSolver(), f.lastPeels()};
   std::vector<double> u(wall.size());
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < n; ++y)
@@ -260,6 +265,56 @@ void firstTouch() {
               "%.1f ms.\n\n", first * 1e3, first * 1e3 / 64, again * 1e3);
 }
 
+/// Multigrid (with peeling) against the direct solve on the same maps, and what Automatic chooses.
+void multigridTable(bool full) {
+  std::printf("\nMultigrid-preconditioned CG with peeling (HarmonicSolver::Multigrid), medians of 3 fields:\n"
+              "| grid | cells | multigrid full solve | peels | re-solve after 5 new cells | no-trap | smallest u | "
+              "direct full solve | direct / multigrid | Automatic chooses | Automatic's full solve |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  struct Case {
+    int n, nz, map;  ///< map: 0 rooms with doors, 1 no walls, 2 maze
+    bool run, direct;
+  };
+  const Case cases[] = {{512, 1, 0, true, true},   {512, 1, 1, true, true},   {512, 1, 2, true, true},
+                        {1024, 1, 1, full, full}, {24, 24, 0, true, true},   {40, 40, 0, true, true},
+                        {64, 64, 0, true, false}, {64, 64, 1, true, false}, {128, 128, 0, full, false}};
+  for (const Case& c : cases) {
+    if (!c.run) continue;
+    const auto wall = c.map == 2 ? mazeMap(c.n, 16) : roomsMap(c.n, c.nz, c.map == 1 ? 0 : c.nz == 1 ? 32 : 16);
+    const int reps = c.n * c.n * c.nz > 1'000'000 ? 1 : 3;
+    const auto median = [&](swirl::HarmonicSolver solver, double* resolve) {
+      std::vector<Result> runs;
+      std::vector<double> resolves;
+      for (int rep = 0; rep < reps; ++rep) {
+        double rs;
+        std::size_t bytes;
+        runs.push_back(harmonic(wall, c.n, c.nz, solver, &rs, &bytes));
+        resolves.push_back(rs);
+      }
+      std::sort(runs.begin(), runs.end(), [](const Result& a, const Result& b) { return a.seconds < b.seconds; });
+      std::sort(resolves.begin(), resolves.end());
+      *resolve = resolves[resolves.size() / 2];
+      return runs[runs.size() / 2];
+    };
+    double mg_resolve = 0.0, ignored = 0.0;
+    const Result mg = median(swirl::HarmonicSolver::Multigrid, &mg_resolve);
+    const std::string grid = (c.nz == 1 ? std::to_string(c.n) + "^2" : std::to_string(c.n) + "^3") +
+                             (c.map == 1 ? ", no walls" : c.map == 2 ? ", maze" : "");
+    std::printf("| %s | %zu | %.3f s%s | %d | %.0f ms | %s (%ld trapped) | %.2g |", grid.c_str(), wall.size(), mg.seconds,
+                mg.used == swirl::HarmonicSolver::Multigrid ? "" : " (fell back to the direct solve)", mg.peels,
+                mg_resolve * 1e3, mg.trapped ? "fails" : "passes", mg.trapped, mg.smallest);
+    if (c.direct) {
+      const Result d = median(swirl::HarmonicSolver::Direct, &ignored);
+      std::printf(" %.3f s | %.2f |", d.seconds, d.seconds / mg.seconds);
+      const Result a = median(swirl::HarmonicSolver::Automatic, &ignored);
+      std::printf(" %s | %.3f s |\n", a.used == swirl::HarmonicSolver::Multigrid ? "multigrid" : "direct", a.seconds);
+    } else {
+      std::printf(" (not run: the factor's work grows as N^2 in 3-D) | | multigrid (3-D) | |\n");
+    }
+    std::fflush(stdout);
+  }
+}
+
 int main(int argc, char** argv) {
   const bool full = argc > 1 && std::strcmp(argv[1], "--full") == 0;
   // Flush denormals to zero: the iterative baseline runs about 100 times slower on them (design notes).
@@ -286,7 +341,7 @@ int main(int argc, char** argv) {
     Result l{};
     for (int rep = 0; rep < 5; ++rep) {
       double rs;
-      l = ldlt(wall, c.n, c.nz, &rs, &bytes);  // the same map each time, so the same traps
+      l = harmonic(wall, c.n, c.nz, swirl::HarmonicSolver::Direct, &rs, &bytes);  // the same map each time, so the same traps
       fulls.push_back(l.seconds);
       resolves.push_back(rs);
     }
@@ -308,6 +363,7 @@ int main(int argc, char** argv) {
     }
     std::fflush(stdout);
   }
+  multigridTable(full);
   std::printf("\nOther orderings, with Eigen's SimplicialLDLT (a factor-based re-solve needs at least one solve):\n"
               "| grid | ordering | unknowns | analysis | numeric factorization | one solve with the factor (median of 5) "
               "| nonzeros of L |\n|---|---|---|---|---|---|---|\n");

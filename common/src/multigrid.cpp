@@ -17,7 +17,7 @@ namespace {
 /// Levels with at most this many unknowns are solved directly (LDL' in AMD order).
 constexpr int kCoarsest = 2000;
 /// A peel keeps the cells with u >= kKeep * its largest u.
-constexpr double kKeep = 1e-6;
+constexpr double kKeep = 1e-8;
 
 double dot(const Big<double>& a, const Big<double>& b) {
   double s = 0.0;
@@ -79,32 +79,90 @@ RowMatrix product(const RowMatrix& x, const RowMatrix& y, int columns) {
 }
 
 /// One level: its grid, its matrix, and the interpolation from the next coarser level. The finest level's cells
-/// and matrix are the problem's own (not copied).
+/// and matrix are the problem's own (not copied). The cycles are memory-bound, so after the setup the finest level
+/// keeps its couplings (all -1) as neighbour lists alone, and the interpolation's weights (products of 3/4 and 1/4,
+/// exact) are floats; the restriction is applied through the interpolation, as its transpose.
 struct Level {
   std::array<int, 3> size{1, 1, 1};
   Big<std::int64_t> own_cell;
   RowMatrix own_a;
   const Big<std::int64_t>* cell = &own_cell;
   const RowMatrix* a = &own_a;
-  Big<double> inverse_diagonal;
-  RowMatrix interpolation;  ///< rows: this level's unknowns; columns: the coarser level's
-  RowMatrix restriction;    ///< its transpose
+  Big<double> diagonal, inverse_diagonal;
+  bool unit = false;  ///< every coupling is -1, kept in neighbour_start / neighbour
+  Big<int> neighbour_start, neighbour;
+  RowMatrix interpolation;  ///< for the setup: rows are this level's unknowns, columns the coarser level's
+  RowMatrix restriction;    ///< for the setup: its transpose
+  Big<int> weight_start, weight_column;
+  Big<float> weight;  ///< the interpolation for the cycles
   Big<double> x, b, r;
 
+  int rows() const { return a->rows(); }
+
   void prepare() {
-    const int n = a->rows();
+    const int n = rows();
+    diagonal.assign(n, 0.0);
     inverse_diagonal.assign(n, 0.0);
+    unit = true;
     for (int i = 0; i < n; ++i)
-      for (int q = a->start[i]; q < a->start[i + 1]; ++q)
-        if (a->column[q] == i) inverse_diagonal[i] = 1.0 / a->value[q];
+      for (int q = a->start[i]; q < a->start[i + 1]; ++q) {
+        if (a->column[q] == i) {
+          diagonal[i] = a->value[q];
+          inverse_diagonal[i] = 1.0 / a->value[q];
+        } else if (a->value[q] != -1.0) {
+          unit = false;
+        }
+      }
+    if (unit) {
+      neighbour_start.assign(1, 0);
+      neighbour_start.reserve(static_cast<std::size_t>(n) + 1);
+      neighbour.reserve(a->column.size());
+      for (int i = 0; i < n; ++i) {
+        for (int q = a->start[i]; q < a->start[i + 1]; ++q)
+          if (a->column[q] != i) neighbour.push_back(a->column[q]);
+        neighbour_start.push_back(static_cast<int>(neighbour.size()));
+      }
+    }
+    weight_start.assign(interpolation.start.begin(), interpolation.start.end());
+    weight_column.assign(interpolation.column.begin(), interpolation.column.end());
+    weight.assign(interpolation.value.begin(), interpolation.value.end());
+    interpolation = RowMatrix{};
+    restriction = RowMatrix{};
     x.assign(n, 0.0);
     b.assign(n, 0.0);
     r.assign(n, 0.0);
   }
 
+  /// y = a x.
+  void multiply(const Big<double>& in, Big<double>& out) const {
+    const int n = rows();
+    if (unit) {
+      for (int i = 0; i < n; ++i) {
+        double s = diagonal[i] * in[i];
+        for (int q = neighbour_start[i]; q < neighbour_start[i + 1]; ++q) s -= in[neighbour[q]];
+        out[i] = s;
+      }
+      return;
+    }
+    for (int i = 0; i < n; ++i) {
+      double s = 0.0;
+      for (int q = a->start[i]; q < a->start[i + 1]; ++q) s += a->value[q] * in[a->column[q]];
+      out[i] = s;
+    }
+  }
+
   /// Gauss-Seidel on a x = b, forward or backward (a pair of them is a symmetric smoother).
   void smooth(bool forward) {
-    const int n = a->rows();
+    const int n = rows();
+    if (unit) {
+      for (int k = 0; k < n; ++k) {
+        const int i = forward ? k : n - 1 - k;
+        double s = b[i];
+        for (int q = neighbour_start[i]; q < neighbour_start[i + 1]; ++q) s += x[neighbour[q]];
+        x[i] = s * inverse_diagonal[i];
+      }
+      return;
+    }
     const int* const start = a->start.data();
     const int* const column = a->column.data();
     const double* const value = a->value.data();
@@ -117,14 +175,8 @@ struct Level {
   }
 
   void residual() {
-    const int* const start = a->start.data();
-    const int* const column = a->column.data();
-    const double* const value = a->value.data();
-    for (int i = 0; i < a->rows(); ++i) {
-      double s = b[i];
-      for (int q = start[i]; q < start[i + 1]; ++q) s -= value[q] * x[column[q]];
-      r[i] = s;
-    }
+    multiply(x, r);
+    for (int i = 0; i < rows(); ++i) r[i] = b[i] - r[i];
   }
 };
 
@@ -160,6 +212,8 @@ Level coarsen(Level& fine) {
   RowMatrix& p = fine.interpolation;
   p = RowMatrix{};
   p.start.reserve(static_cast<std::size_t>(n) + 1);
+  p.column.reserve(static_cast<std::size_t>(n) << dim);
+  p.value.reserve(static_cast<std::size_t>(n) << dim);
   for (int i = 0; i < n; ++i) {
     bool coupled[3] = {false, false, false};  // to the fine neighbour on the cell's side, per axis
     int side[3];
@@ -305,14 +359,7 @@ class Multigrid {
   }
 
  private:
-  void multiply(const Big<double>& x, Big<double>& y) const {
-    const RowMatrix& a = *levels_[0].a;
-    for (int i = 0; i < a.rows(); ++i) {
-      double s = 0.0;
-      for (int q = a.start[i]; q < a.start[i + 1]; ++q) s += a.value[q] * x[a.column[q]];
-      y[i] = s;
-    }
-  }
+  void multiply(const Big<double>& x, Big<double>& y) const { levels_[0].multiply(x, y); }
 
   void precondition(const Big<double>& r, Big<double>& z) {
     levels_[0].b = r;
@@ -331,17 +378,17 @@ class Multigrid {
     here.smooth(true);
     here.residual();
     Level& below = levels_[l + 1];
-    const RowMatrix& rm = here.restriction;
-    for (int I = 0; I < rm.rows(); ++I) {
-      double s = 0.0;
-      for (int q = rm.start[I]; q < rm.start[I + 1]; ++q) s += rm.value[q] * here.r[rm.column[q]];
-      below.b[I] = s;
+    std::fill(below.b.begin(), below.b.end(), 0.0);
+    for (int i = 0; i < here.rows(); ++i) {
+      const double ri = here.r[i];
+      for (int q = here.weight_start[i]; q < here.weight_start[i + 1]; ++q)
+        below.b[here.weight_column[q]] += here.weight[q] * ri;
     }
     cycle(l + 1);
-    const RowMatrix& pm = here.interpolation;
-    for (int i = 0; i < pm.rows(); ++i) {
+    for (int i = 0; i < here.rows(); ++i) {
       double s = 0.0;
-      for (int q = pm.start[i]; q < pm.start[i + 1]; ++q) s += pm.value[q] * below.x[pm.column[q]];
+      for (int q = here.weight_start[i]; q < here.weight_start[i + 1]; ++q)
+        s += here.weight[q] * below.x[here.weight_column[q]];
       here.x[i] += s;
     }
     here.smooth(false);

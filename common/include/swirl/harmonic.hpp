@@ -10,6 +10,12 @@
 // cell pinned by a discovery stays in the pattern as a decoupled row with explicit zeros, so a re-solve recomputes
 // only the columns of L that changed (those of the changed cells and their elimination-tree ancestors), until a
 // tenth of the unknowns are pinned and the pattern is analysed afresh.
+//
+// Where the factor would be dense (open space, and 3-D, where its work grows as N^2), large maps are solved by
+// conjugate gradients preconditioned by a geometric multigrid V-cycle, whose linear cost comes with accuracy only
+// relative to max u. Peeling restores relative accuracy: the cells below 1e-8 of the largest u are solved again
+// with the others as Dirichlet data, eight orders of magnitude a peel. A multigrid field with a trap (a cell with
+// no higher neighbour) is not used: the direct solve replaces it. docs/performance.md has the numbers.
 
 #include "swirl/geometry.hpp"
 
