@@ -19,244 +19,133 @@ constexpr int kCoarsest = 2000;
 /// A peel keeps the cells with u >= kKeep * its largest u.
 constexpr double kKeep = 1e-8;
 
-double dot(const Big<double>& a, const Big<double>& b) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
-}
 
-RowMatrix transposed(const RowMatrix& m, int columns) {
-  RowMatrix t;
-  t.start.assign(static_cast<std::size_t>(columns) + 1, 0);
-  for (const int c : m.column) ++t.start[c + 1];
-  for (int c = 0; c < columns; ++c) t.start[c + 1] += t.start[c];
-  t.column.resize(m.column.size());
-  t.value.resize(m.value.size());
-  Big<int> at(t.start.begin(), t.start.end() - 1);
-  for (int r = 0; r < m.rows(); ++r)
-    for (int q = m.start[r]; q < m.start[r + 1]; ++q) {
-      const int p = at[m.column[q]]++;
-      t.column[p] = r;
-      t.value[p] = m.value[q];
-    }
-  return t;
-}
-
-/// x y with a dense accumulator per row; exact zeros of x are skipped. `columns`: y's column count.
-RowMatrix product(const RowMatrix& x, const RowMatrix& y, int columns) {
-  RowMatrix z;
-  z.start.reserve(static_cast<std::size_t>(x.rows()) + 1);
-  z.column.reserve(x.column.size() * 2);
-  z.value.reserve(x.column.size() * 2);
-  Big<double> sum(columns, 0.0);
-  Big<char> seen(columns, 0);
-  std::vector<int> touched;
-  for (int i = 0; i < x.rows(); ++i) {
-    touched.clear();
-    for (int q = x.start[i]; q < x.start[i + 1]; ++q) {
-      const double xv = x.value[q];
-      if (xv == 0.0) continue;
-      const int k = x.column[q];
-      for (int t = y.start[k]; t < y.start[k + 1]; ++t) {
-        const int j = y.column[t];
-        if (!seen[j]) {
-          seen[j] = 1;
-          touched.push_back(j);
-        }
-        sum[j] += xv * y.value[t];
-      }
-    }
-    std::sort(touched.begin(), touched.end());
-    for (const int j : touched) {
-      z.column.push_back(j);
-      z.value.push_back(sum[j]);
-      sum[j] = 0.0;
-      seen[j] = 0;
-    }
-    z.start.push_back(static_cast<int>(z.column.size()));
-  }
-  return z;
-}
-
-/// One level: its grid, its matrix, and the interpolation from the next coarser level. The finest level's cells
-/// and matrix are the problem's own (not copied). The cycles are memory-bound, so after the setup the finest level
-/// keeps its couplings (all -1) as neighbour lists alone, and the interpolation's weights (products of 3/4 and 1/4,
-/// exact) are floats; the restriction is applied through the interpolation, as its transpose.
+/// One level on its grid (or a box of it), padded by a layer of cells that are never unknowns, so a stencil needs
+/// no edge tests. The matrix is a 5-point (7-point) stencil with per-face couplings: d[c] on the diagonal, and
+/// cx[c], cy[c], cz[c] the couplings of cell c with c + 1, c + w, c + l (0 unless both are unknowns). Off the
+/// unknowns everything is 0, so the matrix-vector product runs over all cells without tests. Coarser levels
+/// aggregate 2 x 2 (x 2) cells: piecewise-constant interpolation, whose Galerkin product keeps the stencil's shape
+/// (the couplings inside an aggregate add to its diagonal, those across a face to the coarse face's).
 struct Level {
-  std::array<int, 3> size{1, 1, 1};
-  Big<std::int64_t> own_cell;
-  RowMatrix own_a;
-  const Big<std::int64_t>* cell = &own_cell;
-  const RowMatrix* a = &own_a;
-  Big<double> diagonal, inverse_diagonal;
-  bool unit = false;  ///< every coupling is -1, kept in neighbour_start / neighbour
-  Big<int> neighbour_start, neighbour;
-  RowMatrix interpolation;  ///< for the setup: rows are this level's unknowns, columns the coarser level's
-  RowMatrix restriction;    ///< for the setup: its transpose
-  Big<int> weight_start, weight_column;
-  Big<float> weight;  ///< the interpolation for the cycles
-  Big<double> x, b, r;
+  int dim = 2;
+  std::array<int, 3> size{1, 1, 1};                           ///< unpadded
+  std::int64_t w = 0, l = 0, total = 0, first = 0, last = 0;  ///< padded strides, cells, the stencil's range
+  Big<std::int64_t> member;  ///< the unknowns' padded cells, ascending
+  Big<std::int64_t> parent;  ///< each unknown's aggregate: a padded cell of the next level
+  Big<double> d, inverse_d, cx, cy, cz, x, b, r;
 
-  int rows() const { return a->rows(); }
-
-  void prepare() {
-    const int n = rows();
-    diagonal.assign(n, 0.0);
-    inverse_diagonal.assign(n, 0.0);
-    unit = true;
-    for (int i = 0; i < n; ++i)
-      for (int q = a->start[i]; q < a->start[i + 1]; ++q) {
-        if (a->column[q] == i) {
-          diagonal[i] = a->value[q];
-          inverse_diagonal[i] = 1.0 / a->value[q];
-        } else if (a->value[q] != -1.0) {
-          unit = false;
-        }
-      }
-    if (unit) {
-      neighbour_start.assign(1, 0);
-      neighbour_start.reserve(static_cast<std::size_t>(n) + 1);
-      neighbour.reserve(a->column.size());
-      for (int i = 0; i < n; ++i) {
-        for (int q = a->start[i]; q < a->start[i + 1]; ++q)
-          if (a->column[q] != i) neighbour.push_back(a->column[q]);
-        neighbour_start.push_back(static_cast<int>(neighbour.size()));
-      }
-    }
-    weight_start.assign(interpolation.start.begin(), interpolation.start.end());
-    weight_column.assign(interpolation.column.begin(), interpolation.column.end());
-    weight.assign(interpolation.value.begin(), interpolation.value.end());
-    interpolation = RowMatrix{};
-    restriction = RowMatrix{};
-    x.assign(n, 0.0);
-    b.assign(n, 0.0);
-    r.assign(n, 0.0);
+  void shape(int dimension, const std::array<int, 3>& s) {
+    dim = dimension;
+    size = s;
+    w = size[0] + 2;
+    l = w * (size[1] + 2);
+    total = dim == 3 ? l * (size[2] + 2) : l;
+    first = dim == 3 ? l : w;
+    last = total - first;
+    for (Big<double>* v : {&d, &inverse_d, &cx, &cy, &cz, &x, &b, &r}) v->assign(static_cast<std::size_t>(total), 0.0);
   }
+  std::int64_t padded(int px, int py, int pz) const { return (dim == 3 ? (pz + 1) * l : 0) + (py + 1) * w + px + 1; }
 
-  /// y = a x.
+  /// out = a in, over every cell (0 off the unknowns).
   void multiply(const Big<double>& in, Big<double>& out) const {
-    const int n = rows();
-    if (unit) {
-      for (int i = 0; i < n; ++i) {
-        double s = diagonal[i] * in[i];
-        for (int q = neighbour_start[i]; q < neighbour_start[i + 1]; ++q) s -= in[neighbour[q]];
-        out[i] = s;
-      }
-      return;
-    }
-    for (int i = 0; i < n; ++i) {
-      double s = 0.0;
-      for (int q = a->start[i]; q < a->start[i + 1]; ++q) s += a->value[q] * in[a->column[q]];
-      out[i] = s;
+    const double* const v = in.data();
+    for (std::int64_t c = first; c < last; ++c) {
+      double s = d[c] * v[c] + cx[c] * v[c + 1] + cx[c - 1] * v[c - 1] + cy[c] * v[c + w] + cy[c - w] * v[c - w];
+      if (dim == 3) s += cz[c] * v[c + l] + cz[c - l] * v[c - l];
+      out[c] = s;
     }
   }
 
-  /// Gauss-Seidel on a x = b, forward or backward (a pair of them is a symmetric smoother).
+  /// Red-black Gauss-Seidel on a x = b: red cells then black ones (forward), or black then red (backward); the
+  /// pair is a symmetric smoother. A colour's cells depend only on the other colour's, so a sweep has no chain of
+  /// dependent updates. Off the unknowns inverse_d is 0, so x stays 0 there.
   void smooth(bool forward) {
-    const int n = rows();
-    if (unit) {
-      for (int k = 0; k < n; ++k) {
-        const int i = forward ? k : n - 1 - k;
-        double s = b[i];
-        for (int q = neighbour_start[i]; q < neighbour_start[i + 1]; ++q) s += x[neighbour[q]];
-        x[i] = s * inverse_diagonal[i];
-      }
-      return;
-    }
-    const int* const start = a->start.data();
-    const int* const column = a->column.data();
-    const double* const value = a->value.data();
-    for (int k = 0; k < n; ++k) {
-      const int i = forward ? k : n - 1 - k;
-      double s = b[i];
-      for (int q = start[i]; q < start[i + 1]; ++q) s -= value[q] * x[column[q]];
-      x[i] += s * inverse_diagonal[i];
+    const int layers = dim == 3 ? size[2] : 1;
+    for (int pass = 0; pass < 2; ++pass) {
+      const int colour = forward ? pass : 1 - pass;
+      for (int pz = 1; pz <= layers; ++pz)
+        for (int py = 1; py <= size[1]; ++py) {
+          const std::int64_t row = (dim == 3 ? pz * l : 0) + py * w;
+          const int z = dim == 3 ? pz : 0;
+          for (std::int64_t c = row + 1 + (((1 + py + z) ^ colour) & 1); c <= row + size[0]; c += 2) {
+            double s = b[c] - cx[c] * x[c + 1] - cx[c - 1] * x[c - 1] - cy[c] * x[c + w] - cy[c - w] * x[c - w];
+            if (dim == 3) s -= cz[c] * x[c + l] + cz[c - l] * x[c - l];
+            x[c] = s * inverse_d[c];
+          }
+        }
     }
   }
 
   void residual() {
     multiply(x, r);
-    for (int i = 0; i < rows(); ++i) r[i] = b[i] - r[i];
+    for (std::int64_t c = first; c < last; ++c) r[c] = b[c] - r[c];
   }
-};
 
-/// The coarser level of `fine`: cell (X, Y, Z) joins the fine cells (2X..2X+1, ...). Interpolation is cell-centred
-/// (bi/tri)linear: weights 3/4 and 1/4 per axis from the parent and the coarse neighbour on the fine cell's side.
-/// A neighbour is used only if the fine cell is coupled to its own neighbour on that side, so a wall one cell thick
-/// does not let the correction leak across. The coarse matrix is the Galerkin product R A P.
-Level coarsen(Level& fine) {
-  const int dim = fine.size[2] > 1 ? 3 : 2;
-  Level coarse;
-  for (int a = 0; a < 3; ++a) coarse.size[a] = a < dim ? (fine.size[a] + 1) / 2 : 1;
-  const std::int64_t fine_stride[3] = {1, fine.size[0], static_cast<std::int64_t>(fine.size[0]) * fine.size[1]};
-  const std::int64_t coarse_stride[3] = {1, coarse.size[0], static_cast<std::int64_t>(coarse.size[0]) * coarse.size[1]};
-  const std::int64_t coarse_cells = coarse_stride[2] * coarse.size[2];
-  Big<int> number(static_cast<std::size_t>(coarse_cells), -1);
-  const int n = fine.a->rows();
-  Big<std::int64_t> parent(n);
-  Big<std::array<int, 3>> at(n);
-  for (int i = 0; i < n; ++i) {
-    const std::int64_t c = (*fine.cell)[i];
-    at[i] = {static_cast<int>(c % fine.size[0]), static_cast<int>((c / fine.size[0]) % fine.size[1]),
-             static_cast<int>(c / fine_stride[2])};
-    parent[i] = (at[i][2] / 2) * coarse_stride[2] + (at[i][1] / 2) * coarse_stride[1] + at[i][0] / 2;
-    number[parent[i]] = 0;
-  }
-  for (std::int64_t c = 0; c < coarse_cells; ++c)
-    if (number[c] == 0) {
-      number[c] = static_cast<int>(coarse.own_cell.size());
-      coarse.own_cell.push_back(c);
+  /// The aggregated level below this one (sets `parent`).
+  Level coarsen() {
+    Level coarse;
+    std::array<int, 3> s = size;
+    for (int a = 0; a < dim; ++a) s[a] = (size[a] + 1) / 2;
+    coarse.shape(dim, s);
+    const std::int64_t n = static_cast<std::int64_t>(member.size());
+    parent.resize(static_cast<std::size_t>(n));
+    Big<std::uint8_t> used(static_cast<std::size_t>(coarse.total), 0);
+    for (std::int64_t k = 0; k < n; ++k) {
+      const std::int64_t c = member[k];
+      const int pz = dim == 3 ? static_cast<int>(c / l) - 1 : 0;
+      const int py = static_cast<int>((c % l) / w) - 1, px = static_cast<int>(c % w) - 1;
+      parent[k] = coarse.padded(px / 2, py / 2, pz / 2);
+      used[parent[k]] = 1;
     }
-  const int m = static_cast<int>(coarse.own_cell.size());
-
-  RowMatrix& p = fine.interpolation;
-  p = RowMatrix{};
-  p.start.reserve(static_cast<std::size_t>(n) + 1);
-  p.column.reserve(static_cast<std::size_t>(n) << dim);
-  p.value.reserve(static_cast<std::size_t>(n) << dim);
-  for (int i = 0; i < n; ++i) {
-    bool coupled[3] = {false, false, false};  // to the fine neighbour on the cell's side, per axis
-    int side[3];
-    for (int a = 0; a < dim; ++a) side[a] = at[i][a] % 2 ? 1 : -1;
-    for (int q = fine.a->start[i]; q < fine.a->start[i + 1]; ++q) {
-      if (fine.a->value[q] == 0.0) continue;
-      const std::int64_t d = (*fine.cell)[fine.a->column[q]] - (*fine.cell)[i];
-      for (int a = 0; a < dim; ++a)
-        if (d == side[a] * fine_stride[a]) coupled[a] = true;
-    }
-    int entries = 0;
-    std::array<std::pair<int, double>, 8> row;
-    for (int o = 0; o < (1 << dim); ++o) {
-      std::int64_t c = parent[i];
-      double w = 1.0;
-      bool ok = true;
-      for (int a = 0; a < dim && ok; ++a) {
-        if (o >> a & 1) {
-          const int X = at[i][a] / 2 + side[a];
-          ok = coupled[a] && X >= 0 && X < coarse.size[a];
-          c += side[a] * coarse_stride[a];
-          w *= 0.25;
+    for (std::int64_t c = 0; c < coarse.total; ++c)
+      if (used[c]) coarse.member.push_back(c);
+    // Galerkin with piecewise-constant interpolation: a face joins two cells of one aggregate (its coupling adds
+    // twice to the aggregate's diagonal) or of two neighbouring ones (it adds to their coarse face).
+    const Big<double>* const face[3] = {&cx, &cy, &cz};
+    Big<double>* const coarse_face[3] = {&coarse.cx, &coarse.cy, &coarse.cz};
+    for (std::int64_t k = 0; k < n; ++k) {
+      const std::int64_t c = member[k], pc = parent[k];
+      coarse.d[pc] += d[c];
+      for (int a = 0; a < dim; ++a) {
+        const double coupling = (*face[a])[c];
+        if (coupling == 0.0) continue;
+        const int along = a == 0 ? static_cast<int>(c % w) - 1
+                          : a == 1 ? static_cast<int>((c % l) / w) - 1
+                                   : static_cast<int>(c / l) - 1;
+        if (along % 2 == 0) {
+          coarse.d[pc] += 2.0 * coupling;
         } else {
-          w *= 0.75;
+          (*coarse_face[a])[pc] += coupling;
         }
       }
-      if (ok && number[c] >= 0) row[entries++] = {number[c], w};
     }
-    for (int e = 1; e < entries; ++e)  // ascending columns (insertion sort of at most eight)
-      for (int f = e; f > 0 && row[f - 1].first > row[f].first; --f) std::swap(row[f - 1], row[f]);
-    for (int e = 0; e < entries; ++e) {
-      p.column.push_back(row[e].first);
-      p.value.push_back(row[e].second);
-    }
-    p.start.push_back(static_cast<int>(p.column.size()));
+    coarse.finish();
+    return coarse;
   }
-  fine.restriction = transposed(p, m);
 
-  // Galerkin: R (A P), each product row by row with a dense accumulator (a third of the work of the triple sum in
-  // 3-D, where rows of R hold 64 entries).
-  coarse.own_a = product(fine.restriction, product(*fine.a, p, m), m);
-  return coarse;
-}
+  void finish() {
+    for (const std::int64_t c : member) inverse_d[c] = 1.0 / d[c];
+  }
+
+  /// The matrix over the unknowns, in compressed rows (for the direct coarsest solve).
+  RowMatrix rows() const {
+    RowMatrix m;
+    Big<int> number(static_cast<std::size_t>(total), -1);
+    for (std::size_t k = 0; k < member.size(); ++k) number[member[k]] = static_cast<int>(k);
+    for (const std::int64_t c : member) {
+      const std::pair<std::int64_t, double> entries[7] = {
+          {c - l, dim == 3 ? cz[c - l] : 0.0}, {c - w, cy[c - w]}, {c - 1, cx[c - 1]}, {c, d[c]},
+          {c + 1, cx[c]},                      {c + w, cy[c]},     {c + l, dim == 3 ? cz[c] : 0.0}};
+      for (const auto& [at, value] : entries)
+        if (value != 0.0 && at >= 0 && at < total && number[at] >= 0) {
+          m.column.push_back(number[at]);
+          m.value.push_back(value);
+        }
+      m.start.push_back(static_cast<int>(m.column.size()));
+    }
+    return m;
+  }
+};
 
 /// LDL' of the coarsest level, in AMD order.
 struct DirectSolve {
@@ -298,104 +187,150 @@ struct DirectSolve {
 
 class Multigrid {
  public:
-  /// Keeps references to the problem's cells and matrix.
-  explicit Multigrid(const GridProblem& problem) {
-    levels_.emplace_back();
-    levels_[0].size = problem.size;
-    levels_[0].cell = &problem.cell;
-    levels_[0].a = &problem.a;
-    while (levels_.back().a->rows() > kCoarsest) {
-      Level next = coarsen(levels_.back());
-      if (next.own_a.rows() * 5 > levels_.back().a->rows() * 4) break;  // it no longer shrinks
-      levels_.push_back(std::move(next));
-      levels_.back().cell = &levels_.back().own_cell;  // the moved-from level's were its own
-      levels_.back().a = &levels_.back().own_a;
+  /// The finest level is the box of the problem's cells (a later peel's may be small), padded.
+  explicit Multigrid(const GridProblem& problem) : unknowns_(problem.a.rows()) {
+    const int dim = problem.size[2] > 1 ? 3 : 2;
+    const std::int64_t nx = problem.size[0], layer = nx * problem.size[1];
+    const auto coordinates = [&](std::int64_t c) {
+      return std::array<int, 3>{static_cast<int>(c % nx), static_cast<int>((c / nx) % problem.size[1]),
+                                static_cast<int>(c / layer)};
+    };
+    std::array<int, 3> lo = problem.size, hi{0, 0, 0};
+    for (const std::int64_t c : problem.cell) {
+      const auto at = coordinates(c);
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], at[a]);
+        hi[a] = std::max(hi[a], at[a] + 1);
+      }
     }
-    levels_.back().interpolation = RowMatrix{};
-    for (Level& l : levels_) l.prepare();
-    direct_ = std::make_unique<DirectSolve>(*levels_.back().a);
+    std::array<int, 3> box{1, 1, 1};
+    for (int a = 0; a < 3; ++a) box[a] = std::max(1, hi[a] - lo[a]);
+    levels_.emplace_back();
+    Level& fine = levels_[0];
+    fine.shape(dim, box);
+    fine.member.resize(static_cast<std::size_t>(unknowns_));
+    for (int i = 0; i < unknowns_; ++i) {
+      const auto at = coordinates(problem.cell[i]);
+      fine.member[i] = fine.padded(at[0] - lo[0], at[1] - lo[1], at[2] - lo[2]);
+    }
+    // The stencil from the matrix: a coupling with the next cell along an axis is that face's.
+    for (int i = 0; i < unknowns_; ++i) {
+      const std::int64_t c = fine.member[i];
+      for (int q = problem.a.start[i]; q < problem.a.start[i + 1]; ++q) {
+        const int j = problem.a.column[q];
+        const std::int64_t delta = problem.cell[j] - problem.cell[i];
+        const double v = problem.a.value[q];
+        if (j == i) fine.d[c] = v;
+        else if (delta == 1) fine.cx[c] = v;
+        else if (delta == nx) fine.cy[c] = v;
+        else if (delta == layer && dim == 3) fine.cz[c] = v;
+      }
+    }
+    fine.finish();
+    while (static_cast<int>(levels_.back().member.size()) > kCoarsest) {
+      Level next = levels_.back().coarsen();
+      if (next.member.size() * 5 > levels_.back().member.size() * 4) break;  // it no longer shrinks
+      levels_.push_back(std::move(next));
+    }
+    levels_.back().parent.clear();
+    direct_ = std::make_unique<DirectSolve>(levels_.back().rows());
+    coarse_b_.resize(levels_.back().member.size());
+    coarse_x_.resize(levels_.back().member.size());
   }
 
   int levels() const { return static_cast<int>(levels_.size()); }
 
-  /// Conjugate gradients on a x = b from x, preconditioned by one V-cycle. Runs to the rounding floor: until the
-  /// residual falls below 1e-16 |b| or stops falling (less than a factor 3 in three iterations). Returns iterations.
-  int solve(const Big<double>& b, Big<double>& x, int max_iterations) {
-    const int n = levels_[0].a->rows();
-    Big<double> r(n), z(n), p(n), q(n);
-    multiply(x, q);
-    for (int i = 0; i < n; ++i) r[i] = b[i] - q[i];
+  /// Conjugate gradients on a x = b from x (both over the problem's unknowns), preconditioned by one V-cycle. Runs
+  /// to the rounding floor: until the residual falls below 1e-16 |b| or stops falling (less than a factor 3 in
+  /// three iterations). Returns the iterations.
+  int solve(const Big<double>& b_in, Big<double>& x_in, int max_iterations) {
+    Level& fine = levels_[0];
+    const std::size_t total = static_cast<std::size_t>(fine.total);
+    Big<double> x(total, 0.0), r(total, 0.0), p(total, 0.0), q(total, 0.0);
+    Big<double>& b = fine.b;  // the V-cycle's input and output are the finest level's b and x
+    Big<double>& z = fine.x;
+    std::fill(b.begin(), b.end(), 0.0);
+    for (int i = 0; i < unknowns_; ++i) {
+      x[fine.member[i]] = x_in[i];
+      b[fine.member[i]] = b_in[i];
+    }
+    const auto dot = [&](const Big<double>& u, const Big<double>& v) {
+      double s = 0.0;
+      for (std::int64_t c = fine.first; c < fine.last; ++c) s += u[c] * v[c];
+      return s;
+    };
+    fine.multiply(x, q);
+    for (std::int64_t c = fine.first; c < fine.last; ++c) r[c] = b[c] - q[c];
     const double b_norm = std::sqrt(dot(b, b));
-    if (b_norm == 0.0) {
-      std::fill(x.begin(), x.end(), 0.0);
-      return 0;
-    }
-    precondition(r, z);
-    p = z;
-    double rz = dot(r, z);
-    std::vector<double> history{std::sqrt(dot(r, r))};
     int it = 0;
-    while (it < max_iterations) {
-      multiply(p, q);
-      const double pq = dot(p, q);
-      if (!(pq > 0.0)) break;
-      const double alpha = rz / pq;
-      for (int i = 0; i < n; ++i) {
-        x[i] += alpha * p[i];
-        r[i] -= alpha * q[i];
+    if (b_norm > 0.0) {
+      b = r;
+      cycle(0);
+      p = z;
+      double rz = dot(r, z);
+      std::vector<double> history{std::sqrt(dot(r, r))};
+      while (it < max_iterations) {
+        fine.multiply(p, q);
+        const double pq = dot(p, q);
+        if (!(pq > 0.0)) break;
+        const double alpha = rz / pq;
+        double norm = 0.0;
+        for (std::int64_t c = fine.first; c < fine.last; ++c) {
+          x[c] += alpha * p[c];
+          r[c] -= alpha * q[c];
+          norm += r[c] * r[c];
+        }
+        ++it;
+        norm = std::sqrt(norm);
+        history.push_back(norm);
+        if (norm <= 1e-16 * b_norm) break;
+        if (it >= 3 && norm > history[history.size() - 4] / 3.0) break;
+        b = r;
+        cycle(0);
+        const double rz_next = dot(r, z);
+        const double beta = rz_next / rz;
+        rz = rz_next;
+        for (std::int64_t c = fine.first; c < fine.last; ++c) p[c] = z[c] + beta * p[c];
       }
-      ++it;
-      const double norm = std::sqrt(dot(r, r));
-      history.push_back(norm);
-      if (norm <= 1e-16 * b_norm) break;
-      if (it >= 3 && norm > history[history.size() - 4] / 3.0) break;
-      precondition(r, z);
-      const double rz_next = dot(r, z);
-      const double beta = rz_next / rz;
-      rz = rz_next;
-      for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+    } else {
+      std::fill(x.begin(), x.end(), 0.0);
     }
+    for (int i = 0; i < unknowns_; ++i) x_in[i] = x[fine.member[i]];
     return it;
   }
 
  private:
-  void multiply(const Big<double>& x, Big<double>& y) const { levels_[0].multiply(x, y); }
+  /// The coarse correction is over-weighted, as in Braess's plain aggregation (piecewise-constant interpolation
+  /// underestimates a smooth error's energy): 1.8 took 27 iterations at 512^2 where 1 took 61. Below 2, so the
+  /// V-cycle stays a positive definite preconditioner.
+  static constexpr double kOverCorrection = 1.8;
 
-  void precondition(const Big<double>& r, Big<double>& z) {
-    levels_[0].b = r;
-    cycle(0);
-    z = levels_[0].x;
-  }
-
-  /// One V-cycle on level l's b from x = 0: forward Gauss-Seidel, the coarse correction, backward Gauss-Seidel.
-  void cycle(std::size_t l) {
-    Level& here = levels_[l];
+  /// One V-cycle on level l's b, into its x: forward Gauss-Seidel from 0, the coarse correction, backward
+  /// Gauss-Seidel.
+  void cycle(std::size_t at) {
+    Level& here = levels_[at];
     std::fill(here.x.begin(), here.x.end(), 0.0);
-    if (l + 1 == levels_.size()) {
-      direct_->solve(here.b, here.x);
+    if (at + 1 == levels_.size()) {
+      for (std::size_t k = 0; k < here.member.size(); ++k) coarse_b_[k] = here.b[here.member[k]];
+      direct_->solve(coarse_b_, coarse_x_);
+      for (std::size_t k = 0; k < here.member.size(); ++k) here.x[here.member[k]] = coarse_x_[k];
       return;
     }
     here.smooth(true);
     here.residual();
-    Level& below = levels_[l + 1];
+    Level& below = levels_[at + 1];
     std::fill(below.b.begin(), below.b.end(), 0.0);
-    for (int i = 0; i < here.rows(); ++i) {
-      const double ri = here.r[i];
-      for (int q = here.weight_start[i]; q < here.weight_start[i + 1]; ++q)
-        below.b[here.weight_column[q]] += here.weight[q] * ri;
-    }
-    cycle(l + 1);
-    for (int i = 0; i < here.rows(); ++i) {
-      double s = 0.0;
-      for (int q = here.weight_start[i]; q < here.weight_start[i + 1]; ++q)
-        s += here.weight[q] * below.x[here.weight_column[q]];
-      here.x[i] += s;
-    }
+    const std::size_t n = here.member.size();
+    for (std::size_t k = 0; k < n; ++k) below.b[here.parent[k]] += here.r[here.member[k]];
+    cycle(at + 1);
+    for (std::size_t k = 0; k < n; ++k) here.x[here.member[k]] += kOverCorrection * below.x[here.parent[k]];
     here.smooth(false);
   }
 
-  std::deque<Level> levels_;  // a deque: levels keep their addresses
+  int unknowns_;
+  std::deque<Level> levels_;
   std::unique_ptr<DirectSolve> direct_;
+  Big<double> coarse_b_, coarse_x_;
 };
 
 }  // namespace
