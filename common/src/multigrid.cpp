@@ -16,6 +16,8 @@ namespace {
 
 /// Levels with at most this many unknowns are solved directly (LDL' in AMD order).
 constexpr int kCoarsest = 2000;
+/// Peels with at most this many unknowns are solved directly.
+constexpr int kDirectPeel = kCoarsest;
 /// A peel keeps the cells with u >= kKeep * its largest u.
 constexpr double kKeep = 1e-8;
 
@@ -351,8 +353,6 @@ bool solveByPeeling(const GridProblem& problem, const Big<double>& b, Big<double
   Big<std::uint8_t> kept(n, 0);
   while (part->a.rows() > 0) {
     if (st.peels == max_peels) return false;
-    Multigrid mg(*part);
-    if (st.peels == 0) st.levels = mg.levels();
     Big<double> x(part->a.rows(), 0.0);
     // Solved for data scaled to a largest value of 1: conjugate gradients square their vectors' entries, which
     // underflow below 1e-154.
@@ -360,7 +360,14 @@ bool solveByPeeling(const GridProblem& problem, const Big<double>& b, Big<double
     if (!(scale > 0.0)) break;
     Big<double> scaled(data->size());
     for (std::size_t i = 0; i < scaled.size(); ++i) scaled[i] = (*data)[i] / scale;
-    st.iterations += mg.solve(scaled, x, 200);
+    if (part->a.rows() <= kDirectPeel) {
+      // A small peel (often a few corners far apart, whose box would be most of the grid): LDL' directly.
+      DirectSolve(part->a).solve(scaled, x);
+    } else {
+      Multigrid mg(*part);
+      if (st.peels == 0) st.levels = mg.levels();
+      st.iterations += mg.solve(scaled, x, 200);
+    }
     for (double& v : x) v *= scale;
     ++st.peels;
     const double largest = *std::max_element(x.begin(), x.end());

@@ -380,7 +380,7 @@ TEST(HarmonicMultigrid, PeelingKeepsUAccurateRelativeToItsOwnSizeBelow1e100) {
   // The serpentine: one multigrid solve is accurate only to about 1e-12 of max u, so alone it would leave most of
   // the corridor trapped (and the field would fall back to the direct solve). Each peel solves the cells left below
   // 1e-8 of its largest u again, with the kept cells as data.
-  const Map m = serpentine(60, 12, 4);
+  const Map m = serpentine(100, 12, 6);  // 7,200 free cells: the first peels are multigrid, the small last ones LDL'
   const HarmonicField mg = fieldOf(m, ObstacleCondition::Dirichlet, HarmonicSolver::Multigrid);
   ASSERT_EQ(mg.lastSolver(), HarmonicSolver::Multigrid) << "it fell back to the direct solve";
   EXPECT_GT(mg.lastPeels(), 10);
