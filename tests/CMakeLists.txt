@@ -29,7 +29,7 @@ set(SWIRL_PAPER_CASES
   case1-swap case2-profiles case2-delta case3-swap-3d case4-triangle-all-cooperative
   case4-triangle-d2-non-cooperative case5-lanes case6-no-circulation case6-circulation
   circle-8 circle-16 circle-32 integrators
-  fig8-unknown-clutter case7-swap-unknown-clutter case8-tight-passage case3d-swap-boxes still-body-pressed)
+  fig8-unknown-clutter case7-swap-unknown-clutter case8-tight-passage case3d-swap-boxes case3d-swap-boxes-unknown still-body-pressed)
 foreach(case IN LISTS SWIRL_PAPER_CASES)
   add_test(NAME paper.${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/paper/check_paper_case.py ${case}

@@ -19,7 +19,7 @@ using detail::Big;
 
 namespace {
 /// Automatic: 3-D maps with at least this many free cells are solved by multigrid.
-constexpr std::int64_t kMultigrid3dFrom = 20'000;
+constexpr std::int64_t kMultigrid3dFrom = 8'000;
 /// Automatic, 2-D: maps with at least this many unknowns whose factor would hold more than kDenseFactor nonzeros per
 /// unknown are solved by multigrid.
 constexpr int kMultigrid2dFrom = 65'536;

@@ -9,6 +9,7 @@ HarmonicPlanner::HarmonicPlanner(const AgentParams& params, const Vec3& workspac
     : params_(params),
       field_(GridSpec::over(workspace_min, workspace_max, params.purpose.cell, dimension), params.goal,
              params.purpose.neumann ? ObstacleCondition::Neumann : ObstacleCondition::Dirichlet) {
+  field_.setSolver(params.purpose.solver);
   if (params.purpose.known_map) field_.markObstacles(known_obstacles, params.radius);
   field_.solve();
 }

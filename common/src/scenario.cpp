@@ -195,7 +195,7 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
     if (crf["kt"]) a.crf.kt = r.nonNegative(crf["kt"], f("crf.kt"));
   }
   if (const YAML::Node prf = node["prf"]) {
-    r.requireMap(prf, f("prf"), {"kind", "kg", "max_speed", "velocity", "cell", "map", "boundary"});
+    r.requireMap(prf, f("prf"), {"kind", "kg", "max_speed", "velocity", "cell", "map", "boundary", "solver"});
     if (prf["kind"]) {
       const std::string k = r.word(prf["kind"], f("prf.kind"), {"attractor", "constant", "harmonic"});
       a.purpose.kind = k == "attractor" ? PurposeKind::Attractor
@@ -206,6 +206,12 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
     if (prf["map"]) a.purpose.known_map = r.word(prf["map"], f("prf.map"), {"unknown", "known"}) == "known";
     if (prf["boundary"])
       a.purpose.neumann = r.word(prf["boundary"], f("prf.boundary"), {"dirichlet", "neumann"}) == "neumann";
+    if (prf["solver"]) {
+      const std::string k = r.word(prf["solver"], f("prf.solver"), {"auto", "direct", "multigrid"});
+      a.purpose.solver = k == "direct"      ? HarmonicSolver::Direct
+                         : k == "multigrid" ? HarmonicSolver::Multigrid
+                                            : HarmonicSolver::Automatic;
+    }
     if (prf["kg"]) a.purpose.kg = r.positive(prf["kg"], f("prf.kg"));
     if (prf["max_speed"]) a.purpose.max_speed = r.limit(prf["max_speed"], f("prf.max_speed"));
     if (prf["velocity"]) a.purpose.velocity = r.vec(prf["velocity"], f("prf.velocity"));

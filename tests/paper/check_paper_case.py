@@ -270,6 +270,17 @@ def case3d(args, work):
     return {"time": s["time"], "min_separation": s["min_separation"], "min_obstacle_clearance": s["min_obstacle_clearance"]}
 
 
+def case3d_unknown(args, work):
+    s = simulate(args, os.path.join(args.scenarios, "case3d-swap-boxes-unknown.yaml"), work)
+    all_arrived_without_contact(s)
+    no_obstacle_contact(s)
+    check(s["dimension"] == 3, "the run is 3-D")
+    replans = {a["id"]: a["replans"] for a in s["agents"]}
+    check(all(r >= 1 for r in replans.values()), f"each built its field from its own sensing: re-plans {replans}")
+    return {"time": s["time"], "replans": replans, "min_separation": s["min_separation"],
+            "min_obstacle_clearance": s["min_obstacle_clearance"]}
+
+
 def still_body_pressed(args, work):
     """The soak's finding (docs/reliability.md): agent 109 holds still and does not react, and agent 117, whose
     saturated PRF outweighs its CRF at contact, used to press 0.85 m into it. No cooperative agent may press
@@ -293,6 +304,7 @@ CASES = {
     "case7-swap-unknown-clutter": case7,
     "case8-tight-passage": case8,
     "case3d-swap-boxes": case3d,
+    "case3d-swap-boxes-unknown": case3d_unknown,
     "case1-swap": case1,
     "case2-profiles": case2_profiles,
     "case2-delta": case2_delta,

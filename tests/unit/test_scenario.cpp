@@ -137,6 +137,17 @@ TEST(Scenario, MoreBadInputs) {
             "agents[1].start");
   EXPECT_EQ(errorOf(replace(kGood, "  delta: 1.5", "  delta: .nan")).field(), "agent_defaults.delta");
   EXPECT_EQ(errorOf("agents: [").field(), "(file)");
+  const ScenarioError solver =
+      errorOf(replace(kGood, "  delta: 1.5", "  delta: 1.5\n  prf: {kind: harmonic, solver: fastest}"));
+  EXPECT_EQ(solver.field(), "agent_defaults.prf.solver");
+  EXPECT_EQ(solver.value(), "'fastest'");
+}
+
+TEST(Scenario, TheHarmonicSolverIsChosenPerAgent) {
+  const Scenario s = parseScenario(
+      replace(kGood, "  delta: 1.5", "  delta: 1.5\n  prf: {kind: harmonic, solver: multigrid}"), "good.yaml");
+  EXPECT_EQ(s.agents[0].purpose.solver, HarmonicSolver::Multigrid);
+  EXPECT_EQ(parseScenario(kGood, "good.yaml").agents[0].purpose.solver, HarmonicSolver::Automatic);
 }
 
 TEST(Scenario, CoarseStepIsWarnedAbout) {

@@ -4,6 +4,7 @@
 // Units: lengths in metres, velocities in metres per second. Frame: world.
 
 #include "swirl/geometry.hpp"
+#include "swirl/harmonic.hpp"
 
 namespace swirl {
 
@@ -76,6 +77,7 @@ struct PurposeParams {
   double cell = 0.25;                  ///< grid cell [m]
   bool known_map = false;              ///< true: the obstacles are given up front; false: Gamma'_i grows by sensing
   bool neumann = false;                ///< obstacles as dV/dn = 0 (eq. 29) instead of V = 1
+  HarmonicSolver solver = HarmonicSolver::Automatic;  ///< how eq. 13 is solved (docs/performance.md)
 };
 
 /// ug for the Attractor and Constant kinds: Kg (C - x), saturated, or the constant velocity.
