@@ -303,12 +303,15 @@ class Multigrid {
 
  private:
   /// The coarse correction is over-weighted, as in Braess's plain aggregation (piecewise-constant interpolation
-  /// underestimates a smooth error's energy): 1.8 took 27 iterations at 512^2 where 1 took 61. Below 2, so the
+  /// underestimates a smooth error's energy): at 512^2 with one sweep each way, 1.8 took 27 iterations where 1 took 61. Below 2, so the
   /// V-cycle stays a positive definite preconditioner.
   static constexpr double kOverCorrection = 1.8;
+  /// Red-black sweeps before and after the coarse correction: with two, 20 iterations at 512^2 (31 with one), and
+  /// 16 to 18 in 3-D (28 to 31); about a fifth less time.
+  static constexpr int kSweeps = 2;
 
-  /// One V-cycle on level l's b, into its x: forward Gauss-Seidel from 0, the coarse correction, backward
-  /// Gauss-Seidel.
+  /// One V-cycle on level l's b, into its x: forward Gauss-Seidel sweeps from 0, the coarse correction, backward
+  /// sweeps.
   void cycle(std::size_t at) {
     Level& here = levels_[at];
     std::fill(here.x.begin(), here.x.end(), 0.0);
@@ -318,7 +321,7 @@ class Multigrid {
       for (std::size_t k = 0; k < here.member.size(); ++k) here.x[here.member[k]] = coarse_x_[k];
       return;
     }
-    here.smooth(true);
+    for (int k = 0; k < kSweeps; ++k) here.smooth(true);
     here.residual();
     Level& below = levels_[at + 1];
     std::fill(below.b.begin(), below.b.end(), 0.0);
@@ -326,7 +329,7 @@ class Multigrid {
     for (std::size_t k = 0; k < n; ++k) below.b[here.parent[k]] += here.r[here.member[k]];
     cycle(at + 1);
     for (std::size_t k = 0; k < n; ++k) here.x[here.member[k]] += kOverCorrection * below.x[here.parent[k]];
-    here.smooth(false);
+    for (int k = 0; k < kSweeps; ++k) here.smooth(false);
   }
 
   int unknowns_;
