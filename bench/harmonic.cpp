@@ -300,8 +300,8 @@ void multigridTable(bool full) {
     const Result mg = median(swirl::HarmonicSolver::Multigrid, &mg_resolve);
     const std::string grid = (c.nz == 1 ? std::to_string(c.n) + "^2" : std::to_string(c.n) + "^3") +
                              (c.map == 1 ? ", no walls" : c.map == 2 ? ", maze" : "");
-    std::printf("| %s | %zu | %.3f s%s | %d | %.0f ms | %s (%ld trapped) | %.2g |", grid.c_str(), wall.size(), mg.seconds,
-                mg.used == swirl::HarmonicSolver::Multigrid ? "" : " (fell back to the direct solve)", mg.peels,
+    std::printf("| %s | %zu | %.3f s%s | %d | %.0f ms | %s (%ld trapped) | %.2g |", grid.c_str(), wall.size(),
+                mg.seconds, mg.used == swirl::HarmonicSolver::Multigrid ? "" : " (fell back to the direct solve)", mg.peels,
                 mg_resolve * 1e3, mg.trapped ? "fails" : "passes", mg.trapped, mg.smallest);
     if (c.direct) {
       const Result d = median(swirl::HarmonicSolver::Direct, &ignored);
@@ -341,7 +341,8 @@ int main(int argc, char** argv) {
     Result l{};
     for (int rep = 0; rep < 5; ++rep) {
       double rs;
-      l = harmonic(wall, c.n, c.nz, swirl::HarmonicSolver::Direct, &rs, &bytes);  // the same map each time, so the same traps
+      // The same map each time, so the same traps.
+      l = harmonic(wall, c.n, c.nz, swirl::HarmonicSolver::Direct, &rs, &bytes);
       fulls.push_back(l.seconds);
       resolves.push_back(rs);
     }

@@ -303,8 +303,8 @@ class Multigrid {
 
  private:
   /// The coarse correction is over-weighted, as in Braess's plain aggregation (piecewise-constant interpolation
-  /// underestimates a smooth error's energy): at 512^2 with one sweep each way, 1.8 took 27 iterations where 1 took 61. Below 2, so the
-  /// V-cycle stays a positive definite preconditioner.
+  /// underestimates a smooth error's energy): at 512^2 with one sweep each way, 1.8 took 27 iterations where 1
+  /// took 61. Below 2, so the V-cycle stays a positive definite preconditioner.
   static constexpr double kOverCorrection = 1.8;
   /// Red-black sweeps before and after the coarse correction: with two, 20 iterations at 512^2 (31 with one), and
   /// 16 to 18 in 3-D (28 to 31); about a fifth less time.
