@@ -269,8 +269,9 @@ void firstTouch() {
 void multigridTable(bool full) {
   std::printf("\nMultigrid-preconditioned CG with peeling (HarmonicSolver::Multigrid), medians of 3 fields:\n"
               "| grid | cells | multigrid full solve | peels | re-solve after 5 new cells | no-trap | smallest u | "
-              "direct full solve | direct / multigrid | Automatic chooses | Automatic's full solve |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "direct full solve | direct / multigrid | Automatic chooses | Automatic's full solve | "
+              "SOR, relative 1e-6 (3-D) | its no-trap | SOR / multigrid |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Case {
     int n, nz, map;  ///< map: 0 rooms with doors, 1 no walls, 2 maze
     bool run, direct;
@@ -307,9 +308,16 @@ void multigridTable(bool full) {
       const Result d = median(swirl::HarmonicSolver::Direct, &ignored);
       std::printf(" %.3f s | %.2f |", d.seconds, d.seconds / mg.seconds);
       const Result a = median(swirl::HarmonicSolver::Automatic, &ignored);
-      std::printf(" %s | %.3f s |\n", a.used == swirl::HarmonicSolver::Multigrid ? "multigrid" : "direct", a.seconds);
+      std::printf(" %s | %.3f s |", a.used == swirl::HarmonicSolver::Multigrid ? "multigrid" : "direct", a.seconds);
     } else {
-      std::printf(" (not run: the factor's work grows as N^2 in 3-D) | | multigrid (3-D) | |\n");
+      std::printf(" (not run: the factor's work grows as N^2 in 3-D) | | multigrid (3-D) | |");
+    }
+    if (c.nz > 1) {  // in 2-D that SOR does not reach the no-trap quality (the first table)
+      const Result sor_run = sor(wall, c.n, c.nz, 1e-6, true);
+      std::printf(" %.3f s | %s (%ld trapped) | %.1f |\n", sor_run.seconds, sor_run.trapped ? "fails" : "passes",
+                  sor_run.trapped, sor_run.seconds / mg.seconds);
+    } else {
+      std::printf(" | | |\n");
     }
     std::fflush(stdout);
   }

@@ -32,7 +32,7 @@ struct PeelingStats {
 };
 
 /// Solves a u = b (b >= 0, so u >= 0) to accuracy relative to each u_i's own size, not only to max u:
-///  1. multigrid-preconditioned CG to the rounding floor, accurate to about 1e-12 of max u;
+///  1. multigrid-preconditioned CG to the rounding floor, an accuracy absolute, not relative to u_i;
 ///  2. the cells with u_i >= 1e-8 max u are kept (in the bench, relative errors stayed below 1e-9);
 ///  3. the others are solved again with the kept values as Dirichlet data (the restriction of the exact solution
 ///     solves that smaller problem, and b >= 0 makes its error relative to the data's);
