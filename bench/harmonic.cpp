@@ -312,12 +312,12 @@ void multigridTable(bool full) {
     } else {
       std::printf(" (not run: the factor's work grows as N^2 in 3-D) | | multigrid (3-D) | |");
     }
-    if (c.nz > 1) {  // in 2-D that SOR does not reach the no-trap quality (the first table)
+    if (c.nz > 1 && wall.size() <= 262144) {  // in 2-D it does not reach the no-trap quality (the first table)
       const Result sor_run = sor(wall, c.n, c.nz, 1e-6, true);
       std::printf(" %.3f s | %s (%ld trapped) | %.1f |\n", sor_run.seconds, sor_run.trapped ? "fails" : "passes",
                   sor_run.trapped, sor_run.seconds / mg.seconds);
     } else {
-      std::printf(" | | |\n");
+      std::printf(c.nz > 1 ? " (not run: 74 s at 64^3) | | |\n" : " | | |\n");
     }
     std::fflush(stdout);
   }
