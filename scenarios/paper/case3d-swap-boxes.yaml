@@ -1,5 +1,5 @@
 # 3-D: three robots exchange places around box obstacles, each with its own harmonic purpose field built from
-# the known map (a 3-D re-solve costs about half a second, see docs/performance.md); circulation about +z.
+# the known map; circulation about +z. case3d-swap-boxes-unknown.yaml is the same scene in unknown space.
 name: case3d-swap-boxes
 dimension: 3
 workspace: {min: [-6, -6, -6], max: [6, 6, 6]}
