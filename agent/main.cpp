@@ -318,7 +318,9 @@ class AgentHost {
       if (in.id != a.params.id) continue;
       // The EHPC: what the ring sees joins the map first, and a discovery re-plans (Q_i = 1).
       if (a.planner && a.planner->observe(in.position, in.sensing))
-        say(a, "re-planned (" + std::to_string(a.planner->replans()) + ") at step " + std::to_string(in.step));
+        say(a, "re-planned (" + std::to_string(a.planner->replans()) + ", " +
+                   (a.planner->field().lastSolver() == swirl::HarmonicSolver::Multigrid ? "multigrid" : "direct") +
+                   ") at step " + std::to_string(in.step));
       swirl::Command c = swirl::computeCommand(a.params, in.position, in.sensing, a.planner.get());
       if (a.planner) c.replans = a.planner->replans();
       if (fault_ == Fault::Hung && a.answers >= 20) continue;  // the injected hang: after 20 answers, no more

@@ -35,6 +35,27 @@ struct Level {
   Big<std::int64_t> member;  ///< the unknowns' padded cells, ascending
   Big<std::int64_t> parent;  ///< each unknown's aggregate: a padded cell of the next level
   Big<double> d, inverse_d, cx, cy, cz, x, b, r;
+  /// Few unknowns in a large box (a later peel's far cells, spread over the grid): the stencils then run over the
+  /// unknowns, split by colour, instead of over every cell.
+  bool sparse = false;
+  Big<std::int64_t> red, black;
+
+  /// f(c) for every cell the stencils cover: the unknowns if sparse, else the whole range.
+  template <class F>
+  void forEach(F&& f) const {
+    if (sparse) {
+      for (const std::int64_t c : member) f(c);
+    } else {
+      for (std::int64_t c = first; c < last; ++c) f(c);
+    }
+  }
+  void zero(Big<double>& v) const {
+    if (sparse) {
+      for (const std::int64_t c : member) v[c] = 0.0;
+    } else {
+      std::fill(v.begin(), v.end(), 0.0);
+    }
+  }
 
   void shape(int dimension, const std::array<int, 3>& s) {
     dim = dimension;
@@ -51,17 +72,27 @@ struct Level {
   /// out = a in, over every cell (0 off the unknowns).
   void multiply(const Big<double>& in, Big<double>& out) const {
     const double* const v = in.data();
-    for (std::int64_t c = first; c < last; ++c) {
+    forEach([&](std::int64_t c) {
       double s = d[c] * v[c] + cx[c] * v[c + 1] + cx[c - 1] * v[c - 1] + cy[c] * v[c + w] + cy[c - w] * v[c - w];
       if (dim == 3) s += cz[c] * v[c + l] + cz[c - l] * v[c - l];
       out[c] = s;
-    }
+    });
   }
 
   /// Red-black Gauss-Seidel on a x = b: red cells then black ones (forward), or black then red (backward); the
   /// pair is a symmetric smoother. A colour's cells depend only on the other colour's, so a sweep has no chain of
   /// dependent updates. Off the unknowns inverse_d is 0, so x stays 0 there.
   void smooth(bool forward) {
+    const auto update = [&](std::int64_t c) {
+      double s = b[c] - cx[c] * x[c + 1] - cx[c - 1] * x[c - 1] - cy[c] * x[c + w] - cy[c - w] * x[c - w];
+      if (dim == 3) s -= cz[c] * x[c + l] + cz[c - l] * x[c - l];
+      x[c] = s * inverse_d[c];
+    };
+    if (sparse) {
+      for (const std::int64_t c : forward ? red : black) update(c);
+      for (const std::int64_t c : forward ? black : red) update(c);
+      return;
+    }
     const int layers = dim == 3 ? size[2] : 1;
     for (int pass = 0; pass < 2; ++pass) {
       const int colour = forward ? pass : 1 - pass;
@@ -69,18 +100,14 @@ struct Level {
         for (int py = 1; py <= size[1]; ++py) {
           const std::int64_t row = (dim == 3 ? pz * l : 0) + py * w;
           const int z = dim == 3 ? pz : 0;
-          for (std::int64_t c = row + 1 + (((1 + py + z) ^ colour) & 1); c <= row + size[0]; c += 2) {
-            double s = b[c] - cx[c] * x[c + 1] - cx[c - 1] * x[c - 1] - cy[c] * x[c + w] - cy[c - w] * x[c - w];
-            if (dim == 3) s -= cz[c] * x[c + l] + cz[c - l] * x[c - l];
-            x[c] = s * inverse_d[c];
-          }
+          for (std::int64_t c = row + 1 + (((1 + py + z) ^ colour) & 1); c <= row + size[0]; c += 2) update(c);
         }
     }
   }
 
   void residual() {
     multiply(x, r);
-    for (std::int64_t c = first; c < last; ++c) r[c] = b[c] - r[c];
+    forEach([&](std::int64_t c) { r[c] = b[c] - r[c]; });
   }
 
   /// The aggregated level below this one (sets `parent`).
@@ -127,6 +154,12 @@ struct Level {
 
   void finish() {
     for (const std::int64_t c : member) inverse_d[c] = 1.0 / d[c];
+    sparse = static_cast<std::int64_t>(member.size()) * 4 < last - first;
+    if (sparse)
+      for (const std::int64_t c : member) {
+        const std::int64_t colour = (c % w + (c % l) / w + (dim == 3 ? c / l : 0)) & 1;  // padded coordinates
+        (colour == 0 ? red : black).push_back(c);
+      }
   }
 
   /// The matrix over the unknowns, in compressed rows (for the direct coarsest solve).
@@ -258,11 +291,11 @@ class Multigrid {
     }
     const auto dot = [&](const Big<double>& u, const Big<double>& v) {
       double s = 0.0;
-      for (std::int64_t c = fine.first; c < fine.last; ++c) s += u[c] * v[c];
+      fine.forEach([&](std::int64_t c) { s += u[c] * v[c]; });
       return s;
     };
     fine.multiply(x, q);
-    for (std::int64_t c = fine.first; c < fine.last; ++c) r[c] = b[c] - q[c];
+    fine.forEach([&](std::int64_t c) { r[c] = b[c] - q[c]; });
     const double b_norm = std::sqrt(dot(b, b));
     int it = 0;
     if (b_norm > 0.0) {
@@ -277,11 +310,11 @@ class Multigrid {
         if (!(pq > 0.0)) break;
         const double alpha = rz / pq;
         double norm = 0.0;
-        for (std::int64_t c = fine.first; c < fine.last; ++c) {
+        fine.forEach([&](std::int64_t c) {
           x[c] += alpha * p[c];
           r[c] -= alpha * q[c];
           norm += r[c] * r[c];
-        }
+        });
         ++it;
         norm = std::sqrt(norm);
         history.push_back(norm);
@@ -292,7 +325,7 @@ class Multigrid {
         const double rz_next = dot(r, z);
         const double beta = rz_next / rz;
         rz = rz_next;
-        for (std::int64_t c = fine.first; c < fine.last; ++c) p[c] = z[c] + beta * p[c];
+        fine.forEach([&](std::int64_t c) { p[c] = z[c] + beta * p[c]; });
       }
     } else {
       std::fill(x.begin(), x.end(), 0.0);
@@ -314,7 +347,7 @@ class Multigrid {
   /// sweeps.
   void cycle(std::size_t at) {
     Level& here = levels_[at];
-    std::fill(here.x.begin(), here.x.end(), 0.0);
+    here.zero(here.x);
     if (at + 1 == levels_.size()) {
       for (std::size_t k = 0; k < here.member.size(); ++k) coarse_b_[k] = here.b[here.member[k]];
       direct_->solve(coarse_b_, coarse_x_);
@@ -324,7 +357,7 @@ class Multigrid {
     for (int k = 0; k < kSweeps; ++k) here.smooth(true);
     here.residual();
     Level& below = levels_[at + 1];
-    std::fill(below.b.begin(), below.b.end(), 0.0);
+    below.zero(below.b);
     const std::size_t n = here.member.size();
     for (std::size_t k = 0; k < n; ++k) below.b[here.parent[k]] += here.r[here.member[k]];
     cycle(at + 1);
