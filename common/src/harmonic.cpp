@@ -27,6 +27,34 @@ constexpr std::int64_t kDenseFactor = 25;
 /// Multigrid gives up after this many peels; Automatic leaves it after a field that needed more than kPeelsWorthIt.
 constexpr int kMaxPeels = 64;
 constexpr int kPeelsWorthIt = 4;
+
+/// visit(m) for the 2 * dim faces of cell k, in ascending order (-z, -y, -x, +x, +y, +z): m is the cell across the
+/// face, or -1 where the face is on the grid's outer boundary.
+template <class Visit>
+void forEachFace(const GridSpec& g, std::int64_t k, Visit&& visit) {
+  const int dim = g.dimension();
+  const std::int64_t step[3] = {1, g.nx, static_cast<std::int64_t>(g.nx) * g.ny};
+  const int size[3] = {g.nx, g.ny, g.nz};
+  const int at[3] = {static_cast<int>(k % g.nx), static_cast<int>((k / g.nx) % g.ny), static_cast<int>(k / step[2])};
+  for (int a = dim - 1; a >= 0; --a) visit(at[a] > 0 ? k - step[a] : std::int64_t{-1});
+  for (int a = 0; a < dim; ++a) visit(at[a] + 1 < size[a] ? k + step[a] : std::int64_t{-1});
+}
+
+/// number[c] = 0 for the free cells a path of free cells joins to the goal (the goal excepted), else -1.
+void markJoinedToTheGoal(const GridSpec& g, const std::vector<std::uint8_t>& obstacle, std::int64_t goal,
+                         Big<int>& number) {
+  number.assign(static_cast<std::size_t>(g.cells()), -1);
+  Big<std::int64_t> queue{goal};
+  number[goal] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head)
+    forEachFace(g, queue[head], [&](std::int64_t m) {
+      if (m >= 0 && !obstacle[m] && number[m] < 0) {
+        number[m] = 0;
+        queue.push_back(m);
+      }
+    });
+  number[goal] = -1;
+}
 }  // namespace
 
 
@@ -339,33 +367,9 @@ int HarmonicField::markObstacles(const std::vector<Obstacle>& obstacles, double 
 bool HarmonicField::solveByMultigrid() {
   const std::int64_t n = grid_.cells();
   const int dim = grid_.dimension();
-  const std::int64_t step[3] = {1, grid_.nx, static_cast<std::int64_t>(grid_.nx) * grid_.ny};
-  const int size[3] = {grid_.nx, grid_.ny, grid_.nz};
-  // visit(m) for each face neighbour m of cell k inside the grid, in ascending order; outside(), once per face on
-  // the outer boundary.
-  const auto neighboursOf = [&](std::int64_t k, auto&& visit, auto&& outside) {
-    const int at[3] = {static_cast<int>(k % size[0]), static_cast<int>((k / size[0]) % size[1]),
-                       static_cast<int>(k / step[2])};
-    for (int a = dim - 1; a >= 0; --a) {
-      if (at[a] > 0) visit(k - step[a]); else outside();
-    }
-    for (int a = 0; a < dim; ++a) {
-      if (at[a] + 1 < size[a]) visit(k + step[a]); else outside();
-    }
-  };
-  const auto none = [] {};
   // The unknowns: the free cells joined to the goal, the goal excepted, in ascending cell order.
-  Big<int> number(static_cast<std::size_t>(n), -1);
-  Big<std::int64_t> queue{goal_cell_};
-  number[goal_cell_] = 0;
-  for (std::size_t head = 0; head < queue.size(); ++head)
-    neighboursOf(queue[head], [&](std::int64_t m) {
-      if (!obstacle_[m] && number[m] < 0) {
-        number[m] = 0;
-        queue.push_back(m);
-      }
-    }, none);
-  number[goal_cell_] = -1;
+  Big<int> number;
+  markJoinedToTheGoal(grid_, obstacle_, goal_cell_, number);
   detail::GridProblem problem;
   problem.size = {grid_.nx, grid_.ny, grid_.nz};
   for (std::int64_t k = 0; k < n; ++k)
@@ -388,7 +392,8 @@ bool HarmonicField::solveByMultigrid() {
       placed = true;
     };
     std::size_t at_diagonal = 0;
-    neighboursOf(k, [&](std::int64_t m) {
+    forEachFace(grid_, k, [&](std::int64_t m) {
+      if (m < 0) return;  // the outer boundary: u = 0 (Dirichlet always)
       if (!placed && m > k) {
         at_diagonal = a.column.size();
         place();
@@ -401,7 +406,7 @@ bool HarmonicField::solveByMultigrid() {
       } else if (condition_ == ObstacleCondition::Neumann) {
         diagonal -= 1.0;  // a face on a known obstacle reflects
       }
-    }, none);
+    });
     if (!placed) {
       at_diagonal = a.column.size();
       place();
@@ -421,7 +426,7 @@ bool HarmonicField::solveByMultigrid() {
   for (int i = 0; i < unknowns; ++i) {
     const double here = x[i];
     bool up = false;
-    neighboursOf(problem.cell[i], [&](std::int64_t m) { up = up || u_[m] > here; }, none);
+    forEachFace(grid_, problem.cell[i], [&](std::int64_t m) { up = up || (m >= 0 && u_[m] > here); });
     if (!(here > 0.0) || !up) return false;
   }
   return true;
@@ -453,22 +458,7 @@ void HarmonicField::solve() {
       multigridSolve())
     return;
   last_solver_ = HarmonicSolver::Direct;
-  const std::int64_t n = grid_.cells();
   const int dim = grid_.dimension();
-  const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
-  const std::int64_t layer = static_cast<std::int64_t>(nx) * ny;
-  // visit(m, inside) for the 2 * dim face neighbours of cell k; m = -1 outside the grid.
-  const auto neighboursOf = [&](std::int64_t k, auto&& visit) {
-    const int ix = static_cast<int>(k % nx), iy = static_cast<int>((k / nx) % ny), iz = static_cast<int>(k / layer);
-    if (ix > 0) visit(k - 1, true); else visit(-1, false);
-    if (ix < nx - 1) visit(k + 1, true); else visit(-1, false);
-    if (iy > 0) visit(k - nx, true); else visit(-1, false);
-    if (iy < ny - 1) visit(k + nx, true); else visit(-1, false);
-    if (dim == 3) {
-      if (iz > 0) visit(k - layer, true); else visit(-1, false);
-      if (iz < nz - 1) visit(k + layer, true); else visit(-1, false);
-    }
-  };
 
   // The unknowns are the free cells a path joined to the goal at the last analysis, numbered in elimination order.
   // A discovery pins the unknowns it turns into obstacles: each stays in the pattern as a decoupled row (u = 0) with
@@ -488,19 +478,9 @@ void HarmonicField::solve() {
   discovered_.clear();
   s.pinned_count += static_cast<int>(newly_pinned.size());
   if (!s.analysed || static_cast<std::int64_t>(s.pinned_count) * 10 > s.unknowns) {
-    // The free cells joined to the goal (a breadth-first search); they are the unknowns, the goal excepted.
-    s.number.assign(static_cast<std::size_t>(n), -1);
-    std::vector<std::int64_t> queue{goal_cell_};
-    s.number[goal_cell_] = 0;
-    for (std::size_t head = 0; head < queue.size(); ++head)
-      neighboursOf(queue[head], [&](std::int64_t m, bool inside) {
-        if (inside && !obstacle_[m] && s.number[m] < 0) {
-          s.number[m] = 0;
-          queue.push_back(m);
-        }
-      });
-    s.number[goal_cell_] = -1;
-    s.cell_of = SliceDissection(s.number, nx, ny, nz).order();
+    // The free cells joined to the goal are the unknowns, the goal excepted.
+    markJoinedToTheGoal(grid_, obstacle_, goal_cell_, s.number);
+    s.cell_of = SliceDissection(s.number, grid_.nx, grid_.ny, grid_.nz).order();
     s.unknowns = static_cast<int>(s.cell_of.size());
     for (int i = 0; i < s.unknowns; ++i) s.number[s.cell_of[i]] = i;
     s.pinned.assign(static_cast<std::size_t>(s.unknowns), 0);
@@ -514,8 +494,8 @@ void HarmonicField::solve() {
     for (int i = 0; i < s.unknowns; ++i) {
       std::array<int, 6> coupled;
       int couplings = 0;
-      neighboursOf(s.cell_of[i], [&](std::int64_t m, bool inside) {
-        if (inside && s.number[m] >= 0) coupled[couplings++] = s.number[m];
+      forEachFace(grid_, s.cell_of[i], [&](std::int64_t m) {
+        if (m >= 0 && s.number[m] >= 0) coupled[couplings++] = s.number[m];
       });
       for (int c = 1; c < couplings; ++c)  // ascending (insertion sort of at most six)
         for (int e = c; e > 0 && coupled[e - 1] > coupled[e]; --e) std::swap(coupled[e - 1], coupled[e]);
@@ -540,7 +520,7 @@ void HarmonicField::solve() {
     if (s.pinned[i]) return 1.0;
     double diagonal = 2.0 * dim;
     if (condition_ == ObstacleCondition::Neumann)
-      neighboursOf(s.cell_of[i], [&](std::int64_t m, bool inside) { diagonal -= inside && obstacle_[m] ? 1.0 : 0.0; });
+      forEachFace(grid_, s.cell_of[i], [&](std::int64_t m) { diagonal -= m >= 0 && obstacle_[m] ? 1.0 : 0.0; });
     return diagonal;
   };
   const auto valuesOf = [&](int i, double diagonal, const Big<int>& start, const Big<int>& row, Big<double>& value) {
@@ -569,8 +549,8 @@ void HarmonicField::solve() {
   }
   Big<double> x(static_cast<std::size_t>(unknowns), 0.0);
   std::vector<int> support;
-  neighboursOf(goal_cell_, [&](std::int64_t m, bool inside) {  // u = 1 at the goal, moved to the right-hand side
-    if (inside && s.number[m] >= 0 && !s.pinned[s.number[m]]) {
+  forEachFace(grid_, goal_cell_, [&](std::int64_t m) {  // u = 1 at the goal, moved to the right-hand side
+    if (m >= 0 && s.number[m] >= 0 && !s.pinned[s.number[m]]) {
       x[s.number[m]] += 1.0;
       support.push_back(s.number[m]);
     }

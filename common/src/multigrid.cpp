@@ -273,8 +273,6 @@ class Multigrid {
     coarse_x_.resize(levels_.back().member.size());
   }
 
-  int levels() const { return static_cast<int>(levels_.size()); }
-
   /// Conjugate gradients on a x = b from x (both over the problem's unknowns), preconditioned by one V-cycle. Runs
   /// to the rounding floor: until the residual falls below 1e-16 |b| or stops falling (less than a factor 3 in
   /// three iterations). Returns the iterations.
@@ -400,9 +398,7 @@ bool solveByPeeling(const GridProblem& problem, const Big<double>& b, Big<double
       // A small peel (often a few corners far apart, whose box would be most of the grid): LDL' directly.
       DirectSolve(part->a).solve(scaled, x);
     } else {
-      Multigrid mg(*part);
-      if (st.peels == 0) st.levels = mg.levels();
-      st.iterations += mg.solve(scaled, x, 200);
+      Multigrid(*part).solve(scaled, x, 200);
     }
     for (double& v : x) v *= scale;
     ++st.peels;

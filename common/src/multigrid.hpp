@@ -26,9 +26,7 @@ struct GridProblem {
 };
 
 struct PeelingStats {
-  int peels = 0;       ///< solves, each over the cells the ones before left below their threshold
-  int iterations = 0;  ///< conjugate-gradient iterations over all peels
-  int levels = 0;      ///< multigrid levels of the first peel
+  int peels = 0;  ///< solves, each over the cells the ones before left below their threshold
 };
 
 /// Solves a u = b (b >= 0, so u >= 0) to accuracy relative to each u_i's own size, not only to max u:
