@@ -21,7 +21,6 @@ constexpr int kDirectPeel = kCoarsest;
 /// A peel keeps the cells with u >= kKeep * its largest u.
 constexpr double kKeep = 1e-8;
 
-
 /// One level on its grid (or a box of it), padded by a layer of cells that are never unknowns, so a stencil needs
 /// no edge tests. The matrix is a 5-point (7-point) stencil with per-face couplings: d[c] on the diagonal, and
 /// cx[c], cy[c], cz[c] the couplings of cell c with c + 1, c + w, c + l (0 unless both are unknowns). Off the

@@ -1,6 +1,7 @@
 #pragma once
-// The harmonic field's iterative solver for open maps: conjugate gradients preconditioned by a Galerkin geometric
-// multigrid V-cycle, with "peeling" for accuracy relative to u's own size. Internal to swirl_core (harmonic.cpp).
+// The harmonic field's iterative solver for open and 3-D maps: conjugate gradients preconditioned by an aggregation
+// multigrid V-cycle on the grid, with "peeling" for accuracy relative to u's own size. Internal to swirl_core
+// (harmonic.cpp); docs/design.md explains the choices.
 
 #include <array>
 #include <cstdint>

@@ -12,7 +12,7 @@
 // tenth of the unknowns are pinned and the pattern is analysed afresh.
 //
 // Where the factor would be dense (open space, and 3-D, where its work grows as N^2), large maps are solved by
-// conjugate gradients preconditioned by a geometric multigrid V-cycle, whose linear cost comes with accuracy only
+// conjugate gradients preconditioned by an aggregation multigrid V-cycle, whose linear cost comes with accuracy only
 // relative to max u. Peeling restores relative accuracy: the cells below 1e-8 of the largest u are solved again
 // with the others as Dirichlet data, eight orders of magnitude a peel. A multigrid field with a trap (a cell with
 // no higher neighbour) is not used: the direct solve replaces it. docs/performance.md has the numbers.
