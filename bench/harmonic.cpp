@@ -84,11 +84,18 @@ std::vector<std::uint8_t> mazeMap(int n, int m) {
 }
 
 struct Result {
-  double seconds;
+  double seconds;  ///< the solve and a read of the whole field
   long trapped;
   double smallest;
   swirl::HarmonicSolver used = swirl::HarmonicSolver::Direct;
   int peels = 0;
+  double to_direction = 0.0;  ///< the solve and one direction(), what an agent waits for
+};
+
+/// The times of a re-solve after a small discovery.
+struct ReSolve {
+  double to_direction = 0.0;  ///< the re-solve and the direction beside the discovery, what its agent waits for
+  double whole = 0.0;         ///< the re-solve and a read of the whole field
 };
 
 long countTraps(const std::vector<double>& u, const std::vector<std::uint8_t>& wall, int n, int nz, std::size_t goal,
@@ -114,8 +121,9 @@ long countTraps(const std::vector<double>& u, const std::vector<std::uint8_t>& w
   return trapped;
 }
 
-/// A full solve and a re-solve after five new boundary cells, by `solver`.
-Result harmonic(const std::vector<std::uint8_t>& wall, int n, int nz, swirl::HarmonicSolver solver, double* resolve,
+/// A full solve and a re-solve after five new boundary cells, by `solver`. A direct solve's field is
+/// back-substituted as it is read, so each is timed twice: to the first direction(), and to the whole field.
+Result harmonic(const std::vector<std::uint8_t>& wall, int n, int nz, swirl::HarmonicSolver solver, ReSolve* resolve,
                 std::size_t* bytes) {
   swirl::GridSpec g;
   g.nx = g.ny = n;
@@ -129,21 +137,32 @@ Result harmonic(const std::vector<std::uint8_t>& wall, int n, int nz, swirl::Har
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x)
         if (wall[(static_cast<std::size_t>(z) * n + y) * n + x]) f.markObstacle(swirl::Vec3(x + 0.5, y + 0.5, nz == 1 ? 0.0 : z + 0.5));
-  const auto t0 = Clock::now();
-  f.solve();
-  Result r{seconds(t0), 0, 0.0, f.lastSolver(), f.lastPeels()};
+  const swirl::Vec3 start(1.5, 1.5, nz == 1 ? 0.0 : 1.5);  // the far corner from the goal
+  const swirl::Vec3 beside(n / 2 + 5.5, n / 2 + 9.0, nz == 1 ? 0.0 : nz / 2 + 0.5);  // near the discovery below
+  const auto readAll = [&](std::vector<double>& u) {
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) u[(static_cast<std::size_t>(z) * n + y) * n + x] = f.u(x, y, z);
+  };
   std::vector<double> u(wall.size());
-  for (int z = 0; z < nz; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) u[(static_cast<std::size_t>(z) * n + y) * n + x] = f.u(x, y, z);
+  auto t0 = Clock::now();
+  f.solve();
+  volatile double sink = f.direction(start).x();
+  Result r{0.0, 0, 0.0, f.lastSolver(), f.lastPeels(), seconds(t0)};
+  readAll(u);
+  r.seconds = seconds(t0);
   int gx, gy, gz;
   f.cellOf(goal, gx, gy, gz);
   r.trapped = countTraps(u, wall, n, nz, f.index(gx, gy, gz), &r.smallest);
   // A small discovery: five new boundary cells near the middle, then the re-solve.
   for (int k = 0; k < 5; ++k) f.markObstacle(swirl::Vec3(n / 2 + 3.5 + k, n / 2 + 7.5, nz == 1 ? 0.0 : nz / 2 + 0.5));
-  const auto t1 = Clock::now();
+  t0 = Clock::now();
   f.solve();
-  *resolve = seconds(t1);
+  sink = f.direction(beside).x();
+  resolve->to_direction = seconds(t0);
+  readAll(u);
+  resolve->whole = seconds(t0);
+  (void)sink;
   *bytes = f.memoryBytes();
   return r;
 }
@@ -268,8 +287,8 @@ void firstTouch() {
 /// Multigrid (with peeling) against the direct solve on the same maps, and what Automatic chooses.
 void multigridTable(bool full) {
   std::printf("\nMultigrid-preconditioned CG with peeling (HarmonicSolver::Multigrid), medians of 3 fields:\n"
-              "| grid | cells | multigrid full solve | peels | re-solve after 5 new cells | no-trap | smallest u | "
-              "direct full solve | direct / multigrid | Automatic chooses | Automatic's full solve | "
+              "| grid | cells | multigrid full solve | peels | re-solve after 5 new cells, to the direction | no-trap | "
+              "smallest u | direct full solve (whole field) | direct / multigrid | Automatic chooses | Automatic's full solve | "
               "SOR, relative 1e-6 (3-D) | its no-trap | SOR / multigrid |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Case {
@@ -287,10 +306,10 @@ void multigridTable(bool full) {
       std::vector<Result> runs;
       std::vector<double> resolves;
       for (int rep = 0; rep < reps; ++rep) {
-        double rs;
+        ReSolve rs;
         std::size_t bytes;
         runs.push_back(harmonic(wall, c.n, c.nz, solver, &rs, &bytes));
-        resolves.push_back(rs);
+        resolves.push_back(rs.to_direction);
       }
       std::sort(runs.begin(), runs.end(), [](const Result& a, const Result& b) { return a.seconds < b.seconds; });
       std::sort(resolves.begin(), resolves.end());
@@ -328,9 +347,13 @@ int main(int argc, char** argv) {
   // Flush denormals to zero: the iterative baseline runs about 100 times slower on them (design notes).
   _mm_setcsr(_mm_getcsr() | 0x8040);
   firstTouch();  // first, before the solves have touched and freed memory of their own
-  std::printf("| grid | cells | LDL' full solve (median of 5) | re-solve after 5 new cells (median of 5) | LDL' no-trap | smallest u | memory | "
-              "SOR, absolute 1e-6 | its no-trap | SOR, relative 1e-6 | its no-trap | relative SOR / LDL' |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("Medians of 5 fields. A direct solve's field is back-substituted as it is read: \"to the direction\" is the "
+              "solve and one direction() (what an agent waits for; the re-solve's is beside its discovery), \"whole "
+              "field\" the solve and a read of every cell.\n"
+              "| grid | cells | LDL' full solve, to the direction | whole field | re-solve after 5 new cells, to the "
+              "direction | whole field | LDL' no-trap | smallest u | memory | SOR, absolute 1e-6 | its no-trap | "
+              "SOR, relative 1e-6 | its no-trap | relative SOR / LDL' (whole field) |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Case {
     int n, nz;
     bool sor;  ///< run the relative-tolerance SOR too (slow)
@@ -344,23 +367,24 @@ int main(int argc, char** argv) {
     if (!c.run) continue;
     const auto wall = c.map == 2 ? mazeMap(c.n, 16) : roomsMap(c.n, c.nz, c.map == 1 ? 0 : c.nz == 1 ? 32 : 16);
     // Medians of five fields built afresh: the machine is shared, and one sample moves by half.
-    std::vector<double> fulls, resolves;
+    std::vector<double> fulls, firsts, resolves, resolves_whole;
     std::size_t bytes = 0;
     Result l{};
     for (int rep = 0; rep < 5; ++rep) {
-      double rs;
+      ReSolve rs;
       // The same map each time, so the same traps.
       l = harmonic(wall, c.n, c.nz, swirl::HarmonicSolver::Direct, &rs, &bytes);
       fulls.push_back(l.seconds);
-      resolves.push_back(rs);
+      firsts.push_back(l.to_direction);
+      resolves.push_back(rs.to_direction);
+      resolves_whole.push_back(rs.whole);
     }
-    std::sort(fulls.begin(), fulls.end());
-    std::sort(resolves.begin(), resolves.end());
+    for (auto* v : {&fulls, &firsts, &resolves, &resolves_whole}) std::sort(v->begin(), v->end());
     l.seconds = fulls[2];
-    const double resolve = resolves[2];
     const std::string grid = (c.nz == 1 ? std::to_string(c.n) + "^2" : std::to_string(c.n) + "^3") + (c.map == 1 ? ", no walls" : c.map == 2 ? ", maze" : "");
-    std::printf("| %s | %zu | %.3f s | %.1f ms | %s (%ld trapped) | %.2g | %.0f MiB |", grid.c_str(), wall.size(),
-                l.seconds, resolve * 1e3, l.trapped ? "fails" : "passes", l.trapped, l.smallest, bytes / 1048576.0);
+    std::printf("| %s | %zu | %.3f s | %.3f s | %.1f ms | %.1f ms | %s (%ld trapped) | %.2g | %.0f MiB |", grid.c_str(),
+                wall.size(), firsts[2], l.seconds, resolves[2] * 1e3, resolves_whole[2] * 1e3,
+                l.trapped ? "fails" : "passes", l.trapped, l.smallest, bytes / 1048576.0);
     const Result a = sor(wall, c.n, c.nz, 1e-6, false);
     std::printf(" %.3f s | %s (%ld trapped) |", a.seconds, a.trapped ? "fails" : "passes", a.trapped);
     if (c.sor) {

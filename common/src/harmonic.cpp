@@ -214,6 +214,13 @@ struct HarmonicField::Solver {
   Big<double> l_value, d, work;
   Big<std::uint8_t> mark;  ///< scratch marks on columns, all clear between calls
   int epoch = 0;
+  // The solution in elimination order. After a solve it holds y = L^-1 b; x = L^-T D^-1 y is computed lazily, an
+  // entry when first read (valueOf), since x's entry j needs only the entries on j's elimination-tree path up.
+  Big<double> solution;
+  Big<std::uint32_t> ready;  ///< ready[j] == generation: solution[j] holds x_j
+  std::uint32_t generation = 0;
+  int computed = 0;          ///< entries ready in this generation
+  std::vector<int> path;     ///< valueOf's scratch
 
   void analyse();
   void factorize();
@@ -222,8 +229,13 @@ struct HarmonicField::Solver {
   /// Recomputes the changed columns of L and their ancestors (the only columns a change reaches).
   void refactorize(const std::vector<int>& changed);
   void recomputeColumn(int j);
-  /// Solves A x = b in place; `support` holds b's non-zeros.
-  void solve(Big<double>& x, const std::vector<int>& support);
+  /// Starts the solve of A x = b, whose right-hand side has ones at `support` (the goal's neighbours): the forward
+  /// solve only. valueOf completes it an entry at a time.
+  void solve(const std::vector<int>& support);
+  /// x_j of the last solve. The first read of an entry back-substitutes the unready entries on its tree path up:
+  /// L(i, k) != 0 makes i an ancestor of k, so those are the only entries x_k needs. The arithmetic is that of a
+  /// full back substitution (ldl_ltsolve), term for term, so the result is the same to the bit.
+  double valueOf(int j);
 };
 
 void HarmonicField::Solver::analyse() {
@@ -302,17 +314,44 @@ void HarmonicField::Solver::recomputeColumn(int j) {
   }
 }
 
-void HarmonicField::Solver::solve(Big<double>& x, const std::vector<int>& support) {
+void HarmonicField::Solver::solve(const std::vector<int>& support) {
   const int n = unknowns;
+  solution.assign(static_cast<std::size_t>(n), 0.0);
+  for (const int j : support) solution[j] += 1.0;
   // Forward: L y = b is non-zero only on the elimination-tree paths up from b's non-zeros (the goal's neighbours),
   // since L(i, j) != 0 makes i an ancestor of j. So only those columns are visited.
   for (const int j : pathsUp(support)) {
-    const double xj = x[j];
-    if (xj != 0.0)
-      for (int q = l_start[j]; q < l_start[j + 1]; ++q) x[l_row[q]] -= l_value[q] * xj;
+    const double yj = solution[j];
+    if (yj != 0.0)
+      for (int q = l_start[j]; q < l_start[j + 1]; ++q) solution[l_row[q]] -= l_value[q] * yj;
   }
-  ldl_dsolve(n, x.data(), d.data());
-  ldl_ltsolve(n, x.data(), l_start.data(), l_row.data(), l_value.data());
+  if (ready.size() != static_cast<std::size_t>(n) || ++generation == 0) {
+    ready.assign(static_cast<std::size_t>(n), 0);
+    generation = 1;
+  }
+  computed = 0;
+}
+
+double HarmonicField::Solver::valueOf(int j) {
+  if (ready[j] == generation) return solution[j];
+  const auto substitute = [&](int k) {
+    double x = solution[k] / d[k];
+    for (int q = l_start[k]; q < l_start[k + 1]; ++q) x -= l_value[q] * solution[l_row[q]];
+    solution[k] = x;
+    ready[k] = generation;
+  };
+  path.clear();
+  for (int k = j; k >= 0 && ready[k] != generation; k = parent[k]) path.push_back(k);
+  for (auto k = path.rbegin(); k != path.rend(); ++k) substitute(*k);  // from the top: what x_k needs is ready
+  computed += static_cast<int>(path.size());
+  // A reader of much of the field (a picture, a test) gets the rest in one pass, in order. The ready entries are
+  // closed under ancestors, so descending order has every entry's needs ready.
+  if (computed > unknowns / 32) {
+    for (int k = unknowns - 1; k >= 0; --k)
+      if (ready[k] != generation) substitute(k);
+    computed = unknowns;
+  }
+  return solution[j];
 }
 
 HarmonicField::HarmonicField(const GridSpec& grid, const Vec3& goal, ObstacleCondition condition)
@@ -442,6 +481,7 @@ bool HarmonicField::multigridSolve() {
   if (choice_ == HarmonicSolver::Automatic && (!ok || last_peels_ > kPeelsWorthIt)) automatic_multigrid_ = false;
   if (!ok) return false;
   last_solver_ = HarmonicSolver::Multigrid;
+  lazy_ = false;
   ++solves_;
   return true;
 }
@@ -458,6 +498,7 @@ void HarmonicField::solve() {
       multigridSolve())
     return;
   last_solver_ = HarmonicSolver::Direct;
+  lazy_ = false;  // until the solve below finishes; reads see u_ (zeros, or a multigrid field) meanwhile
   const int dim = grid_.dimension();
 
   // The unknowns are the free cells a path joined to the goal at the last analysis, numbered in elimination order.
@@ -547,17 +588,11 @@ void HarmonicField::solve() {
       valuesOf(i, diagonal, s.upper_start, s.upper_row, s.upper_value);
     }
   }
-  Big<double> x(static_cast<std::size_t>(unknowns), 0.0);
-  std::vector<int> support;
-  forEachFace(grid_, goal_cell_, [&](std::int64_t m) {  // u = 1 at the goal, moved to the right-hand side
-    if (m >= 0 && s.number[m] >= 0 && !s.pinned[s.number[m]]) {
-      x[s.number[m]] += 1.0;
-      support.push_back(s.number[m]);
-    }
+  std::vector<int> support;  // u = 1 at the goal, moved to the right-hand side
+  forEachFace(grid_, goal_cell_, [&](std::int64_t m) {
+    if (m >= 0 && s.number[m] >= 0 && !s.pinned[s.number[m]]) support.push_back(s.number[m]);
   });
 
-  std::fill(u_.begin(), u_.end(), 0.0);
-  u_[goal_cell_] = 1.0;
   if (unknowns > 0) {
     if (!s.analysed) {
       s.analyse();
@@ -576,14 +611,21 @@ void HarmonicField::solve() {
     } else {
       s.refactorize(changed);
     }
-    s.solve(x, support);
-    for (int i = 0; i < unknowns; ++i)
-      if (!s.pinned[i]) u_[s.cell_of[i]] = std::max(0.0, x[i]);
+    s.solve(support);
   }
+  lazy_ = true;
   ++solves_;
 }
 
-double HarmonicField::u(int ix, int iy, int iz) const { return u_[index(ix, iy, iz)]; }
+double HarmonicField::valueAt(std::int64_t k) const {
+  if (!lazy_) return u_[k];
+  if (k == goal_cell_) return 1.0;
+  Solver& s = *solver_;
+  const int i = s.number.empty() ? -1 : s.number[k];
+  return i < 0 || s.pinned[i] ? 0.0 : std::max(0.0, s.valueOf(i));
+}
+
+double HarmonicField::u(int ix, int iy, int iz) const { return valueAt(index(ix, iy, iz)); }
 bool HarmonicField::isObstacle(int ix, int iy, int iz) const { return obstacle_[index(ix, iy, iz)] != 0; }
 
 Vec3 HarmonicField::direction(const Vec3& x) const {
@@ -610,7 +652,7 @@ Vec3 HarmonicField::direction(const Vec3& x) const {
       for (int k = 0; k < cz; ++k) {
         const int ix = std::min(base[0] + i, grid_.nx - 1), iy = std::min(base[1] + j, grid_.ny - 1),
                   iz = std::min(base[2] + k, grid_.nz - 1);
-        corner[i][j][k] = u_[index(ix, iy, iz)];
+        corner[i][j][k] = valueAt(index(ix, iy, iz));
         largest = std::max(largest, corner[i][j][k]);
       }
   Vec3 g = Vec3::Zero();
@@ -653,14 +695,14 @@ Vec3 HarmonicField::direction(const Vec3& x) const {
   // A flat interpolant (a saddle of the interpolation, or a cell beside the goal): climb to the best neighbour.
   int ix, iy, iz;
   cellOf(x, ix, iy, iz);
-  double best = u_[index(ix, iy, iz)];
+  double best = valueAt(index(ix, iy, iz));
   Vec3 to = Vec3::Zero();
   for (int dz = (dim == 3 ? -1 : 0); dz <= (dim == 3 ? 1 : 0); ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const int jx = ix + dx, jy = iy + dy, jz = iz + dz;
         if (jx < 0 || jy < 0 || jz < 0 || jx >= grid_.nx || jy >= grid_.ny || jz >= grid_.nz) continue;
-        const double v = u_[index(jx, jy, jz)];
+        const double v = valueAt(index(jx, jy, jz));
         if (v > best) {
           best = v;
           to = grid_.origin + grid_.cell * Vec3(jx + 0.5, jy + 0.5, jz + 0.5) - x;
@@ -677,7 +719,7 @@ std::size_t HarmonicField::memoryBytes() const {
          bytes(s.upper_start) + bytes(s.upper_row) + bytes(s.upper_value) + bytes(s.lower_start) + bytes(s.lower_row) +
          bytes(s.lower_value) + bytes(s.l_start) + bytes(s.l_row) + bytes(s.parent) +
          bytes(s.column_count) + bytes(s.flag) + bytes(s.pattern) + bytes(s.visited) + bytes(s.l_value) + bytes(s.d) +
-         bytes(s.work) + bytes(s.mark);
+         bytes(s.work) + bytes(s.mark) + bytes(s.solution) + bytes(s.ready) + bytes(s.path);
 }
 
 }  // namespace swirl

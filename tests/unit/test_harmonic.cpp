@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <numeric>
 #include <random>
 #include <string>
 
@@ -223,6 +224,47 @@ TEST(Harmonic, ReSolvingAfterADiscoveryMatchesAFreshSolve) {
   const HarmonicField fresh = fieldOf(m);
   for (int y = 0; y < m.height(); ++y)
     for (int x = 0; x < m.width(); ++x) EXPECT_NEAR(f.u(x, y), fresh.u(x, y), 1e-13 * std::max(1e-300, fresh.u(x, y)));
+}
+
+TEST(Harmonic, ReadsInAnyOrderAfterAReSolveGiveTheSameValues) {
+  // After a direct solve the field is back-substituted as it is read, a tree path at a time. Whatever the order of
+  // the reads, and whatever was read before the re-solve, the values must be those of a twin field with the same
+  // history read in cell order (to the bit), and a fresh solve's (to rounding).
+  Map m = maze(6, 6, 3, 7);
+  HarmonicField f = fieldOf(m, ObstacleCondition::Dirichlet, HarmonicSolver::Direct);
+  HarmonicField twin = fieldOf(m, ObstacleCondition::Dirichlet, HarmonicSolver::Direct);
+  double before = 0.0;
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < m.width(); ++x) before += f.u(x, y);  // every entry of the first solve is read
+  int added = 0;
+  for (int y = 1; y + 1 < m.height() && added < 3; ++y)  // close a corridor in the middle of the maze
+    if (!m.wall(m.width() / 2, y) && m.rows[m.height() - 1 - y][m.width() / 2] != 'G') {
+      m.rows[m.height() - 1 - y][m.width() / 2] = '#';
+      added += f.markObstacle(Vec3(m.width() / 2 + 0.5, y + 0.5, 0));
+      twin.markObstacle(Vec3(m.width() / 2 + 0.5, y + 0.5, 0));
+    }
+  ASSERT_EQ(added, 3);
+  f.solve();
+  twin.solve();
+  std::vector<double> in_order;
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < m.width(); ++x) in_order.push_back(twin.u(x, y));
+  std::vector<int> cells(in_order.size());
+  std::iota(cells.begin(), cells.end(), 0);
+  std::shuffle(cells.begin(), cells.end(), std::mt19937(3));
+  const HarmonicField fresh = fieldOf(m, ObstacleCondition::Dirichlet, HarmonicSolver::Direct);
+  long differ = 0, far_from_fresh = 0;
+  double after = 0.0;
+  for (const int c : cells) {
+    const int x = c % m.width(), y = c / m.width();
+    const double u = f.u(x, y);
+    differ += u != in_order[c];
+    far_from_fresh += std::abs(u - fresh.u(x, y)) > 1e-13 * std::max(1e-300, fresh.u(x, y));
+    after += u;
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(far_from_fresh, 0);
+  EXPECT_NE(after, before) << "the discovery changed the field";
 }
 
 TEST(Harmonic, ReSolvingMatchesAFreshSolveWithNeumannObstaclesAndIn3D) {

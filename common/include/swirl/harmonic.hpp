@@ -73,7 +73,9 @@ class HarmonicField {
   HarmonicSolver lastSolver() const { return last_solver_; }
   int lastPeels() const { return last_peels_; }
 
-  /// u at a cell (0 for obstacle cells and cells no path joins to the goal).
+  /// u at a cell (0 for obstacle cells and cells no path joins to the goal). After a direct solve the field is
+  /// completed as it is read (an entry's first read back-substitutes its elimination-tree path), so reads are
+  /// cheap where the agent is and the whole field costs one back substitution; not for two threads at once.
   double u(int ix, int iy, int iz = 0) const;
   bool isObstacle(int ix, int iy, int iz = 0) const;
   /// The unit direction of steepest descent of V (ascent of u) at x, from the bilinear (2-D) or trilinear (3-D)
@@ -95,13 +97,16 @@ class HarmonicField {
  private:
   struct Solver;
   bool solveByMultigrid();
+  /// u at cell k: from u_ after a multigrid solve; after a direct solve, back-substituted when first read.
+  double valueAt(std::int64_t k) const;
   bool multigridSolve();
   GridSpec grid_;
   Vec3 goal_;
   ObstacleCondition condition_;
   std::int64_t goal_cell_;
   std::vector<std::uint8_t> obstacle_;
-  std::vector<double> u_;
+  std::vector<double> u_;  ///< the field of a multigrid solve
+  bool lazy_ = false;      ///< the field is the direct solver's, completed as it is read
   std::unique_ptr<Solver> solver_;
   std::vector<std::int64_t> discovered_;  ///< cells marked since the last solve
   std::int64_t obstacle_count_ = 0;
