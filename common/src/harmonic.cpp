@@ -73,11 +73,25 @@ GridSpec GridSpec::over(const Vec3& min, const Vec3& max, double cell, int dimen
 /// The free cells' elimination order: nested dissection by grid slices. A box of unknowns is split by the row,
 /// column or (in 3-D) plane with the fewest unknowns among those that leave at least a fifth on each side, so a
 /// wall with a door is a separator of a few cells; the two halves come first and the slice last. With the 5-point
-/// (7-point) stencil a whole slice separates its two sides. Small boxes are ordered by AMD. About 40 ms at 512^2,
-/// where AMD on the whole map takes 95 ms and METIS 834 ms (docs/performance.md).
+/// (7-point) stencil a whole slice separates its two sides. Small boxes are ordered by AMD. A table of prefix counts
+/// gives any box's unknowns in O(1), so choosing a split costs the box's extent, not its volume, and a leaf that is a
+/// full box (open space) reuses the order of an earlier full box of the same size (AMD is deterministic).
 class SliceDissection {
  public:
-  SliceDissection(const Big<int>& number, int nx, int ny, int nz) : number_(number), size_{nx, ny, nz} {}
+  SliceDissection(const Big<int>& number, int nx, int ny, int nz) : number_(number), size_{nx, ny, nz} {
+    // prefix_(x, y, z): the unknowns in [0, x) x [0, y) x [0, z).
+    const std::int64_t px = nx + 1, py = ny + 1;
+    prefix_.assign(static_cast<std::size_t>(px * py * (nz + 1)), 0);
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < ny; ++y) {
+        int row = 0;
+        for (int x = 0; x < nx; ++x) {
+          row += number_[index(x, y, z)] >= 0;
+          const std::int64_t at = ((z + 1) * py + (y + 1)) * px + (x + 1);
+          prefix_[at] = row + prefix_[at - px] + prefix_[at - px * py] - prefix_[at - px - px * py];
+        }
+      }
+  }
 
   /// The cells of the unknowns (number >= 0), in elimination order.
   Big<std::int64_t> order() {
@@ -95,6 +109,14 @@ class SliceDissection {
 
   std::int64_t index(int x, int y, int z) const { return (static_cast<std::int64_t>(z) * size_[1] + y) * size_[0] + x; }
 
+  /// The unknowns in [lo, hi).
+  int count(const Box& lo, const Box& hi) const {
+    const std::int64_t px = size_[0] + 1, py = size_[1] + 1;
+    const auto p = [&](int x, int y, int z) { return prefix_[(static_cast<std::int64_t>(z) * py + y) * px + x]; };
+    return p(hi[0], hi[1], hi[2]) - p(lo[0], hi[1], hi[2]) - p(hi[0], lo[1], hi[2]) - p(hi[0], hi[1], lo[2]) +
+           p(lo[0], lo[1], hi[2]) + p(lo[0], hi[1], lo[2]) + p(hi[0], lo[1], lo[2]) - p(lo[0], lo[1], lo[2]);
+  }
+
   template <class Visit>
   void forEach(const Box& lo, const Box& hi, Visit&& visit) const {
     for (int z = lo[2]; z < hi[2]; ++z)
@@ -103,35 +125,30 @@ class SliceDissection {
           if (number_[index(x, y, z)] >= 0) visit(x, y, z);
   }
 
-  void split(Box lo, Box hi) {
-    std::array<std::vector<int>, 3> count;
-    for (int a = 0; a < 3; ++a) count[a].assign(static_cast<std::size_t>(hi[a] - lo[a]), 0);
-    int total = 0;
-    forEach(lo, hi, [&](int x, int y, int z) {
-      ++count[0][x - lo[0]];
-      ++count[1][y - lo[1]];
-      ++count[2][z - lo[2]];
-      ++total;
-    });
+  void split(const Box& lo, const Box& hi) {
+    const int total = count(lo, hi);
     if (total == 0) return;
     if (total > kLeaf) {
       int best_axis = -1, best_slice = 0, best_cost = 0, best_off = 0;
       for (int a = 0; a < 3; ++a) {
         const int extent = hi[a] - lo[a];
+        Box slice_lo = lo, slice_hi = hi;
         int before = 0;
         for (int s = 0; s < extent; ++s) {
-          const int after = total - before - count[a][s];
+          slice_lo[a] = lo[a] + s;
+          slice_hi[a] = lo[a] + s + 1;
+          const int here = count(slice_lo, slice_hi), after = total - before - here;
           // Balanced: at least a fifth of the unknowns on each side; then the fewest in the slice, then the middle.
           if (5 * before >= total && 5 * after >= total) {
             const int off = std::abs(2 * s - extent);
-            if (best_axis < 0 || count[a][s] < best_cost || (count[a][s] == best_cost && off < best_off)) {
+            if (best_axis < 0 || here < best_cost || (here == best_cost && off < best_off)) {
               best_axis = a;
               best_slice = lo[a] + s;
-              best_cost = count[a][s];
+              best_cost = here;
               best_off = off;
             }
           }
-          before += count[a][s];
+          before += here;
         }
       }
       if (best_axis >= 0) {
@@ -146,14 +163,22 @@ class SliceDissection {
         return;
       }
     }
-    leaf(lo, hi);
+    leaf(lo, hi, total);
   }
 
   /// A small box: AMD on its cells' graph.
-  void leaf(const Box& lo, const Box& hi) {
+  void leaf(const Box& lo, const Box& hi, int count) {
     cells_.clear();
     forEach(lo, hi, [&](int x, int y, int z) { cells_.push_back(index(x, y, z)); });  // ascending
-    const int count = static_cast<int>(cells_.size());
+    const Box extent = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+    const bool full = count == extent[0] * extent[1] * extent[2];
+    if (full) {
+      for (const auto& [size, permutation] : full_boxes_)
+        if (size == extent) {
+          for (const int i : permutation) order_.push_back(cells_[i]);
+          return;
+        }
+    }
     if (local_.empty()) local_.assign(number_.size(), -1);
     for (int i = 0; i < count; ++i) local_[cells_[i]] = i;
     start_.assign(static_cast<std::size_t>(count) + 1, 0);
@@ -179,6 +204,7 @@ class SliceDissection {
     permutation_.resize(static_cast<std::size_t>(count));
     if (count > 2 && amd_order(count, start_.data(), row_.data(), permutation_.data(), nullptr, nullptr) >= AMD_OK) {
       for (const int i : permutation_) order_.push_back(cells_[i]);
+      if (full) full_boxes_.emplace_back(extent, permutation_);
     } else {
       for (const std::int64_t c : cells_) order_.push_back(c);
     }
@@ -186,10 +212,12 @@ class SliceDissection {
 
   const Big<int>& number_;
   const std::array<int, 3> size_;
+  Big<int> prefix_;
   Big<std::int64_t> order_;
   std::vector<std::int64_t> cells_;
   std::vector<int> start_, row_, permutation_;
   std::vector<int> local_;  ///< a leaf's own number of each of its cells, else -1
+  std::vector<std::pair<Box, std::vector<int>>> full_boxes_;  ///< the AMD order of each full box size seen
 };
 
 /// The sparse LDL' factorization of the free cells' M-matrix (SuiteSparse's LDL for the symbolic analysis, the full
@@ -532,6 +560,8 @@ void HarmonicField::solve() {
     s.lower_start.assign(static_cast<std::size_t>(s.unknowns) + 1, 0);
     s.upper_row.clear();
     s.lower_row.clear();
+    s.upper_row.reserve(static_cast<std::size_t>(s.unknowns) * (dim + 1));  // each triangle holds at most this
+    s.lower_row.reserve(s.upper_row.capacity());
     for (int i = 0; i < s.unknowns; ++i) {
       std::array<int, 6> coupled;
       int couplings = 0;
