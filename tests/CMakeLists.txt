@@ -12,8 +12,10 @@ add_executable(swirl_unit_tests
   unit/test_simulator.cpp
   unit/test_harmonic.cpp
   unit/test_generators.cpp
+  unit/test_block_cache.cpp
 )
 target_link_libraries(swirl_unit_tests PRIVATE swirl_core GTest::gtest_main swirl_warnings)
+target_include_directories(swirl_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/common/src)  # internals under test
 target_compile_definitions(swirl_unit_tests PRIVATE SWIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swirl_unit_tests PROPERTIES LABELS unit)
 
