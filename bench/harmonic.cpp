@@ -10,12 +10,14 @@
 #include <Eigen/MetisSupport>
 #include <Eigen/SparseCholesky>
 #include <sys/mman.h>
+#include <unistd.h>
 #include <xmmintrin.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <string>
@@ -167,6 +169,30 @@ Result harmonic(const std::vector<std::uint8_t>& wall, int n, int nz, swirl::Har
   return r;
 }
 
+/// The map of a table row: 0 rooms with doors, 1 no walls, 2 a maze.
+std::vector<std::uint8_t> mapOf(int n, int nz, int map) {
+  return map == 2 ? mazeMap(n, 16) : roomsMap(n, nz, map == 1 ? 0 : nz == 1 ? 32 : 16);
+}
+
+/// The full solve to the first direction in a fresh process (this program again, with --cold): what a new agent
+/// sees, with none of the memory that earlier fields in this process touched and freed. Median of 3, in seconds.
+double coldSolve(int n, int nz, int map) {
+  char self[4096] = {};
+  if (readlink("/proc/self/exe", self, sizeof self - 1) <= 0) return 0.0;
+  std::vector<double> times;
+  for (int rep = 0; rep < 3; ++rep) {
+    const std::string command =
+        "'" + std::string(self) + "' --cold " + std::to_string(n) + " " + std::to_string(nz) + " " + std::to_string(map);
+    FILE* const child = popen(command.c_str(), "r");
+    double t = 0.0;
+    if (child == nullptr || std::fscanf(child, "%lf", &t) != 1) t = 0.0;
+    if (child != nullptr) pclose(child);
+    times.push_back(t);
+  }
+  std::sort(times.begin(), times.end());
+  return times[1];
+}
+
 /// Red-black SOR on u with the optimal omega for the square. Stopped when no cell changes by more than tol
 /// (absolute), or by more than tol of its own value (relative: slow, but it keeps far, tiny u meaningful).
 Result sor(const std::vector<std::uint8_t>& wall, int n, int nz, double tol, bool relative) {
@@ -300,7 +326,7 @@ void multigridTable(bool full) {
                         {64, 64, 0, true, false}, {64, 64, 1, true, false}, {128, 128, 0, full, false}};
   for (const Case& c : cases) {
     if (!c.run) continue;
-    const auto wall = c.map == 2 ? mazeMap(c.n, 16) : roomsMap(c.n, c.nz, c.map == 1 ? 0 : c.nz == 1 ? 32 : 16);
+    const auto wall = mapOf(c.n, c.nz, c.map);
     const int reps = c.n * c.n * c.nz > 1'000'000 ? 1 : 3;
     const auto median = [&](swirl::HarmonicSolver solver, double* resolve) {
       std::vector<Result> runs;
@@ -346,14 +372,22 @@ int main(int argc, char** argv) {
   const bool full = argc > 1 && std::strcmp(argv[1], "--full") == 0;
   // Flush denormals to zero: the iterative baseline runs about 100 times slower on them (design notes).
   _mm_setcsr(_mm_getcsr() | 0x8040);
+  if (argc == 5 && std::strcmp(argv[1], "--cold") == 0) {  // coldSolve's child: one direct solve, its time
+    const int n = std::atoi(argv[2]), nz = std::atoi(argv[3]), map = std::atoi(argv[4]);
+    ReSolve ignored;
+    std::size_t bytes;
+    std::printf("%.6f\n", harmonic(mapOf(n, nz, map), n, nz, swirl::HarmonicSolver::Direct, &ignored, &bytes).to_direction);
+    return 0;
+  }
   firstTouch();  // first, before the solves have touched and freed memory of their own
-  std::printf("Medians of 5 fields. A direct solve's field is back-substituted as it is read: \"to the direction\" is the "
-              "solve and one direction() (what an agent waits for; the re-solve's is beside its discovery), \"whole "
-              "field\" the solve and a read of every cell.\n"
-              "| grid | cells | LDL' full solve, to the direction | whole field | re-solve after 5 new cells, to the "
-              "direction | whole field | LDL' no-trap | smallest u | memory | SOR, absolute 1e-6 | its no-trap | "
-              "SOR, relative 1e-6 | its no-trap | relative SOR / LDL' (whole field) |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("A direct solve's field is back-substituted as it is read: \"to the direction\" is the solve and one "
+              "direction() (what an agent waits for; after a re-solve, beside its discovery), \"whole field\" the solve "
+              "and a read of every cell. \"Fresh process\": the first field of a new process (median of 3); \"in one "
+              "process\": medians of 5 fields, each built after the last was freed, whose memory it reuses.\n"
+              "| grid | cells | LDL' full solve to the direction, fresh process | in one process | whole field | "
+              "re-solve after 5 new cells, to the direction | whole field | LDL' no-trap | smallest u | memory | "
+              "SOR, absolute 1e-6 | its no-trap | SOR, relative 1e-6 | its no-trap | relative SOR / LDL' (whole field) |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Case {
     int n, nz;
     bool sor;  ///< run the relative-tolerance SOR too (slow)
@@ -365,7 +399,8 @@ int main(int argc, char** argv) {
                         {24, 24, true, true},      {40, 40, full, full}};
   for (const Case& c : cases) {
     if (!c.run) continue;
-    const auto wall = c.map == 2 ? mazeMap(c.n, 16) : roomsMap(c.n, c.nz, c.map == 1 ? 0 : c.nz == 1 ? 32 : 16);
+    const auto wall = mapOf(c.n, c.nz, c.map);
+    const double cold = coldSolve(c.n, c.nz, c.map);
     // Medians of five fields built afresh: the machine is shared, and one sample moves by half.
     std::vector<double> fulls, firsts, resolves, resolves_whole;
     std::size_t bytes = 0;
@@ -382,8 +417,8 @@ int main(int argc, char** argv) {
     for (auto* v : {&fulls, &firsts, &resolves, &resolves_whole}) std::sort(v->begin(), v->end());
     l.seconds = fulls[2];
     const std::string grid = (c.nz == 1 ? std::to_string(c.n) + "^2" : std::to_string(c.n) + "^3") + (c.map == 1 ? ", no walls" : c.map == 2 ? ", maze" : "");
-    std::printf("| %s | %zu | %.3f s | %.3f s | %.1f ms | %.1f ms | %s (%ld trapped) | %.2g | %.0f MiB |", grid.c_str(),
-                wall.size(), firsts[2], l.seconds, resolves[2] * 1e3, resolves_whole[2] * 1e3,
+    std::printf("| %s | %zu | %.3f s | %.3f s | %.3f s | %.1f ms | %.1f ms | %s (%ld trapped) | %.2g | %.0f MiB |",
+                grid.c_str(), wall.size(), cold, firsts[2], l.seconds, resolves[2] * 1e3, resolves_whole[2] * 1e3,
                 l.trapped ? "fails" : "passes", l.trapped, l.smallest, bytes / 1048576.0);
     const Result a = sor(wall, c.n, c.nz, 1e-6, false);
     std::printf(" %.3f s | %s (%ld trapped) |", a.seconds, a.trapped ? "fails" : "passes", a.trapped);
