@@ -38,6 +38,9 @@ struct Level {
   /// unknowns, split by colour, instead of over every cell.
   bool sparse = false;
   Big<std::int64_t> red, black;
+  /// Every coupling of two unknowns is -1 (the finest level of a harmonic field's problem): the stencils then read
+  /// no couplings, only x, which is 0 off the unknowns. They are memory-bound, and this halves what they read.
+  bool unit = false;
 
   /// f(c) for every cell the stencils cover: the unknowns if sparse, else the whole range.
   template <class F>
@@ -68,9 +71,17 @@ struct Level {
   }
   std::int64_t padded(int px, int py, int pz) const { return (dim == 3 ? (pz + 1) * l : 0) + (py + 1) * w + px + 1; }
 
-  /// out = a in, over every cell (0 off the unknowns).
+  /// out = a in, over every cell (0 off the unknowns); `in` must be 0 off the unknowns.
   void multiply(const Big<double>& in, Big<double>& out) const {
     const double* const v = in.data();
+    if (unit) {
+      forEach([&](std::int64_t c) {
+        double s = v[c + 1] + v[c - 1] + v[c + w] + v[c - w];
+        if (dim == 3) s += v[c + l] + v[c - l];
+        out[c] = d[c] != 0.0 ? d[c] * v[c] - s : 0.0;
+      });
+      return;
+    }
     forEach([&](std::int64_t c) {
       double s = d[c] * v[c] + cx[c] * v[c + 1] + cx[c - 1] * v[c - 1] + cy[c] * v[c + w] + cy[c - w] * v[c - w];
       if (dim == 3) s += cz[c] * v[c + l] + cz[c - l] * v[c - l];
@@ -82,11 +93,23 @@ struct Level {
   /// pair is a symmetric smoother. A colour's cells depend only on the other colour's, so a sweep has no chain of
   /// dependent updates. Off the unknowns inverse_d is 0, so x stays 0 there.
   void smooth(bool forward) {
-    const auto update = [&](std::int64_t c) {
-      double s = b[c] - cx[c] * x[c + 1] - cx[c - 1] * x[c - 1] - cy[c] * x[c + w] - cy[c - w] * x[c - w];
-      if (dim == 3) s -= cz[c] * x[c + l] + cz[c - l] * x[c - l];
-      x[c] = s * inverse_d[c];
-    };
+    if (unit) {
+      sweep(forward, [&](std::int64_t c) {
+        double s = b[c] + x[c + 1] + x[c - 1] + x[c + w] + x[c - w];
+        if (dim == 3) s += x[c + l] + x[c - l];
+        x[c] = s * inverse_d[c];
+      });
+    } else {
+      sweep(forward, [&](std::int64_t c) {
+        double s = b[c] - cx[c] * x[c + 1] - cx[c - 1] * x[c - 1] - cy[c] * x[c + w] - cy[c - w] * x[c - w];
+        if (dim == 3) s -= cz[c] * x[c + l] + cz[c - l] * x[c - l];
+        x[c] = s * inverse_d[c];
+      });
+    }
+  }
+
+  template <class Update>
+  void sweep(bool forward, Update&& update) {
     if (sparse) {
       for (const std::int64_t c : forward ? red : black) update(c);
       for (const std::int64_t c : forward ? black : red) update(c);
@@ -260,6 +283,7 @@ class Multigrid {
         else if (delta == layer && dim == 3) fine.cz[c] = v;
       }
     }
+    fine.unit = std::all_of(problem.a.value.begin(), problem.a.value.end(), [](double v) { return v >= 0.0 || v == -1.0; });
     fine.finish();
     while (static_cast<int>(levels_.back().member.size()) > kCoarsest) {
       Level next = levels_.back().coarsen();
