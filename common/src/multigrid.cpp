@@ -92,44 +92,102 @@ struct Level {
   /// Red-black Gauss-Seidel on a x = b: red cells then black ones (forward), or black then red (backward); the
   /// pair is a symmetric smoother. A colour's cells depend only on the other colour's, so a sweep has no chain of
   /// dependent updates. Off the unknowns inverse_d is 0, so x stays 0 there.
-  void smooth(bool forward) {
+  /// `from_zero`: x is taken as 0 on entry, whatever it holds (the first sweep of a V-cycle), so its first colour
+  /// is b / d and nothing needs clearing first. Either colour's pass writes every cell of its colour (0 off the
+  /// unknowns), and a cell's neighbours are all of the other colour.
+  void smooth(bool forward, bool from_zero = false) {
+    const auto start = [&](std::int64_t c) { x[c] = b[c] * inverse_d[c]; };
     if (unit) {
-      sweep(forward, [&](std::int64_t c) {
+      const auto update = [&](std::int64_t c) {
         double s = b[c] + x[c + 1] + x[c - 1] + x[c + w] + x[c - w];
         if (dim == 3) s += x[c + l] + x[c - l];
         x[c] = s * inverse_d[c];
-      });
+      };
+      from_zero ? sweep(forward, start, update) : sweep(forward, update, update);
     } else {
-      sweep(forward, [&](std::int64_t c) {
+      const auto update = [&](std::int64_t c) {
         double s = b[c] - cx[c] * x[c + 1] - cx[c - 1] * x[c - 1] - cy[c] * x[c + w] - cy[c - w] * x[c - w];
         if (dim == 3) s -= cz[c] * x[c + l] + cz[c - l] * x[c - l];
         x[c] = s * inverse_d[c];
-      });
+      };
+      from_zero ? sweep(forward, start, update) : sweep(forward, update, update);
     }
   }
 
-  template <class Update>
-  void sweep(bool forward, Update&& update) {
+  template <class First, class Second>
+  void sweep(bool forward, First&& first, Second&& second) {
     if (sparse) {
-      for (const std::int64_t c : forward ? red : black) update(c);
-      for (const std::int64_t c : forward ? black : red) update(c);
+      for (const std::int64_t c : forward ? red : black) first(c);
+      for (const std::int64_t c : forward ? black : red) second(c);
       return;
     }
     const int layers = dim == 3 ? size[2] : 1;
-    for (int pass = 0; pass < 2; ++pass) {
-      const int colour = forward ? pass : 1 - pass;
+    const auto pass = [&](int colour, auto&& update) {
       for (int pz = 1; pz <= layers; ++pz)
         for (int py = 1; py <= size[1]; ++py) {
           const std::int64_t row = (dim == 3 ? pz * l : 0) + py * w;
           const int z = dim == 3 ? pz : 0;
           for (std::int64_t c = row + 1 + (((1 + py + z) ^ colour) & 1); c <= row + size[0]; c += 2) update(c);
         }
-    }
+    };
+    pass(forward ? 0 : 1, first);
+    pass(forward ? 1 : 0, second);
   }
 
+  /// r = b - a x, in one pass.
   void residual() {
-    multiply(x, r);
-    forEach([&](std::int64_t c) { r[c] = b[c] - r[c]; });
+    if (unit) {
+      forEach([&](std::int64_t c) {
+        double s = x[c + 1] + x[c - 1] + x[c + w] + x[c - w];
+        if (dim == 3) s += x[c + l] + x[c - l];
+        r[c] = d[c] != 0.0 ? b[c] - (d[c] * x[c] - s) : 0.0;
+      });
+      return;
+    }
+    forEach([&](std::int64_t c) {
+      double s = d[c] * x[c] + cx[c] * x[c + 1] + cx[c - 1] * x[c - 1] + cy[c] * x[c + w] + cy[c - w] * x[c - w];
+      if (dim == 3) s += cz[c] * x[c + l] + cz[c - l] * x[c - l];
+      r[c] = b[c] - s;
+    });
+  }
+
+  /// below.b = this level's r summed over each aggregate (piecewise-constant restriction). A dense level gathers by
+  /// coordinates, reading no index arrays: r is 0 off the unknowns and in the padding, and an aggregate with no
+  /// unknown is no coarse unknown.
+  void restrictTo(Level& below) const {
+    if (sparse) {
+      below.zero(below.b);
+      for (std::size_t k = 0; k < member.size(); ++k) below.b[parent[k]] += r[member[k]];
+      return;
+    }
+    const int layers = dim == 3 ? below.size[2] : 1;
+    for (int qz = 0; qz < layers; ++qz)
+      for (int qy = 0; qy < below.size[1]; ++qy) {
+        const std::int64_t out = below.padded(0, qy, qz);
+        const std::int64_t in[4] = {padded(0, 2 * qy, 2 * qz), padded(0, 2 * qy + 1, 2 * qz),
+                                    dim == 3 ? padded(0, 2 * qy, 2 * qz + 1) : 0,
+                                    dim == 3 ? padded(0, 2 * qy + 1, 2 * qz + 1) : 0};
+        for (int qx = 0; qx < below.size[0]; ++qx) {
+          double sum = r[in[0] + 2 * qx] + r[in[0] + 2 * qx + 1] + r[in[1] + 2 * qx] + r[in[1] + 2 * qx + 1];
+          if (dim == 3) sum += r[in[2] + 2 * qx] + r[in[2] + 2 * qx + 1] + r[in[3] + 2 * qx] + r[in[3] + 2 * qx + 1];
+          below.b[out + qx] = sum;
+        }
+      }
+  }
+
+  /// x += weight times below.x at each unknown's aggregate (the interpolation), by coordinates on a dense level.
+  void correctFrom(const Level& below, double weight) {
+    if (sparse) {
+      for (std::size_t k = 0; k < member.size(); ++k) x[member[k]] += weight * below.x[parent[k]];
+      return;
+    }
+    const int layers = dim == 3 ? size[2] : 1;
+    for (int pz = 0; pz < layers; ++pz)
+      for (int py = 0; py < size[1]; ++py) {
+        const std::int64_t row = padded(0, py, pz), coarse_row = below.padded(0, py / 2, pz / 2);
+        for (int px = 0; px < size[0]; ++px)
+          if (inverse_d[row + px] != 0.0) x[row + px] += weight * below.x[coarse_row + px / 2];
+      }
   }
 
   /// The aggregated level below this one (sets `parent`).
@@ -319,9 +377,14 @@ class Multigrid {
     fine.forEach([&](std::int64_t c) { r[c] = b[c] - q[c]; });
     const double b_norm = std::sqrt(dot(b, b));
     int it = 0;
-    if (b_norm > 0.0) {
-      b = r;
+    // The V-cycle reads its right-hand side from the finest level's b and leaves it as it was: r is lent to it.
+    const auto precondition = [&] {
+      std::swap(b, r);
       cycle(0);
+      std::swap(b, r);
+    };
+    if (b_norm > 0.0) {
+      precondition();
       p = z;
       double rz = dot(r, z);
       std::vector<double> history{std::sqrt(dot(r, r))};
@@ -341,8 +404,7 @@ class Multigrid {
         history.push_back(norm);
         if (norm <= 1e-16 * b_norm) break;
         if (it >= 3 && norm > history[history.size() - 4] / 3.0) break;
-        b = r;
-        cycle(0);
+        precondition();
         const double rz_next = dot(r, z);
         const double beta = rz_next / rz;
         rz = rz_next;
@@ -368,21 +430,18 @@ class Multigrid {
   /// sweeps.
   void cycle(std::size_t at) {
     Level& here = levels_[at];
-    here.zero(here.x);
-    if (at + 1 == levels_.size()) {
+    if (at + 1 == levels_.size()) {  // x is 0 off the unknowns, and the direct solve sets every unknown
       for (std::size_t k = 0; k < here.member.size(); ++k) coarse_b_[k] = here.b[here.member[k]];
       direct_->solve(coarse_b_, coarse_x_);
       for (std::size_t k = 0; k < here.member.size(); ++k) here.x[here.member[k]] = coarse_x_[k];
       return;
     }
-    for (int k = 0; k < kSweeps; ++k) here.smooth(true);
+    for (int k = 0; k < kSweeps; ++k) here.smooth(true, k == 0);
     here.residual();
     Level& below = levels_[at + 1];
-    below.zero(below.b);
-    const std::size_t n = here.member.size();
-    for (std::size_t k = 0; k < n; ++k) below.b[here.parent[k]] += here.r[here.member[k]];
+    here.restrictTo(below);
     cycle(at + 1);
-    for (std::size_t k = 0; k < n; ++k) here.x[here.member[k]] += kOverCorrection * below.x[here.parent[k]];
+    here.correctFrom(below, kOverCorrection);
     for (int k = 0; k < kSweeps; ++k) here.smooth(false);
   }
 
