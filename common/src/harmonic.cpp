@@ -166,12 +166,12 @@ class SliceDissection {
     leaf(lo, hi, total);
   }
 
-  /// A small box: AMD on its cells' graph.
-  void leaf(const Box& lo, const Box& hi, int count) {
+  /// A small box of `unknowns` unknowns: AMD on its cells' graph.
+  void leaf(const Box& lo, const Box& hi, int unknowns) {
     cells_.clear();
     forEach(lo, hi, [&](int x, int y, int z) { cells_.push_back(index(x, y, z)); });  // ascending
     const Box extent = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
-    const bool full = count == extent[0] * extent[1] * extent[2];
+    const bool full = unknowns == extent[0] * extent[1] * extent[2];
     if (full) {
       for (const auto& [size, permutation] : full_boxes_)
         if (size == extent) {
@@ -180,11 +180,11 @@ class SliceDissection {
         }
     }
     if (local_.empty()) local_.assign(number_.size(), -1);
-    for (int i = 0; i < count; ++i) local_[cells_[i]] = i;
-    start_.assign(static_cast<std::size_t>(count) + 1, 0);
+    for (int i = 0; i < unknowns; ++i) local_[cells_[i]] = i;
+    start_.assign(static_cast<std::size_t>(unknowns) + 1, 0);
     row_.clear();
     const std::int64_t step[3] = {1, size_[0], static_cast<std::int64_t>(size_[0]) * size_[1]};
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < unknowns; ++i) {
       const std::int64_t c = cells_[i];
       const int at[3] = {static_cast<int>(c % size_[0]), static_cast<int>((c / size_[0]) % size_[1]),
                          static_cast<int>(c / step[2])};
@@ -201,8 +201,9 @@ class SliceDissection {
       start_[i + 1] = static_cast<int>(row_.size());
     }
     for (const std::int64_t c : cells_) local_[c] = -1;
-    permutation_.resize(static_cast<std::size_t>(count));
-    if (count > 2 && amd_order(count, start_.data(), row_.data(), permutation_.data(), nullptr, nullptr) >= AMD_OK) {
+    permutation_.resize(static_cast<std::size_t>(unknowns));
+    if (unknowns > 2 &&
+        amd_order(unknowns, start_.data(), row_.data(), permutation_.data(), nullptr, nullptr) >= AMD_OK) {
       for (const int i : permutation_) order_.push_back(cells_[i]);
       if (full) full_boxes_.emplace_back(extent, permutation_);
     } else {

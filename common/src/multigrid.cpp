@@ -341,7 +341,8 @@ class Multigrid {
         else if (delta == layer && dim == 3) fine.cz[c] = v;
       }
     }
-    fine.unit = std::all_of(problem.a.value.begin(), problem.a.value.end(), [](double v) { return v >= 0.0 || v == -1.0; });
+    fine.unit = std::all_of(problem.a.value.begin(), problem.a.value.end(),
+                            [](double v) { return v >= 0.0 || v == -1.0; });  // diagonals, and couplings of -1
     fine.finish();
     while (static_cast<int>(levels_.back().member.size()) > kCoarsest) {
       Level next = levels_.back().coarsen();
