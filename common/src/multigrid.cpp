@@ -114,11 +114,12 @@ struct Level {
     }
   }
 
-  template <class First, class Second>
-  void sweep(bool forward, First&& first, Second&& second) {
+  /// One colour's cells by `opening`, then the other's by `closing`.
+  template <class Opening, class Closing>
+  void sweep(bool forward, Opening&& opening, Closing&& closing) {
     if (sparse) {
-      for (const std::int64_t c : forward ? red : black) first(c);
-      for (const std::int64_t c : forward ? black : red) second(c);
+      for (const std::int64_t c : forward ? red : black) opening(c);
+      for (const std::int64_t c : forward ? black : red) closing(c);
       return;
     }
     const int layers = dim == 3 ? size[2] : 1;
@@ -130,8 +131,8 @@ struct Level {
           for (std::int64_t c = row + 1 + (((1 + py + z) ^ colour) & 1); c <= row + size[0]; c += 2) update(c);
         }
     };
-    pass(forward ? 0 : 1, first);
-    pass(forward ? 1 : 0, second);
+    pass(forward ? 0 : 1, opening);
+    pass(forward ? 1 : 0, closing);
   }
 
   /// r = b - a x, in one pass.
