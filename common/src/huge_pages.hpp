@@ -8,6 +8,14 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
+#if defined(__SANITIZE_ADDRESS__)  // a kept block is poisoned, so AddressSanitizer still sees a use after free
+#include <sanitizer/asan_interface.h>
+#define SWIRL_POISON(p, bytes) ASAN_POISON_MEMORY_REGION(p, bytes)
+#define SWIRL_UNPOISON(p, bytes) ASAN_UNPOISON_MEMORY_REGION(p, bytes)
+#else
+#define SWIRL_POISON(p, bytes) ((void)(p), (void)(bytes))
+#define SWIRL_UNPOISON(p, bytes) ((void)(p), (void)(bytes))
+#endif
 
 namespace swirl::detail {
 
@@ -28,7 +36,7 @@ class BlockCache {
   BlockCache(const BlockCache&) = delete;
   BlockCache& operator=(const BlockCache&) = delete;
   ~BlockCache() {
-    for (const Block& b : blocks_) std::free(b.pointer);
+    for (const Block& b : blocks_) drop(b);
   }
 
   /// A kept block of `bytes` to 4/3 of it (the smallest such), or nullptr. `bytes` is the block's rounded size.
@@ -40,6 +48,7 @@ class BlockCache {
         best = i;
     if (best == blocks_.size()) return nullptr;
     void* const p = blocks_[best].pointer;
+    SWIRL_UNPOISON(p, blocks_[best].bytes);
     held_ -= blocks_[best].bytes;
     blocks_.erase(blocks_.begin() + static_cast<std::ptrdiff_t>(best));
     return p;
@@ -52,10 +61,11 @@ class BlockCache {
       return;
     }
     while (held_ + bytes > kHeld) {
-      std::free(blocks_.front().pointer);
+      drop(blocks_.front());
       held_ -= blocks_.front().bytes;
       blocks_.erase(blocks_.begin());
     }
+    SWIRL_POISON(p, bytes);
     blocks_.push_back({p, bytes});
     held_ += bytes;
   }
@@ -65,6 +75,10 @@ class BlockCache {
     void* pointer;
     std::size_t bytes;
   };
+  static void drop(const Block& b) {
+    SWIRL_UNPOISON(b.pointer, b.bytes);
+    std::free(b.pointer);
+  }
   std::vector<Block> blocks_;
   std::size_t held_ = 0;
 };
