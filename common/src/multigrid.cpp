@@ -71,22 +71,28 @@ struct Level {
   }
   std::int64_t padded(int px, int py, int pz) const { return (dim == 3 ? (pz + 1) * l : 0) + (py + 1) * w + px + 1; }
 
-  /// out = a in, over every cell (0 off the unknowns); `in` must be 0 off the unknowns.
+  /// (a v) at cell c (0 off the unknowns); v must be 0 off the unknowns. kUnit: the couplings are all -1 (`unit`).
+  template <bool kUnit>
+  double applied(const double* v, std::int64_t c) const {
+    if constexpr (kUnit) {
+      double s = v[c + 1] + v[c - 1] + v[c + w] + v[c - w];
+      if (dim == 3) s += v[c + l] + v[c - l];
+      return d[c] != 0.0 ? d[c] * v[c] - s : 0.0;
+    } else {
+      double s = d[c] * v[c] + cx[c] * v[c + 1] + cx[c - 1] * v[c - 1] + cy[c] * v[c + w] + cy[c - w] * v[c - w];
+      if (dim == 3) s += cz[c] * v[c + l] + cz[c - l] * v[c - l];
+      return s;
+    }
+  }
+
+  /// out = a in, over every cell; `in` must be 0 off the unknowns.
   void multiply(const Big<double>& in, Big<double>& out) const {
     const double* const v = in.data();
     if (unit) {
-      forEach([&](std::int64_t c) {
-        double s = v[c + 1] + v[c - 1] + v[c + w] + v[c - w];
-        if (dim == 3) s += v[c + l] + v[c - l];
-        out[c] = d[c] != 0.0 ? d[c] * v[c] - s : 0.0;
-      });
-      return;
+      forEach([&](std::int64_t c) { out[c] = applied<true>(v, c); });
+    } else {
+      forEach([&](std::int64_t c) { out[c] = applied<false>(v, c); });
     }
-    forEach([&](std::int64_t c) {
-      double s = d[c] * v[c] + cx[c] * v[c + 1] + cx[c - 1] * v[c - 1] + cy[c] * v[c + w] + cy[c - w] * v[c - w];
-      if (dim == 3) s += cz[c] * v[c + l] + cz[c - l] * v[c - l];
-      out[c] = s;
-    });
   }
 
   /// Red-black Gauss-Seidel on a x = b: red cells then black ones (forward), or black then red (backward); the
@@ -135,21 +141,14 @@ struct Level {
     pass(forward ? 1 : 0, closing);
   }
 
-  /// r = b - a x, in one pass.
+  /// r = b - a x, in one pass (b is 0 off the unknowns, so r is too).
   void residual() {
+    const double* const v = x.data();
     if (unit) {
-      forEach([&](std::int64_t c) {
-        double s = x[c + 1] + x[c - 1] + x[c + w] + x[c - w];
-        if (dim == 3) s += x[c + l] + x[c - l];
-        r[c] = d[c] != 0.0 ? b[c] - (d[c] * x[c] - s) : 0.0;
-      });
-      return;
+      forEach([&](std::int64_t c) { r[c] = b[c] - applied<true>(v, c); });
+    } else {
+      forEach([&](std::int64_t c) { r[c] = b[c] - applied<false>(v, c); });
     }
-    forEach([&](std::int64_t c) {
-      double s = d[c] * x[c] + cx[c] * x[c + 1] + cx[c - 1] * x[c - 1] + cy[c] * x[c + w] + cy[c - w] * x[c - w];
-      if (dim == 3) s += cz[c] * x[c + l] + cz[c - l] * x[c - l];
-      r[c] = b[c] - s;
-    });
   }
 
   /// below.b = this level's r summed over each aggregate (piecewise-constant restriction). A dense level gathers by
