@@ -234,10 +234,10 @@ struct HarmonicField::Solver {
   int unknowns = 0;
   bool analysed = false;
 
-  // The matrix twice: its upper triangle (LDL's input) and its lower triangle (the partial refactorization's), in
-  // compressed columns with ascending rows.
-  Big<int> upper_start, upper_row, lower_start, lower_row;
-  Big<double> upper_value, lower_value;
+  // The matrix's upper triangle (LDL's input), in compressed columns with ascending rows. The partial
+  // refactorization reads the lower triangle's columns from the grid instead (`LowerColumn`), so it is not stored.
+  Big<int> upper_start, upper_row;
+  Big<double> upper_value;
   // L (unit diagonal, strictly lower, compressed columns with ascending rows), D and the elimination tree.
   Big<int> l_start, l_row, parent, column_count, flag, pattern, visited;
   Big<double> l_value, d, work;
@@ -255,9 +255,12 @@ struct HarmonicField::Solver {
   void factorize();
   /// The columns on the elimination-tree paths from `from` to the root, ascending.
   std::vector<int> pathsUp(const std::vector<int>& from);
-  /// Recomputes the changed columns of L and their ancestors (the only columns a change reaches).
-  void refactorize(const std::vector<int>& changed);
-  void recomputeColumn(int j);
+  /// Recomputes the changed columns of L and their ancestors (the only columns a change reaches). lower_column(j,
+  /// emit) calls emit(row, value) for each entry of the matrix's column j on and below the diagonal.
+  template <class LowerColumn>
+  void refactorize(const std::vector<int>& changed, LowerColumn&& lower_column);
+  template <class LowerColumn>
+  void recomputeColumn(int j, LowerColumn& lower_column);
   /// Starts the solve of A x = b, whose right-hand side has ones at `support` (the goal's neighbours): the forward
   /// solve only. valueOf completes it an entry at a time.
   void solve(const std::vector<int>& support);
@@ -307,11 +310,13 @@ std::vector<int> HarmonicField::Solver::pathsUp(const std::vector<int>& from) {
   return columns;
 }
 
-void HarmonicField::Solver::refactorize(const std::vector<int>& changed) {
-  for (const int j : pathsUp(changed)) recomputeColumn(j);
+template <class LowerColumn>
+void HarmonicField::Solver::refactorize(const std::vector<int>& changed, LowerColumn&& lower_column) {
+  for (const int j : pathsUp(changed)) recomputeColumn(j, lower_column);
 }
 
-void HarmonicField::Solver::recomputeColumn(int j) {
+template <class LowerColumn>
+void HarmonicField::Solver::recomputeColumn(int j, LowerColumn& lower_column) {
   // The columns k < j with L(j, k) != 0: the elimination-tree paths up from the upper column j's rows.
   if (++epoch == 0) {
     std::fill(visited.begin(), visited.end(), 0);
@@ -324,7 +329,7 @@ void HarmonicField::Solver::recomputeColumn(int j) {
       visited[i] = epoch;
       pattern[count++] = i;
     }
-  for (int q = lower_start[j]; q < lower_start[j + 1]; ++q) work[lower_row[q]] = lower_value[q];
+  lower_column(j, [&](int row, double value) { work[row] = value; });
   for (int c = 0; c < count; ++c) {
     const int k = pattern[c];
     const int* const begin = l_row.data() + l_start[k];
@@ -556,13 +561,10 @@ void HarmonicField::solve() {
     s.pinned.assign(static_cast<std::size_t>(s.unknowns), 0);
     s.pinned_count = 0;
     newly_pinned.clear();
-    // The pattern: both triangles, column by column, with ascending rows.
+    // The pattern: the upper triangle, column by column, with ascending rows.
     s.upper_start.assign(static_cast<std::size_t>(s.unknowns) + 1, 0);
-    s.lower_start.assign(static_cast<std::size_t>(s.unknowns) + 1, 0);
     s.upper_row.clear();
-    s.lower_row.clear();
-    s.upper_row.reserve(static_cast<std::size_t>(s.unknowns) * (dim + 1));  // each triangle holds at most this
-    s.lower_row.reserve(s.upper_row.capacity());
+    s.upper_row.reserve(static_cast<std::size_t>(s.unknowns) * (dim + 1));  // at most this
     for (int i = 0; i < s.unknowns; ++i) {
       std::array<int, 6> coupled;
       int couplings = 0;
@@ -573,14 +575,9 @@ void HarmonicField::solve() {
         for (int e = c; e > 0 && coupled[e - 1] > coupled[e]; --e) std::swap(coupled[e - 1], coupled[e]);
       for (int c = 0; c < couplings && coupled[c] < i; ++c) s.upper_row.push_back(coupled[c]);
       s.upper_row.push_back(i);
-      s.lower_row.push_back(i);
-      for (int c = 0; c < couplings; ++c)
-        if (coupled[c] > i) s.lower_row.push_back(coupled[c]);
       s.upper_start[i + 1] = static_cast<int>(s.upper_row.size());
-      s.lower_start[i + 1] = static_cast<int>(s.lower_row.size());
     }
     s.upper_value.assign(s.upper_row.size(), 0.0);
-    s.lower_value.assign(s.lower_row.size(), 0.0);
     s.analysed = false;
   }
 
@@ -602,23 +599,26 @@ void HarmonicField::solve() {
     }
   };
   // After a discovery only the columns of the newly pinned cells and of their neighbours change (the couplings, and
-  // the diagonals with Neumann obstacles). Only the lower triangle is updated: the upper one is LDL's input to a
-  // full factorization, which follows an analysis, which sets every value.
+  // the diagonals with Neumann obstacles). The partial refactorization reads its columns of the lower triangle
+  // from the grid; the stored upper triangle is LDL's input to a full factorization, which follows an analysis.
   std::vector<int> changed;
   if (s.analysed) {
     for (const int i : newly_pinned) {
       changed.push_back(i);
-      for (int q = s.lower_start[i] + 1; q < s.lower_start[i + 1]; ++q) changed.push_back(s.lower_row[q]);
-      for (int q = s.upper_start[i]; q < s.upper_start[i + 1] - 1; ++q) changed.push_back(s.upper_row[q]);
+      forEachFace(grid_, s.cell_of[i], [&](std::int64_t m) {
+        if (m >= 0 && s.number[m] >= 0) changed.push_back(s.number[m]);
+      });
     }
-    for (const int i : changed) valuesOf(i, diagonalOf(i), s.lower_start, s.lower_row, s.lower_value);
   } else {
-    for (int i = 0; i < unknowns; ++i) {
-      const double diagonal = diagonalOf(i);
-      valuesOf(i, diagonal, s.lower_start, s.lower_row, s.lower_value);
-      valuesOf(i, diagonal, s.upper_start, s.upper_row, s.upper_value);
-    }
+    for (int i = 0; i < unknowns; ++i) valuesOf(i, diagonalOf(i), s.upper_start, s.upper_row, s.upper_value);
   }
+  const auto lowerColumn = [&](int j, auto&& emit) {  // the diagonal, then the couplings below it
+    emit(j, diagonalOf(j));
+    forEachFace(grid_, s.cell_of[j], [&](std::int64_t m) {
+      const int row = m >= 0 ? s.number[m] : -1;
+      if (row > j) emit(row, s.pinned[j] || s.pinned[row] ? 0.0 : -1.0);
+    });
+  };
   std::vector<int> support;  // u = 1 at the goal, moved to the right-hand side
   forEachFace(grid_, goal_cell_, [&](std::int64_t m) {
     if (m >= 0 && s.number[m] >= 0 && !s.pinned[s.number[m]]) support.push_back(s.number[m]);
@@ -640,7 +640,7 @@ void HarmonicField::solve() {
       }
       s.factorize();
     } else {
-      s.refactorize(changed);
+      s.refactorize(changed, lowerColumn);
     }
     s.solve(support);
   }
@@ -747,8 +747,7 @@ std::size_t HarmonicField::memoryBytes() const {
   const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   const Solver& s = *solver_;
   return bytes(obstacle_) + bytes(u_) + bytes(s.number) + bytes(s.cell_of) + bytes(s.pinned) +
-         bytes(s.upper_start) + bytes(s.upper_row) + bytes(s.upper_value) + bytes(s.lower_start) + bytes(s.lower_row) +
-         bytes(s.lower_value) + bytes(s.l_start) + bytes(s.l_row) + bytes(s.parent) +
+         bytes(s.upper_start) + bytes(s.upper_row) + bytes(s.upper_value) + bytes(s.l_start) + bytes(s.l_row) + bytes(s.parent) +
          bytes(s.column_count) + bytes(s.flag) + bytes(s.pattern) + bytes(s.visited) + bytes(s.l_value) + bytes(s.d) +
          bytes(s.work) + bytes(s.mark) + bytes(s.solution) + bytes(s.ready) + bytes(s.path);
 }
