@@ -235,7 +235,7 @@ struct HarmonicField::Solver {
   bool analysed = false;
 
   // The matrix's upper triangle (LDL's input), in compressed columns with ascending rows. The partial
-  // refactorization reads the lower triangle's columns from the grid instead (`LowerColumn`), so it is not stored.
+  // refactorization reads the lower triangle's columns from the grid (`lowerColumn` in solve()), so it is not stored.
   Big<int> upper_start, upper_row;
   Big<double> upper_value;
   // L (unit diagonal, strictly lower, compressed columns with ascending rows), D and the elimination tree.
@@ -747,9 +747,10 @@ std::size_t HarmonicField::memoryBytes() const {
   const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   const Solver& s = *solver_;
   return bytes(obstacle_) + bytes(u_) + bytes(s.number) + bytes(s.cell_of) + bytes(s.pinned) +
-         bytes(s.upper_start) + bytes(s.upper_row) + bytes(s.upper_value) + bytes(s.l_start) + bytes(s.l_row) + bytes(s.parent) +
-         bytes(s.column_count) + bytes(s.flag) + bytes(s.pattern) + bytes(s.visited) + bytes(s.l_value) + bytes(s.d) +
-         bytes(s.work) + bytes(s.mark) + bytes(s.solution) + bytes(s.ready) + bytes(s.path);
+         bytes(s.upper_start) + bytes(s.upper_row) + bytes(s.upper_value) + bytes(s.l_start) + bytes(s.l_row) +
+         bytes(s.parent) + bytes(s.column_count) + bytes(s.flag) + bytes(s.pattern) + bytes(s.visited) +
+         bytes(s.l_value) + bytes(s.d) + bytes(s.work) + bytes(s.mark) + bytes(s.solution) + bytes(s.ready) +
+         bytes(s.path);
 }
 
 }  // namespace swirl
