@@ -592,12 +592,7 @@ void HarmonicField::solve() {
       forEachFace(grid_, s.cell_of[i], [&](std::int64_t m) { diagonal -= m >= 0 && obstacle_[m] ? 1.0 : 0.0; });
     return diagonal;
   };
-  const auto valuesOf = [&](int i, double diagonal, const Big<int>& start, const Big<int>& row, Big<double>& value) {
-    for (int q = start[i]; q < start[i + 1]; ++q) {
-      const int j = row[q];
-      value[q] = j == i ? diagonal : (s.pinned[i] || s.pinned[j] ? 0.0 : -1.0);
-    }
-  };
+  const auto coupling = [&](int i, int j) { return s.pinned[i] || s.pinned[j] ? 0.0 : -1.0; };
   // After a discovery only the columns of the newly pinned cells and of their neighbours change (the couplings, and
   // the diagonals with Neumann obstacles). The partial refactorization reads its columns of the lower triangle
   // from the grid; the stored upper triangle is LDL's input to a full factorization, which follows an analysis.
@@ -610,13 +605,15 @@ void HarmonicField::solve() {
       });
     }
   } else {
-    for (int i = 0; i < unknowns; ++i) valuesOf(i, diagonalOf(i), s.upper_start, s.upper_row, s.upper_value);
+    for (int i = 0; i < unknowns; ++i)
+      for (int q = s.upper_start[i]; q < s.upper_start[i + 1]; ++q)
+        s.upper_value[q] = s.upper_row[q] == i ? diagonalOf(i) : coupling(s.upper_row[q], i);
   }
   const auto lowerColumn = [&](int j, auto&& emit) {  // the diagonal, then the couplings below it
     emit(j, diagonalOf(j));
     forEachFace(grid_, s.cell_of[j], [&](std::int64_t m) {
       const int row = m >= 0 ? s.number[m] : -1;
-      if (row > j) emit(row, s.pinned[j] || s.pinned[row] ? 0.0 : -1.0);
+      if (row > j) emit(row, coupling(row, j));
     });
   };
   std::vector<int> support;  // u = 1 at the goal, moved to the right-hand side
