@@ -2,7 +2,7 @@
 // slice-dissection order; a re-solve recomputes only the changed columns of the factor) against a red-black SOR with
 // the optimal omega, run in the same process on the same maps. Both are scored by the no-trap
 // test: from every free cell joined to the goal, some neighbour must have a strictly larger u.
-//   swirl_bench_harmonic [--full]     --full adds 1024^2, 40^3 and the slow SOR runs (several minutes)
+//   swirl_bench_harmonic [--full]     --full adds 1024^2, 40^3, 128^3 and the slow SOR runs (several minutes)
 
 #include "swirl/harmonic.hpp"
 
@@ -370,7 +370,7 @@ void multigridTable(bool full) {
 
 int main(int argc, char** argv) {
   const bool full = argc > 1 && std::strcmp(argv[1], "--full") == 0;
-  // Flush denormals to zero: the iterative baseline runs about 100 times slower on them (design notes).
+  // Flush denormals to zero: the iterative baseline runs about 100 times slower on them.
   _mm_setcsr(_mm_getcsr() | 0x8040);
   if (argc == 5 && std::strcmp(argv[1], "--cold") == 0) {  // coldSolve's child: one direct solve, its time
     const int n = std::atoi(argv[2]), nz = std::atoi(argv[3]), map = std::atoi(argv[4]);

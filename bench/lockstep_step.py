@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """One lockstep step with N agent processes, against a raw Fast DDS round trip measured in the same run.
 
-Prints the median and p99 of both, and their ratio (the issue's goal: a step within 5 round trips).
+Prints the median and p99 of both, and their ratio (the goal in docs/performance.md: a step within 5 round trips).
 Usage: bench/lockstep_step.py [--agents 10] [--bin build] [--domain 90]
 """
 import argparse

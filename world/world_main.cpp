@@ -90,8 +90,8 @@ int main(int argc, char** argv) {
   const int code = swirl::cli::exitStatusOf([&] { return swirl::runWorld(o, g_stop); });
   // Everything is recorded. Leave without tearing the DDS participant down: Fast DDS 2.9.1 (Debian's build keeps
   // its assertions) can abort in PDP::check_remote_participant_liveliness when a graceful participant removal
-  // races a lease check, which we saw at the end of runs. The OS closes the sockets; with UDP only, nothing is
-  // left behind, and peers notice us through our lease as they would a crash.
+  // races a lease check, as at the end of a run when every agent leaves at once. The OS closes the sockets; with
+  // UDP only, nothing is left behind, and peers notice us through our lease as they would a crash.
   std::fflush(nullptr);
   std::_Exit(code);
 }

@@ -420,7 +420,7 @@ class World {
   /// - An agent heard before (its discovery was complete) that is silent for three rounds has failed: a hung agent
   ///   is noticed, not waited for at every step.
   /// - An agent never heard may still be discovering, which takes seconds on a lossy network: its rounds back off
-  ///   (silence, 2 x, 4 x), and after three it is left to the start timeout and the deadline, as before.
+  ///   (silence, 2 x, 4 x), and after three it is left to the start timeout and the deadline, never failed here.
   /// It also fails an agent whose lease lapsed before its first answer once its grace is over (handleLostWriters).
   void reviveSilentLinks() {
     const Clock::time_point now = Clock::now();

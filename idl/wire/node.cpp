@@ -65,7 +65,7 @@ Node::Node(const NodeOptions& options) : options_(options) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(options.name);
-  // UDP only: shared memory leaves segments behind when a process is killed (design notes), and UDP is what
+  // UDP only: shared memory leaves segments behind when a process is killed (docs/design.md), and UDP is what
   // crosses hosts.
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
@@ -182,8 +182,8 @@ void limits(Qos& qos, int depth) {
   qos.resource_limits().max_samples_per_instance = depth;
   qos.resource_limits().max_samples = 10000 * depth;
   // Preallocate only what one instance needs: Fast DDS preallocates allocated_samples (default 100) payloads of
-  // the type's largest size, and a sensing sample can be 217 KB: that was about 6 MiB per joining agent in the
-  // world (found by scripts/soak). The history grows on demand beyond this.
+  // the type's largest size, and a sensing sample can be 217 KB: that would be about 6 MiB per joining agent in
+  // the world (scripts/soak bounds the world's RSS). The history grows on demand beyond this.
   qos.resource_limits().allocated_samples = depth;
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
 }

@@ -1,7 +1,7 @@
 # A reproduction, in-process, of the soak's contacts (docs/reliability.md): the soak's state at step 720 around agent
 # 117, with the killed agent 109 as a still body that does not react (cooperative: false). 117's saturated PRF
-# (0.99 m/s) beats its radial CRF at contact (about 0.5 m/s), and the linear barrier inside contact lets it press
-# 0.85 m deep. Run: build/world/swirl_sim scenarios/findings/still-body-pressed.yaml --out runs/still
+# (0.99 m/s) beats its radial CRF at contact (about 0.5 m/s), and the linear barrier inside contact, without the
+# contact guard, would let it press 0.85 m deep. Run: build/world/swirl_sim scenarios/findings/still-body-pressed.yaml --out runs/still
 name: still-body-pressed
 dimension: 2
 workspace: {min: [-30, -30], max: [30, 30]}

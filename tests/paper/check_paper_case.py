@@ -282,9 +282,9 @@ def case3d_unknown(args, work):
 
 
 def still_body_pressed(args, work):
-    """The soak's finding (docs/reliability.md): agent 109 holds still and does not react, and agent 117, whose
-    saturated PRF outweighs its CRF at contact, used to press 0.85 m into it. No cooperative agent may press
-    deeper than one step's travel at top speed (1 m/s for dt 0.05 s)."""
+    """A body that does not give way (docs/reliability.md): agent 109 holds still and does not react, and agent
+    117, whose saturated PRF outweighs its CRF at contact, presses 0.85 m into it without the contact guard. No
+    cooperative agent may press deeper than one step's travel at top speed (1 m/s for dt 0.05 s)."""
     findings = os.path.join(os.path.dirname(os.path.abspath(args.scenarios)), "findings")
     s = simulate(args, os.path.join(findings, "still-body-pressed.yaml"), work)
     rows = trajectories(work)

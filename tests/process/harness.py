@@ -27,7 +27,7 @@ def finish(name):
 
 
 class Processes:
-    """Starts processes in their own sessions and kills them all on exit."""
+    """Starts each process in its own process group and kills them all on exit."""
 
     def __init__(self, bin_dir, domain, work):
         self.bin = bin_dir

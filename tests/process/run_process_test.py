@@ -191,7 +191,7 @@ def test_lapse_before_start(args, work):
             check(len(fails) == 1 and "no answer within 8 s" in fails[0],
                   f"{fault}: agent 2 was taken for failed, saying why ({fails})")
             check(st[2] == "failed" and st[1] == "arrived", f"{fault}: agent 2 failed and agent 1 arrived ({st})")
-            # Its grace began at the loss, before agent 1 started: the dead agent holds the run up no longer.
+            # Its grace began at the loss, before agent 1 started: the dead agent holds the run up for its grace only.
             check(elapsed < 8 + 13.4 + 5, f"{fault}: the run took {elapsed:.1f} s after agent 1 started "
                   "(the grace, Case 1's 13.4 s and 5 s of slack)")
 

@@ -1,7 +1,7 @@
 """A headless Chromium (Debian's `chromium`) driven through the DevTools protocol, for the page tests.
 
 Every console message and uncaught exception of the page is collected, so a test can demand that there were none.
-The browser runs in its own session and its own profile directory, and is killed on exit.
+The browser runs in its own process group and its own profile directory, and is killed on exit.
 """
 import base64
 import io

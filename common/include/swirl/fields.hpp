@@ -12,7 +12,8 @@ namespace swirl {
 enum class WeightProfile { Linear, Sinusoidal, Exponential };
 
 /// What sigma does once two discs overlap (centre distance below the sum of radii).
-/// The paper's unit steps make sigma 0 there, so overlapping discs stop repelling (design notes, section 2).
+/// The paper's unit steps make sigma 0 there, so overlapping discs would stop repelling; the default is a barrier
+/// (docs/design.md, "Reading the paper").
 enum class ContactWeight {
   Barrier,  ///< default: sigma = 1 + depth/delta, growing with the overlap depth, and no part of u into a disc
             ///< the agent overlaps (controller.cpp)
@@ -65,7 +66,7 @@ struct CrfTerms {
 /// Where R d vanishes (3-D, d parallel to the axis) the tangential part is zero.
 CrfTerms conflictField(const CrfParams& params, const Vec3& d, double sigma);
 
-/// The PRF kinds. The harmonic field of eq. 13 plugs in through PurposeField (issue 4).
+/// The PRF kinds. The harmonic field of eq. 13 plugs in through PurposeField (planner.hpp).
 enum class PurposeKind { Attractor, Constant, Harmonic };
 
 struct PurposeParams {
