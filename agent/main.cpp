@@ -163,7 +163,7 @@ class AgentHost {
  public:
   AgentHost(const std::vector<swirl::AgentParams>& agents, const swirl::Scenario& scenario,
             const swirl::wire::NodeOptions& node_options, bool quiet, Fault fault)
-      : quiet_(quiet), fault_(fault), queue_(agents.size()), node_(node_options) {
+      : quiet_(quiet), fault_(fault), dt_(scenario.run.dt), queue_(agents.size()), node_(node_options) {
     announce_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AnnouncementPubSubType>());
     admission_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AdmissionPubSubType>());
     sensing_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::SensingSamplePubSubType>());
@@ -321,13 +321,25 @@ class AgentHost {
         say(a, "re-planned (" + std::to_string(a.planner->replans()) + ", " +
                    (a.planner->field().lastSolver() == swirl::HarmonicSolver::Multigrid ? "multigrid" : "direct") +
                    ") at step " + std::to_string(in.step));
-      swirl::Command c = swirl::computeCommand(a.params, in.position, in.sensing, a.planner.get());
+      checkStep(in);
+      swirl::Command c = swirl::computeCommand(a.params, in.position, in.sensing, a.planner.get(), dt_);
       if (a.planner) c.replans = a.planner->replans();
       if (fault_ == Fault::Hung && a.answers >= 20) continue;  // the injected hang: after 20 answers, no more
       swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, in.step, c, false);
       command_->write(&out);
       ++a.answers;
     }
+  }
+
+  /// The safety filter needs the world's step. It is the scenario's run.dt; the world's clock says so too
+  /// (time = step dt), and where the two disagree (an agent started without the world's scenario) the world wins.
+  void checkStep(const swirl::wire::SensingIn& in) {
+    if (in.step == 0 || !(in.time > 0.0)) return;
+    const double world_dt = in.time / static_cast<double>(in.step);
+    if (std::abs(world_dt - dt_) <= 1e-9 * dt_) return;
+    std::fprintf(stderr, "swirl_agent: the world steps by %.9g s, not by run.dt = %.9g s: the safety filter uses %.9g s\n",
+                 world_dt, dt_, world_dt);
+    dt_ = world_dt;
   }
 
   /// Says goodbye for the agents still in the run (commands are best-effort: a few times), and combines the
@@ -363,6 +375,7 @@ class AgentHost {
 
   bool quiet_;
   Fault fault_;
+  double dt_;  ///< the world's step [s], for the safety filter
   Clock::time_point next_remake_ = Clock::now();
   ReadyQueue queue_;
   // The agents (and their listeners) outlive the node, whose destructor deletes the readers that call them.

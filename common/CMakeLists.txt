@@ -8,6 +8,7 @@ add_library(swirl_core
   src/geometry.cpp
   src/fields.cpp
   src/controller.cpp
+  src/safety.cpp
   src/scenario.cpp
   src/sensing.cpp
   src/world_model.cpp

@@ -44,6 +44,23 @@ class Progress : public swirl::StepObserver {
   bool shown_ = false;
 };
 
+/// Passes on every K-th step's rows (and none without trajectories) and every event. The summary and the run's
+/// measures come from the world model, which sees every step, so they are exact whatever is recorded.
+class RecordEvery : public swirl::StepObserver {
+ public:
+  RecordEvery(swirl::StepObserver& next, long every, bool trajectories)
+      : next_(next), every_(every), trajectories_(trajectories) {}
+  void onStep(const swirl::WorldModel& world, const std::vector<swirl::Command>& commands) override {
+    if (trajectories_ && world.stepIndex() % every_ == 0) next_.onStep(world, commands);
+  }
+  void onEvents(const std::vector<swirl::Event>& events) override { next_.onEvents(events); }
+
+ private:
+  swirl::StepObserver& next_;
+  long every_;
+  bool trajectories_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -52,10 +69,15 @@ int main(int argc, char** argv) {
   std::string out_dir;
   std::string integrator;
   bool quiet = false;
+  bool no_trajectories = false;
+  long record_every = 1;
   app.add_option("scenario", scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
   app.add_option("--out,-o", out_dir, "run directory to write")->required();
   app.add_option("--integrator", integrator, "override run.integrator")->check(CLI::IsMember({"euler", "rk4"}));
   app.add_flag("--quiet,-q", quiet, "print nothing but errors");
+  app.add_flag("--no-trajectories", no_trajectories, "write no trajectories.csv rows (events and summary stay exact)");
+  app.add_option("--record-every", record_every, "write trajectories.csv rows every K steps (default 1)")
+      ->check(CLI::Range(1L, 1000000000L));
   if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;
 
   return swirl::cli::exitStatusOf([&] {
@@ -67,11 +89,12 @@ int main(int argc, char** argv) {
     swirl::RunRecorder recorder(out_dir);
     recorder.copyScenario(scenario_path);
     swirl::Simulator sim(scenario);
+    RecordEvery recorded(recorder, record_every, !no_trajectories);
     if (!quiet && isatty(STDERR_FILENO)) {
-      Progress progress(recorder);
+      Progress progress(recorded);
       sim.run(&progress);
     } else {
-      sim.run(&recorder);
+      sim.run(&recorded);
     }
     recorder.writeSummary(sim.world());
 

@@ -160,6 +160,7 @@ PYBIND11_MODULE(swirl, m) {
       .def_readwrite("cooperative", &AgentParams::cooperative)
       .def_readwrite("circulation", &AgentParams::circulation)
       .def_readwrite("max_speed", &AgentParams::max_speed, "|u| limit [m/s]")
+      .def_readwrite("safety", &AgentParams::safety, "filter u so that no Euler step of dt makes an overlap")
       .def_property_readonly("delta", [](const AgentParams& a) { return a.weight.delta; })
       .def_property_readonly("prf", [](const AgentParams& a) {
         switch (a.purpose.kind) {
@@ -251,21 +252,24 @@ PYBIND11_MODULE(swirl, m) {
       .def_readonly("ug", &Command::ug, "PRF, eq. 11")
       .def_readonly("ucr", &Command::ucr, "radial CRF, eq. 15")
       .def_readonly("uct", &Command::uct, "tangential CRF, eq. 16")
-      .def_readonly("uo", &Command::uo, "obstacle guard, eq. 28");
+      .def_readonly("uo", &Command::uo, "obstacle guard, eq. 28")
+      .def_readonly("us", &Command::us, "what the safety filter removed: u = ug + ucr + uct + uo + us");
   m.def(
       "compute_command",
       [](const AgentParams& agent, const Eigen::VectorXd& x, const std::vector<std::pair<Eigen::VectorXd, double>>& neighbours,
-         const std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>>& boundary) {
+         const std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>>& boundary, double dt) {
+        if (!(dt >= 0.0) || !std::isfinite(dt)) throw py::value_error("compute_command: dt must be >= 0 s");
         if (agent.purpose.kind == PurposeKind::Harmonic)
           throw py::value_error("compute_command: a harmonic agent's PRF needs its map; use simulate()");
         std::vector<std::pair<Vec3, double>> n;
         for (const auto& [o, r] : neighbours) n.push_back({point(o, "neighbours offset"), r});
         std::vector<std::pair<Vec3, Vec3>> b;
         for (const auto& [o, nrm] : boundary) b.push_back({point(o, "boundary offset"), point(nrm, "boundary normal")});
-        return computeCommand(agent, point(x, "x"), sensingOf(n, b));
+        return computeCommand(agent, point(x, "x"), sensingOf(n, b), nullptr, dt);
       },
       "agent"_a, "x"_a, "neighbours"_a = std::vector<std::pair<Eigen::VectorXd, double>>{},
-      "boundary"_a = std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>>{},
+      "boundary"_a = std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>>{}, "dt"_a = 0.0,
       "u_i of eq. 18 for `agent` at `x`, seeing `neighbours` as (x_j - x_i, rho_j) and `boundary` as "
-      "(p - x_i, unit normal out of the obstacle).");
+      "(p - x_i, unit normal out of the obstacle). `dt` [s] is the step the command is for: the safety filter "
+      "keeps that step free of overlap; 0 is continuous time (only bodies in contact bound u).");
 }

@@ -1,9 +1,32 @@
 #include "swirl/controller.hpp"
 
+#include "swirl/safety.hpp"
+
+#include <algorithm>
+
 namespace swirl {
 
+Vec3 safeVelocity(const AgentParams& params, const Vec3& nominal, const Sensing& sensing, double dt) {
+  // A step must not outrun the ring: two agents closing at this cap each cover at most half its width, so a body
+  // that was not sensed cannot be reached in one step.
+  double cap = params.max_speed;
+  if (dt > 0.0) cap = std::min(cap, std::max(0.0, params.sensing_range - kSafetyMargin) / (2.0 * dt));
+  thread_local std::vector<VelocityBound> bounds;  // kept for its storage: no allocation per call once warm
+  bounds.clear();
+  const auto keep = [&](const VelocityBound& b) {
+    if (b.bound < cap) bounds.push_back(b);  // a bound at or above the cap can never be met with equality
+  };
+  // A non-cooperative agent gives way to nobody (Case 4's D2); it still keeps off the obstacles.
+  if (params.cooperative)
+    for (const NeighbourObservation& n : sensing.neighbours)
+      keep(neighbourBound(n.offset, n.offset.norm() - params.radius - n.radius, dt));
+  for (const BoundaryObservation& b : sensing.boundary)
+    keep(boundaryBound(b.normal, -b.offset.dot(b.normal) - params.radius, dt));
+  return nearestFeasibleVelocity(nominal, cap, bounds);
+}
+
 Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& sensing,
-                       const PurposeField* purpose_override) {
+                       const PurposeField* purpose_override, double dt) {
   Command cmd;
   cmd.ug = purpose_override ? purpose_override->velocity(x) : purposeField(params.purpose, x, params.goal);
 
@@ -25,6 +48,11 @@ Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& 
   }
 
   cmd.u = cmd.ug + cmd.ucr + cmd.uct + cmd.uo;
+  if (params.safety) {
+    cmd.u = safeVelocity(params, cmd.u, sensing, dt);
+    cmd.us = cmd.u - (cmd.ug + cmd.ucr + cmd.uct + cmd.uo);
+    return cmd;
+  }
   if (params.cooperative && params.weight.contact == ContactWeight::Barrier) {
     // Inside contact the barrier's push grows only linearly with depth, so a saturated PRF and a crowd behind can
     // outweigh it against a body that does not give way (a dead or non-cooperative agent), and press in (the

@@ -51,7 +51,7 @@ RunRecorder::RunRecorder(const std::string& directory, bool append) : directory_
   std::filesystem::create_directories(directory, ec);
   if (ec) throw std::runtime_error(directory + ": cannot be created: " + ec.message());
   trajectories_ = openFile(directory + "/trajectories.csv",
-                           "step,time,id,status,x,y,z,vx,vy,vz,ugx,ugy,ugz,ucrx,ucry,ucrz,uctx,ucty,uctz,uox,uoy,uoz\n", append);
+                           "step,time,id,status,x,y,z,vx,vy,vz,ugx,ugy,ugz,ucrx,ucry,ucrz,uctx,ucty,uctz,uox,uoy,uoz,usx,usy,usz\n", append);
   events_ = openFile(directory + "/events.csv", "step,time,id,event,detail\n", append);
 }
 
@@ -78,7 +78,7 @@ void RunRecorder::onStep(const WorldModel& world, const std::vector<Command>& co
     line_.push_back(',');
     put(line_, world.time());
     line_ += "," + std::to_string(a.params.id) + "," + toString(a.status);
-    for (const Vec3* v : {&a.position, &c.u, &c.ug, &c.ucr, &c.uct, &c.uo}) put(line_, *v);
+    for (const Vec3* v : {&a.position, &c.u, &c.ug, &c.ucr, &c.uct, &c.uo, &c.us}) put(line_, *v);
     line_.push_back('\n');
     std::fwrite(line_.data(), 1, line_.size(), trajectories_);
   }

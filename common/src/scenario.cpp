@@ -147,7 +147,7 @@ class Reader {
 
 const std::initializer_list<const char*> kAgentKeys = {
     "id",    "radius", "delta",       "beta",      "sensing_range", "target_radius", "start", "goal", "profile",
-    "contact_weight", "crf", "prf", "guard", "cooperative", "circulation", "max_speed"};
+    "contact_weight", "crf", "prf", "guard", "cooperative", "circulation", "max_speed", "safety"};
 
 /// Applies the agent keys present in `node` on top of `a`. `with_identity` allows id, start and goal.
 void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& field, AgentParams& a,
@@ -157,7 +157,7 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
   } else {
     r.requireMap(node, field,
                  {"radius", "delta", "beta", "sensing_range", "target_radius", "profile", "contact_weight", "crf",
-                  "prf", "guard", "cooperative", "circulation", "max_speed"});
+                  "prf", "guard", "cooperative", "circulation", "max_speed", "safety"});
   }
   const auto f = [&](const char* key) { return Reader::join(field, key); };
   if (node["id"]) a.id = r.integer(node["id"], f("id"));
@@ -224,6 +224,7 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
   if (node["cooperative"]) a.cooperative = r.boolean(node["cooperative"], f("cooperative"));
   if (node["circulation"]) a.circulation = r.boolean(node["circulation"], f("circulation"));
   if (node["max_speed"]) a.max_speed = r.limit(node["max_speed"], f("max_speed"));
+  if (node["safety"]) a.safety = r.boolean(node["safety"], f("safety"));
 }
 
 Obstacle readObstacle(const Reader& r, const YAML::Node& node, const std::string& field) {
@@ -352,7 +353,7 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
                                " m; eq. 3 needs disjoint target zones, so the convergence guarantee does not hold");
       }
     }
-    // Design notes, section 3: a step of v*dt must stay well below delta/10 or discs stride over the shell.
+    // A step of v*dt must stay well below delta/10 or discs stride over the interaction shell (docs/design.md).
     const double v_guess = a.purpose.kind == PurposeKind::Constant
                                ? a.purpose.velocity.norm()
                                : std::min(a.purpose.max_speed, a.purpose.kg * (a.goal - a.start).norm());

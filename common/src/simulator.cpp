@@ -24,7 +24,7 @@ void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector
     if (!agents[s].moving()) continue;
     const Vec3& x = positions_by_slot ? (*positions_by_slot)[s] : agents[s].position;
     const HarmonicPlanner* planner = planners_[s].get();
-    out[s] = computeCommand(agents[s].params, x, sensing[s], planner);
+    out[s] = computeCommand(agents[s].params, x, sensing[s], planner, world_.scenario().run.dt);
     if (planner) out[s].replans = planner->replans();
   }
 }
@@ -38,7 +38,7 @@ void Simulator::commands(std::vector<Command>& by_slot) {
     if (!agents[s].moving()) continue;
     HarmonicPlanner* planner = planners_[s].get();
     if (planner) planner->observe(agents[s].position, sensing[s]);
-    by_slot[s] = computeCommand(agents[s].params, agents[s].position, sensing[s], planner);
+    by_slot[s] = computeCommand(agents[s].params, agents[s].position, sensing[s], planner, world_.scenario().run.dt);
     if (planner) by_slot[s].replans = planner->replans();
   }
 }

@@ -180,6 +180,7 @@ msg::CommandSample toMessage(int id, std::uint64_t incarnation, std::uint64_t st
   m.ucr(toMessage(c.ucr));
   m.uct(toMessage(c.uct));
   m.uo(toMessage(c.uo));
+  m.us(toMessage(c.us));
   return m;
 }
 
@@ -195,6 +196,7 @@ CommandIn fromMessage(const msg::CommandSample& m, const Limits& limits) {
   c.command.ucr = point(m.ucr(), "CommandSample.ucr", limits.max_speed);
   c.command.uct = point(m.uct(), "CommandSample.uct", limits.max_speed);
   c.command.uo = point(m.uo(), "CommandSample.uo", limits.max_speed);
+  c.command.us = point(m.us(), "CommandSample.us", limits.max_speed);
   return c;
 }
 

@@ -1,6 +1,7 @@
 # Case 5 (figure 20): two groups of four pass each other on a road with side rails (eq. 46).
 # The PRF is constant; an agent arrives when it crosses the finish line through its goal, normal to its flow.
 # The rails are walls at |y| = 3, so the centres live in |y| <= 2; the guard is the paper's 30 * penetration.
+# swirl's safety filter (on by default) keeps the discs out of the rails; case5-lanes-paper.yaml turns it off.
 name: case5-lanes
 dimension: 2
 workspace: {min: [-12, -3], max: [12, 3]}

@@ -159,8 +159,8 @@ def case4(args, work, non_cooperative):
     return {"min_separation": s["min_separation"], "time": s["time"], "d2_deviation": deviation}
 
 
-def case5(args, work):
-    s = simulate(args, os.path.join(args.scenarios, "case5-lanes.yaml"), work)
+def case5(args, work, paper):
+    s = simulate(args, os.path.join(args.scenarios, "case5-lanes-paper.yaml" if paper else "case5-lanes.yaml"), work)
     all_arrived_without_contact(s)
     a = agents_by_id(s)
     left_movers, right_movers = (1, 2, 3, 4), (5, 6, 7, 8)
@@ -171,7 +171,14 @@ def case5(args, work):
     check(all(a[i]["final_position"][0] < -8.9 for i in left_movers) and
           all(a[i]["final_position"][0] > 8.9 for i in right_movers), "the groups passed each other")
     # The paper's rail guard (eq. 46: 30 * penetration, epsilon 0) is soft: report how far discs press into it.
+    # With swirl's safety filter no disc touches a rail.
     print(f"rail clearance: min {s['min_obstacle_clearance']:.4f} m over {s['obstacle_overlaps']} agent-rail pair-steps in contact")
+    if paper:
+        check(s["obstacle_overlaps"] > 0 and s["min_obstacle_clearance"] < -0.05,
+              "the paper's soft rail guard lets discs press into the rails")
+    else:
+        check(s["obstacle_overlaps"] == 0 and s["min_obstacle_clearance"] >= 0.0,
+              f"with the safety filter no disc enters a rail (min clearance {s['min_obstacle_clearance']:.2e} m)")
     return {"min_separation": s["min_separation"], "time": s["time"],
             "min_rail_clearance": s["min_obstacle_clearance"], "rail_contact_pair_steps": s["obstacle_overlaps"],
             "final_y": {str(k): v for k, v in {**ly, **ry}.items()}}
@@ -311,7 +318,8 @@ CASES = {
     "case3-swap-3d": case3,
     "case4-triangle-all-cooperative": lambda a, w: case4(a, w, False),
     "case4-triangle-d2-non-cooperative": lambda a, w: case4(a, w, True),
-    "case5-lanes": case5,
+    "case5-lanes": lambda a, w: case5(a, w, False),
+    "case5-lanes-paper": lambda a, w: case5(a, w, True),
     "case6-no-circulation": lambda a, w: case6(a, w, False),
     "case6-circulation": lambda a, w: case6(a, w, True),
     "circle-8": lambda a, w: circle(a, w, 8),

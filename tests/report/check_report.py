@@ -56,9 +56,13 @@ def main():
           f"case 1: the CRF is last active at t = {r['crf_last_active']} s, as the paper's Fig. 14")
     check("arrival rate   2 of 2 (100 %)" in text and "makespan" in text, "case 1: the printed report")
 
-    # A dense circle of 50 overlaps: the report counts what the world counted.
+    # A dense circle of 50 without the safety filter overlaps: the report counts what the world counted.
     scene = os.path.join(args.work, "circle-50.yaml")
     subprocess.run([args.scenario, "generate", "circle", "--agents", "50", "-o", scene], check=True, timeout=60)
+    with open(scene) as f:
+        text = f.read()
+    with open(scene, "w") as f:
+        f.write(text.replace("agent_defaults:\n", "agent_defaults:\n  safety: false\n", 1))
     run = simulate(scene, "circle-50")
     r, _ = report(run)
     s = summary(run)

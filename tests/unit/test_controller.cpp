@@ -59,9 +59,10 @@ TEST(Controller, CirculationOffKeepsTheRadialPart) {  // Case 6
 }
 
 TEST(Controller, NoPartOfUPointsIntoADiscItOverlaps) {
-  // The soak's finding: a saturated PRF toward +x and a neighbour behind pushing it on, against a disc 0.3 m deep
+  // A body that does not give way (docs/reliability.md): a saturated PRF toward +x and a neighbour behind pushing it on, against a disc 0.3 m deep
   // in front. Without the guard u points into it; with the barrier's guard it does not, and u is still the sum.
   AgentParams a = agent();
+  a.safety = false;  // the barrier weight's own guard, without the discrete-time filter (test_safety.cpp)
   a.radius = 0.5;
   a.goal = Vec3(20, 0, 0);
   a.purpose.max_speed = 1.0;

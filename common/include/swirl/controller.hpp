@@ -26,6 +26,9 @@ struct AgentParams {
   bool cooperative = true;      ///< false: the CRF is ignored (Case 4's malfunctioning D2)
   bool circulation = true;      ///< false: uct = 0 (Case 6 without circulation)
   double max_speed = kUnlimited;  ///< |u| limit, applied last, after the sum of eq. 18 [m/s]
+  /// true: u is filtered so that no Euler step of dt can make an overlap (safety.hpp, docs/design.md);
+  /// false: the paper's own behaviour, with only the contact projection of the barrier weight.
+  bool safety = true;
 };
 
 /// Zero for a point goal; for a constant PRF, the unit flow direction: its goal is the finish plane through C
@@ -60,17 +63,19 @@ struct Sensing {
   std::vector<Vec3> surface;
 };
 
-/// The control and the four terms it is made of, for recording. `u` is after the speed limit; the terms are before.
+/// The control and the terms it is made of, for recording. With the safety filter on, u = ug + ucr + uct + uo + us
+/// exactly; without it, `u` is after the speed limit and the terms are before.
 struct Command {
   Vec3 u = Vec3::Zero();
   Vec3 ug = Vec3::Zero();   ///< PRF, eq. 11
   Vec3 ucr = Vec3::Zero();  ///< radial CRF, eq. 15
   Vec3 uct = Vec3::Zero();  ///< tangential CRF, eq. 16
   Vec3 uo = Vec3::Zero();   ///< obstacle guard, eq. 28
+  Vec3 us = Vec3::Zero();   ///< what the safety filter removed (the speed caps included); zero with safety off
   int replans = 0;          ///< how often the agent's purpose field has been solved so far (EHPC, Q_i = 1)
 };
 
-/// A purpose field computed elsewhere (the harmonic field of eq. 13, issue 4). It replaces ug when given.
+/// A purpose field computed elsewhere (the harmonic field of eq. 13, planner.hpp). It replaces ug when given.
 class PurposeField {
  public:
   virtual ~PurposeField() = default;
@@ -80,7 +85,14 @@ class PurposeField {
 
 /// u_i of eq. 18 for agent `params` at position `x`, from its own sensing.
 /// `purpose_override`, when not null, supplies ug in place of `params.purpose`.
+/// `dt` is the step the command will be applied for [s]: the safety filter keeps every Euler step of dt free of
+/// overlap. dt = 0 is continuous time: then only a body in contact bounds u.
 Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& sensing,
-                       const PurposeField* purpose_override = nullptr);
+                       const PurposeField* purpose_override = nullptr, double dt = 0.0);
+
+/// The safety filter alone (docs/design.md): the velocity nearest to `nominal` with |u| <= max_speed and, when
+/// dt > 0, |u| <= (sensing_range - margin) / (2 dt), that closes at most half the gap to each sensed neighbour and
+/// the whole gap to each sensed obstacle in one step of dt.
+Vec3 safeVelocity(const AgentParams& params, const Vec3& nominal, const Sensing& sensing, double dt);
 
 }  // namespace swirl
