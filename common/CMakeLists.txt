@@ -9,6 +9,7 @@ add_library(swirl_core
   src/fields.cpp
   src/controller.cpp
   src/safety.cpp
+  src/faults.cpp
   src/scenario.cpp
   src/sensing.cpp
   src/world_model.cpp

@@ -70,11 +70,16 @@ int main(int argc, char** argv) {
   std::string integrator;
   bool quiet = false;
   bool no_trajectories = false;
+  std::vector<std::string> kills, freezes, adds, leaves;
   long record_every = 1;
   app.add_option("scenario", scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
   app.add_option("--out,-o", out_dir, "run directory to write")->required();
   app.add_option("--integrator", integrator, "override run.integrator")->check(CLI::IsMember({"euler", "rk4"}));
   app.add_flag("--quiet,-q", quiet, "print nothing but errors");
+  app.add_option("--kill", kills, "kill agent ID at simulation time T [s]: its body stays frozen (ID@T)");
+  app.add_option("--freeze", freezes, "agent ID holds still from T for SECONDS, then carries on (ID@T:SECONDS)");
+  app.add_option("--add", adds, "a new agent joins at T: ID:X,Y:GX,GY@T or '{id: 9, start: [..], goal: [..]}@T'");
+  app.add_option("--leave", leaves, "agent ID leaves the run at T; its body goes (ID@T)");
   app.add_flag("--no-trajectories", no_trajectories, "write no trajectories.csv rows (events and summary stay exact)");
   app.add_option("--record-every", record_every, "write trajectories.csv rows every K steps (default 1)")
       ->check(CLI::Range(1L, 1000000000L));
@@ -86,9 +91,15 @@ int main(int argc, char** argv) {
     if (integrator == "rk4") scenario.run.integrator = swirl::Integrator::RK4;
     for (const std::string& w : scenario.warnings) std::cerr << "warning: " << w << "\n";
 
+    std::vector<swirl::ScheduledFault> faults;
+    for (const auto& [kind, values] : {std::pair{swirl::FaultKind::Kill, &kills}, {swirl::FaultKind::Freeze, &freezes},
+                                       {swirl::FaultKind::Add, &adds}, {swirl::FaultKind::Leave, &leaves}})
+      for (const std::string& v : *values) faults.push_back(swirl::parseFault(kind, v, scenario));
+    swirl::checkFaults(faults, scenario);
     swirl::RunRecorder recorder(out_dir);
     recorder.copyScenario(scenario_path);
     swirl::Simulator sim(scenario);
+    sim.schedule(std::move(faults));
     RecordEvery recorded(recorder, record_every, !no_trajectories);
     if (!quiet && isatty(STDERR_FILENO)) {
       Progress progress(recorded);

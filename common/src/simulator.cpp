@@ -1,18 +1,60 @@
 #include "swirl/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace swirl {
 
 Simulator::Simulator(const Scenario& scenario) : world_(scenario) {
-  for (const AgentParams& a : scenario.agents) {
-    world_.addAgent(a, nullptr, false);
-    planners_.push_back(a.purpose.kind == PurposeKind::Harmonic
-                            ? std::make_unique<HarmonicPlanner>(a, scenario.workspace_min, scenario.workspace_max,
-                                                                scenario.dimension, scenario.obstacles)
-                            : nullptr);
-  }
+  for (const AgentParams& a : scenario.agents) admit(a, false);
   world_.updateAdmissions();
+}
+
+void Simulator::admit(const AgentParams& a, bool update) {
+  world_.addAgent(a, nullptr, update);  // every attempt takes a slot, a refused one too
+  const Scenario& s = world_.scenario();
+  planners_.push_back(a.purpose.kind == PurposeKind::Harmonic
+                          ? std::make_unique<HarmonicPlanner>(a, s.workspace_min, s.workspace_max, s.dimension,
+                                                              s.obstacles)
+                          : nullptr);
+}
+
+void Simulator::schedule(std::vector<ScheduledFault> faults) {
+  pending_ = std::move(faults);
+  std::stable_sort(pending_.begin(), pending_.end(),
+                   [](const ScheduledFault& a, const ScheduledFault& b) { return a.time < b.time; });
+}
+
+int Simulator::slotOf(int id) const {
+  const auto& agents = world_.agents();
+  for (std::size_t s = agents.size(); s-- > 0;)
+    if (agents[s].params.id == id && agents[s].present()) return static_cast<int>(s);
+  return -1;
+}
+
+void Simulator::applyDueFaults() {
+  const double now = world_.time() + 1e-9 * world_.scenario().run.dt;
+  while (!pending_.empty() && pending_.front().time <= now) {
+    const ScheduledFault f = pending_.front();
+    pending_.erase(pending_.begin());
+    if (f.kind == FaultKind::Add) {
+      admit(f.agent, true);
+      continue;
+    }
+    const int slot = slotOf(f.id);
+    if (slot < 0 || !world_.agents()[slot].moving()) continue;  // gone already: nothing to do
+    switch (f.kind) {
+      case FaultKind::Kill: world_.markFailed(slot, true, "killed (" + f.text + ")"); break;
+      case FaultKind::Leave: world_.markLeft(slot, "left (" + f.text + ")"); break;
+      case FaultKind::Freeze:
+        held_until_.resize(world_.agents().size(), -std::numeric_limits<double>::infinity());
+        held_until_[slot] = f.time + f.seconds;
+        world_.note(f.id, "freeze", "holds still for " + std::to_string(f.seconds) + " s (" + f.text + ")");
+        break;
+      case FaultKind::Add: break;
+    }
+  }
 }
 
 void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector<Command>& out) const {
@@ -21,7 +63,7 @@ void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector
   const auto& agents = world_.agents();
   out.assign(agents.size(), Command{});
   for (std::size_t s = 0; s < agents.size(); ++s) {
-    if (!agents[s].moving()) continue;
+    if (!agents[s].moving() || held(s)) continue;
     const Vec3& x = positions_by_slot ? (*positions_by_slot)[s] : agents[s].position;
     const HarmonicPlanner* planner = planners_[s].get();
     out[s] = computeCommand(agents[s].params, x, sensing[s], planner, world_.scenario().run.dt);
@@ -35,7 +77,7 @@ void Simulator::commands(std::vector<Command>& by_slot) {
   const auto& agents = world_.agents();
   by_slot.assign(agents.size(), Command{});
   for (std::size_t s = 0; s < agents.size(); ++s) {
-    if (!agents[s].moving()) continue;
+    if (!agents[s].moving() || held(s)) continue;
     HarmonicPlanner* planner = planners_[s].get();
     if (planner) planner->observe(agents[s].position, sensing[s]);
     by_slot[s] = computeCommand(agents[s].params, agents[s].position, sensing[s], planner, world_.scenario().run.dt);
@@ -79,9 +121,13 @@ void Simulator::run(StepObserver* observer) {
   std::vector<Command> cmds;
   if (observer) observer->onEvents(world_.takeEvents());
   while (true) {
+    applyDueFaults();
+    if (observer) observer->onEvents(world_.takeEvents());
     commands(cmds);
     if (observer) observer->onStep(world_, cmds);
-    if (world_.settled() || world_.stepIndex() >= max_steps) break;
+    const bool joins_pending = std::any_of(pending_.begin(), pending_.end(),
+                                           [](const ScheduledFault& f) { return f.kind == FaultKind::Add; });
+    if ((world_.settled() && !joins_pending) || world_.stepIndex() >= max_steps) break;
     step(&cmds);
     if (observer) observer->onEvents(world_.takeEvents());
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The in-process simulator: every agent's controller called directly, on the shared WorldModel.
 
+#include "swirl/faults.hpp"
 #include "swirl/planner.hpp"
 #include "swirl/world_model.hpp"
 
@@ -34,13 +35,25 @@ class Simulator {
   void step(const std::vector<Command>* first_stage = nullptr);
 
   /// Steps until every agent is settled or run.duration is reached, reporting to `observer` if not null.
+  /// Scheduled faults are applied at the first step at or after their times.
   void run(StepObserver* observer);
 
+  /// Faults for run() to apply (checkFaults() should have passed them).
+  void schedule(std::vector<ScheduledFault> faults);
+  /// Applies the scheduled faults whose time has come.
+  void applyDueFaults();
+
  private:
+  int slotOf(int id) const;  ///< the slot of the present agent with this id, or -1
+  bool held(std::size_t slot) const { return slot < held_until_.size() && world_.time() < held_until_[slot]; }
+  void admit(const AgentParams& a, bool update);
+
   void evaluate(const std::vector<Vec3>* positions_by_slot, std::vector<Command>& out) const;
 
   WorldModel world_;
   std::vector<std::unique_ptr<HarmonicPlanner>> planners_;  ///< by slot; null for the other PRF kinds
+  std::vector<ScheduledFault> pending_;  ///< by time
+  std::vector<double> held_until_;       ///< by slot: a frozen agent holds still until then [s]
 };
 
 }  // namespace swirl
