@@ -13,6 +13,7 @@
 #include "swirl/controller.hpp"
 #include "swirl/planner.hpp"
 #include "swirl/scenario.hpp"
+#include "swirl/stillness.hpp"
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
@@ -114,6 +115,7 @@ struct HostedAgent {
   dds::DataReader* admission = nullptr;
   dds::DataReader* sensing = nullptr;
   std::unique_ptr<swirl::HarmonicPlanner> planner;
+  swirl::StillnessMemory memory;  ///< which neighbours hold still, from this agent's own samples
   bool admitted = false;
   int exit_code = -1;  ///< >= 0 once done: 0 arrived or left, 3 rejected, 4 the run ended without it arriving
   bool waiting_for_world = false;
@@ -321,6 +323,8 @@ class AgentHost {
         say(a, "re-planned (" + std::to_string(a.planner->replans()) + ", " +
                    (a.planner->field().lastSolver() == swirl::HarmonicSolver::Multigrid ? "multigrid" : "direct") +
                    ") at step " + std::to_string(in.step));
+      a.memory.observe(in.position, in.time, swirl::purposeVelocity(a.params, in.position, a.planner.get()),
+                       a.params.crf.axis, in.sensing);
       checkStep(in);
       swirl::Command c = swirl::computeCommand(a.params, in.position, in.sensing, a.planner.get(), dt_);
       if (a.planner) c.replans = a.planner->replans();

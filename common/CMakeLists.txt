@@ -10,6 +10,7 @@ add_library(swirl_core
   src/controller.cpp
   src/safety.cpp
   src/faults.cpp
+  src/stillness.cpp
   src/scenario.cpp
   src/sensing.cpp
   src/world_model.cpp

@@ -7,6 +7,7 @@ add_executable(swirl_unit_tests
   unit/test_fields.cpp
   unit/test_controller.cpp
   unit/test_safety.cpp
+  unit/test_stillness.cpp
   unit/test_sensing.cpp
   unit/test_scenario.cpp
   unit/test_world_model.cpp

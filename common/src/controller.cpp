@@ -25,10 +25,14 @@ Vec3 safeVelocity(const AgentParams& params, const Vec3& nominal, const Sensing&
   return nearestFeasibleVelocity(nominal, cap, bounds);
 }
 
+Vec3 purposeVelocity(const AgentParams& params, const Vec3& x, const PurposeField* purpose_override) {
+  return purpose_override ? purpose_override->velocity(x) : purposeField(params.purpose, x, params.goal);
+}
+
 Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& sensing,
                        const PurposeField* purpose_override, double dt) {
   Command cmd;
-  cmd.ug = purpose_override ? purpose_override->velocity(x) : purposeField(params.purpose, x, params.goal);
+  cmd.ug = purposeVelocity(params, x, purpose_override);
 
   if (params.cooperative) {
     CrfParams crf = params.crf;
@@ -38,7 +42,7 @@ Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& 
       const double sigma = weight(params.weight, d.norm(), params.radius + n.radius);
       const CrfTerms t = conflictField(crf, d, sigma);
       cmd.ucr += t.radial;
-      cmd.uct += t.tangential;
+      cmd.uct += n.sense * t.tangential;
     }
   }
 

@@ -13,6 +13,7 @@ Simulator::Simulator(const Scenario& scenario) : world_(scenario) {
 
 void Simulator::admit(const AgentParams& a, bool update) {
   world_.addAgent(a, nullptr, update);  // every attempt takes a slot, a refused one too
+  memories_.emplace_back();
   const Scenario& s = world_.scenario();
   planners_.push_back(a.purpose.kind == PurposeKind::Harmonic
                           ? std::make_unique<HarmonicPlanner>(a, s.workspace_min, s.workspace_max, s.dimension,
@@ -66,6 +67,7 @@ void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector
     if (!agents[s].moving() || held(s)) continue;
     const Vec3& x = positions_by_slot ? (*positions_by_slot)[s] : agents[s].position;
     const HarmonicPlanner* planner = planners_[s].get();
+    memories_[s].mark(x, sensing[s]);
     out[s] = computeCommand(agents[s].params, x, sensing[s], planner, world_.scenario().run.dt);
     if (planner) out[s].replans = planner->replans();
   }
@@ -79,8 +81,11 @@ void Simulator::commands(std::vector<Command>& by_slot) {
   for (std::size_t s = 0; s < agents.size(); ++s) {
     if (!agents[s].moving() || held(s)) continue;
     HarmonicPlanner* planner = planners_[s].get();
-    if (planner) planner->observe(agents[s].position, sensing[s]);
-    by_slot[s] = computeCommand(agents[s].params, agents[s].position, sensing[s], planner, world_.scenario().run.dt);
+    const AgentParams& p = agents[s].params;
+    const Vec3& x = agents[s].position;
+    if (planner) planner->observe(x, sensing[s]);
+    memories_[s].observe(x, world_.time(), purposeVelocity(p, x, planner), p.crf.axis, sensing[s]);
+    by_slot[s] = computeCommand(p, x, sensing[s], planner, world_.scenario().run.dt);
     if (planner) by_slot[s].replans = planner->replans();
   }
 }

@@ -46,6 +46,9 @@ inline bool mapsWhatItSenses(const AgentParams& p) {
 struct NeighbourObservation {
   Vec3 offset;    ///< x_j - x_i, world frame [m]
   double radius;  ///< rho_j [m]
+  /// The circulation sense toward it: +1, the common sense of eq. 16; -1 for a body that this agent has seen hold
+  /// still and passes on the other side (the agent's own memory, stillness.hpp; the world never sets it).
+  int sense = 1;
 };
 
 /// An obstacle boundary point seen in the ring (S_i intersect Gamma, eq. 4).
@@ -82,6 +85,9 @@ class PurposeField {
   /// ug at position x [m/s].
   virtual Vec3 velocity(const Vec3& x) const = 0;
 };
+
+/// ug at `x`: from `purpose_override` when not null, else from `params.purpose`.
+Vec3 purposeVelocity(const AgentParams& params, const Vec3& x, const PurposeField* purpose_override);
 
 /// u_i of eq. 18 for agent `params` at position `x`, from its own sensing.
 /// `purpose_override`, when not null, supplies ug in place of `params.purpose`.

@@ -3,6 +3,7 @@
 
 #include "swirl/faults.hpp"
 #include "swirl/planner.hpp"
+#include "swirl/stillness.hpp"
 #include "swirl/world_model.hpp"
 
 #include <memory>
@@ -52,6 +53,7 @@ class Simulator {
 
   WorldModel world_;
   std::vector<std::unique_ptr<HarmonicPlanner>> planners_;  ///< by slot; null for the other PRF kinds
+  std::vector<StillnessMemory> memories_;  ///< by slot: what each agent remembers of its neighbours
   std::vector<ScheduledFault> pending_;  ///< by time
   std::vector<double> held_until_;       ///< by slot: a frozen agent holds still until then [s]
 };
