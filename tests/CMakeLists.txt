@@ -31,7 +31,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # The paper's experiments, run through swirl_sim and judged from the run directory.
 set(SWIRL_PAPER_CASES
   case1-swap case2-profiles case2-delta case3-swap-3d case4-triangle-all-cooperative
-  case4-triangle-d2-non-cooperative case5-lanes case5-lanes-paper case6-no-circulation case6-circulation
+  case4-triangle-d2-non-cooperative case5-lanes case5-lanes-paper case5-kill-sweep case6-no-circulation case6-circulation
   circle-8 circle-16 circle-32 integrators
   fig8-unknown-clutter case7-swap-unknown-clutter case8-tight-passage case3d-swap-boxes case3d-swap-boxes-unknown still-body-pressed)
 foreach(case IN LISTS SWIRL_PAPER_CASES)

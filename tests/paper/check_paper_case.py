@@ -10,6 +10,7 @@ import csv
 import json
 import math
 import os
+import random
 import re
 import subprocess
 import sys
@@ -184,6 +185,29 @@ def case5(args, work, paper):
             "final_y": {str(k): v for k, v in {**ly, **ry}.items()}}
 
 
+def case5_kill_sweep(args, work):
+    """Case 5 with one agent killed at a seeded random time, 20 schedules: nothing overlaps in any of them, and the
+    survivors get past the dead body (docs/guarantees.md has the full numbers and the places where they do not)."""
+    rng = random.Random(2024)
+    survivors = arrived = 0
+    for k in range(20):
+        victim, t = rng.randint(1, 8), round(rng.uniform(0.0, 16.0), 3)
+        out = os.path.join(work, f"kill-{k}")
+        s = simulate(args, os.path.join(args.scenarios, "case5-lanes.yaml"), out,
+                     ("--kill", f"{victim}@{t}", "--no-trajectories", "--quiet"))
+        check(s["overlaps"] == 0 and s["obstacle_overlaps"] == 0,
+              f"kill {victim}@{t}: no overlap ({s['overlaps']} agent, {s['obstacle_overlaps']} obstacle pair-steps)")
+        fates = {a["id"]: a["status"] for a in s["agents"]}
+        check(fates[victim] == "failed", f"kill {victim}@{t}: the victim is recorded failed ({fates[victim]})")
+        stuck = [i for i, f in fates.items() if i != victim and f != "arrived"]
+        survivors += len(fates) - 1
+        arrived += len(fates) - 1 - len(stuck)
+        if stuck:
+            print(f"kill {victim}@{t}: {stuck} did not arrive")
+    check(arrived >= 0.9 * survivors, f"{arrived} of {survivors} survivors arrived")
+    return {"survivors": survivors, "arrived": arrived}
+
+
 def case6(args, work, circulation):
     name = "case6-circulation" if circulation else "case6-no-circulation"
     s = simulate(args, os.path.join(args.scenarios, name + ".yaml"), work)
@@ -320,6 +344,7 @@ CASES = {
     "case4-triangle-d2-non-cooperative": lambda a, w: case4(a, w, True),
     "case5-lanes": lambda a, w: case5(a, w, False),
     "case5-lanes-paper": lambda a, w: case5(a, w, True),
+    "case5-kill-sweep": case5_kill_sweep,
     "case6-no-circulation": lambda a, w: case6(a, w, False),
     "case6-circulation": lambda a, w: case6(a, w, True),
     "circle-8": lambda a, w: circle(a, w, 8),
