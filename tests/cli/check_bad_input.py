@@ -27,6 +27,13 @@ CASES = [
     ("missing-file", None, [], ["missing.yaml"]),
     ("bad-option", GOOD, ["--integrator", "leapfrog"], ["leapfrog"]),
     ("no-out", GOOD, ["--no-out"], ["--out"]),
+    ("safety-not-boolean", GOOD.replace("{id: 2,", "{id: 2, safety: maybe,"), [], [":7:", "agents[1].safety", "maybe"]),
+    ("kill-unknown-id", GOOD, ["--kill", "9@1"], ["--kill", "no agent 9", "9@1"]),
+    ("kill-negative-time", GOOD, ["--kill", "1@-2"], ["--kill", "1@-2", ">= 0"]),
+    ("freeze-no-duration", GOOD, ["--freeze", "1@2"], ["--freeze", "1@2", "SECONDS"]),
+    ("add-malformed", GOOD, ["--add", "7:1,2@3"], ["--add", "7:1,2@3"]),
+    ("add-existing-id", GOOD, ["--add", "2:0,5:0,-5@3"], ["--add", "agent 2 is already in the run"]),
+    ("leave-not-a-time", GOOD, ["--leave", "1@soon"], ["--leave", "'soon'"]),
 ]
 
 
