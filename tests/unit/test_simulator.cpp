@@ -68,3 +68,52 @@ TEST(Simulator, EulerConvergesToRk4AsTheStepShrinks) {
 
 }  // namespace
 }  // namespace swirl
+
+namespace swirl {
+namespace {
+
+TEST(SimulatorFaults, KillFreezeAddAndLeaveHappenAtTheirTimes) {
+  Scenario s;
+  s.run.dt = 0.1;
+  s.run.duration = 3.0;
+  for (int id : {1, 2, 3}) {
+    AgentParams a = defaultAgentParams();
+    a.id = id;
+    a.start = Vec3(-5.0, 3.0 * id - 6.0, 0);
+    a.goal = Vec3(8.0, 3.0 * id - 6.0, 0);
+    completeAgent(a, false, false);
+    s.agents.push_back(a);
+  }
+  AgentParams joiner = s.agents[0];
+  joiner.id = 4;
+  joiner.start = Vec3(-5.0, 6.0, 0);
+  joiner.goal = Vec3(8.0, 6.0, 0);
+  std::vector<ScheduledFault> faults(4);
+  faults[0] = {FaultKind::Kill, 1, 0.5, 0.0, {}, "1@0.5"};
+  faults[1] = {FaultKind::Freeze, 2, 1.0, 1.0, {}, "2@1:1"};
+  faults[2] = {FaultKind::Add, 4, 0.3, 0.0, joiner, "4@0.3"};
+  faults[3] = {FaultKind::Leave, 3, 2.0, 0.0, {}, "3@2"};
+  Simulator sim(s);
+  sim.schedule(faults);
+  std::vector<Vec3> at(5);
+  const auto& agents = sim.world().agents();
+  while (sim.world().time() < 2.95) {
+    sim.applyDueFaults();
+    const double t = sim.world().time();
+    if (std::abs(t - 1.0) < 1e-9) at[2] = agents[1].position;
+    if (std::abs(t - 0.6) < 1e-9) at[1] = agents[0].position;
+    sim.step();
+    if (t > 1.0 + 1e-9 && t < 1.9) EXPECT_EQ(agents[1].position, at[2]) << "frozen at t = " << t;
+  }
+  EXPECT_EQ(agents[0].status, AgentStatus::Failed);
+  EXPECT_TRUE(agents[0].frozen);
+  EXPECT_EQ(agents[0].position, at[1]);  // a killed body never moves again
+  EXPECT_NE(agents[1].position, at[2]);  // the frozen one carried on after 1 s
+  EXPECT_EQ(agents[2].status, AgentStatus::Left);
+  ASSERT_EQ(agents.size(), 4u);
+  EXPECT_EQ(agents[3].params.id, 4);
+  EXPECT_GT(agents[3].position.x(), -5.0);  // it joined and moves
+}
+
+}  // namespace
+}  // namespace swirl
