@@ -341,7 +341,8 @@ class AgentHost {
     if (in.step == 0 || !(in.time > 0.0)) return;
     const double world_dt = in.time / static_cast<double>(in.step);
     if (std::abs(world_dt - dt_) <= 1e-9 * dt_) return;
-    std::fprintf(stderr, "swirl_agent: the world steps by %.9g s, not by run.dt = %.9g s: the safety filter uses %.9g s\n",
+    std::fprintf(stderr,
+                 "swirl_agent: the world steps by %.9g s, not by run.dt = %.9g s: the safety filter uses %.9g s\n",
                  world_dt, dt_, world_dt);
     dt_ = world_dt;
   }

@@ -6,23 +6,35 @@
 
 namespace swirl {
 
+namespace {
+
+/// The safety filter's bounds below `cap`: one per sensed neighbour (none for a non-cooperative agent, which gives
+/// way to nobody, as Case 4's D2) and, with `obstacles`, one per sensed boundary point. Kept for its storage: no
+/// allocation per call once warm.
+const std::vector<VelocityBound>& boundsBelow(const AgentParams& params, const Sensing& sensing, double dt, double cap,
+                                             bool obstacles) {
+  thread_local std::vector<VelocityBound> bounds;
+  bounds.clear();
+  const auto keep = [&](const VelocityBound& b) {
+    if (b.bound < cap) bounds.push_back(b);  // a bound at or above the cap can never be met with equality
+  };
+  if (params.cooperative)
+    for (const NeighbourObservation& n : sensing.neighbours)
+      keep(neighbourBound(n.offset, params.radius + n.radius, dt));
+  if (obstacles)
+    for (const BoundaryObservation& b : sensing.boundary)
+      keep(boundaryBound(b.normal, -b.offset.dot(b.normal) - params.radius, dt));
+  return bounds;
+}
+
+}  // namespace
+
 Vec3 safeVelocity(const AgentParams& params, const Vec3& nominal, const Sensing& sensing, double dt) {
   // A step must not outrun the ring: two agents closing at this cap each cover at most half its width, so a body
   // that was not sensed cannot be reached in one step.
   double cap = params.max_speed;
   if (dt > 0.0) cap = std::min(cap, std::max(0.0, params.sensing_range - kSafetyMargin) / (2.0 * dt));
-  thread_local std::vector<VelocityBound> bounds;  // kept for its storage: no allocation per call once warm
-  bounds.clear();
-  const auto keep = [&](const VelocityBound& b) {
-    if (b.bound < cap) bounds.push_back(b);  // a bound at or above the cap can never be met with equality
-  };
-  // A non-cooperative agent gives way to nobody (Case 4's D2); it still keeps off the obstacles.
-  if (params.cooperative)
-    for (const NeighbourObservation& n : sensing.neighbours)
-      keep(neighbourBound(n.offset, n.offset.norm() - params.radius - n.radius, dt));
-  for (const BoundaryObservation& b : sensing.boundary)
-    keep(boundaryBound(b.normal, -b.offset.dot(b.normal) - params.radius, dt));
-  return nearestFeasibleVelocity(nominal, cap, bounds);
+  return nearestFeasibleVelocity(nominal, cap, boundsBelow(params, sensing, dt, cap, true));
 }
 
 Vec3 purposeVelocity(const AgentParams& params, const Vec3& x, const PurposeField* purpose_override) {
@@ -57,25 +69,16 @@ Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& 
     cmd.us = cmd.u - (cmd.ug + cmd.ucr + cmd.uct + cmd.uo);
     return cmd;
   }
-  if (params.cooperative && params.weight.contact == ContactWeight::Barrier) {
+  if (params.weight.contact == ContactWeight::Barrier) {
     // Inside contact the barrier's push grows only linearly with depth, so a saturated PRF and a crowd behind can
-    // outweigh it against a body that does not give way (a dead or non-cooperative agent), and press in (the
-    // soak's finding, scenarios/findings/still-body-pressed.yaml). So no part of u may point into a disc this
-    // agent overlaps. The removed part is booked to the radial CRF, so u stays the sum of its terms.
-    for (int pass = 0; pass < 32; ++pass) {  // cyclic projections: several contacts settle in a few passes
-      bool clear = true;
-      for (const NeighbourObservation& n : sensing.neighbours) {
-        const double r = n.offset.norm();
-        if (r <= 0.0 || r >= params.radius + n.radius) continue;  // not in contact
-        const Vec3 towards = n.offset / r;
-        const double inward = cmd.u.dot(towards);
-        if (inward <= 1e-12) continue;
-        cmd.u -= inward * towards;
-        cmd.ucr -= inward * towards;
-        clear = false;
-      }
-      if (clear) break;
-    }
+    // outweigh it against a body that does not give way (a dead or non-cooperative agent), and press in
+    // (scenarios/findings/still-body-pressed.yaml). So no part of u may point into a disc this agent overlaps:
+    // the safety filter in continuous time (dt = 0), toward neighbours only, which leaves the paper's soft obstacle
+    // guard as it is. The removed part is booked to the radial CRF, so u stays the sum of its terms.
+    const Vec3 guarded =
+        nearestFeasibleVelocity(cmd.u, kUnlimited, boundsBelow(params, sensing, 0.0, kUnlimited, false));
+    cmd.ucr += guarded - cmd.u;
+    cmd.u = guarded;
   }
   const double speed = cmd.u.norm();
   if (speed > params.max_speed) cmd.u *= params.max_speed / speed;

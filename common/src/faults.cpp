@@ -76,8 +76,9 @@ ScheduledFault parseFault(FaultKind kind, const std::string& text, const Scenari
   if (what.find('{') != std::string::npos) {
     f.agent = parseAgentSpec(scenario, what, std::string(flagOf(kind)) + " '" + text + "'");
   } else {
-    const std::size_t a = what.find(':'), b = what.find(':', a == std::string::npos ? a : a + 1);
-    if (a == std::string::npos || b == std::string::npos) bad(kind, text, "expected ID:X,Y:GX,GY@T or {agent keys}@T");
+    const std::size_t a = what.find(':');
+    const std::size_t b = a == std::string::npos ? a : what.find(':', a + 1);
+    if (b == std::string::npos) bad(kind, text, "expected ID:X,Y:GX,GY@T or {agent keys}@T");
     const int id = identifier(kind, text, what.substr(0, a));
     f.agent = agentFromDefaults(scenario, id, point(kind, text, what.substr(a + 1, b - a - 1), scenario.dimension),
                                 point(kind, text, what.substr(b + 1), scenario.dimension));

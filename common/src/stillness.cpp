@@ -31,8 +31,8 @@ void StillnessMemory::observe(const Vec3& x, double time, const Vec3& ug, const 
     }
     r.sense = tangent.dot(guide) < 0.0 ? -1 : 1;
   }
+  for (std::size_t k = 0; k < next_.size(); ++k) sensing.neighbours[k].sense = next_[k].sense != 0 ? next_[k].sense : 1;
   bodies_.swap(next_);
-  mark(x, sensing);
 }
 
 void StillnessMemory::mark(const Vec3& x, Sensing& sensing) const {

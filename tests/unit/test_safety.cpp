@@ -55,7 +55,9 @@ TEST(Safety, TheFilterIsTheExactProjection) {
     const Vec3 u = nearestFeasibleVelocity(nominal, cap, bounds);
     for (const VelocityBound& b : bounds) EXPECT_LE(b.normal.dot(u), b.bound + 1e-11);
     EXPECT_LE(u.norm(), cap + 1e-11);
-    if (dimension == 2) EXPECT_EQ(u.z(), 0.0);
+    if (dimension == 2) {
+      EXPECT_EQ(u.z(), 0.0);
+    }
     const Vec3 reference = dykstra(nominal, cap, bounds);
     EXPECT_LT((u - reference).norm(), 1e-5) << "trial " << trial;
   }
@@ -138,7 +140,7 @@ Scenario crowd(std::mt19937& rng, int dimension, int n, double dt) {
     a.purpose.max_speed = 0.1 + 20.0 * unit(rng);  // up to many ring widths per step: the cap must hold
     a.guard.gain = 50.0 * unit(rng);
     if (!placed.empty() && unit(rng) < 0.4) {  // exactly touching a body placed before
-      const AgentParams& other = placed[static_cast<std::size_t>(unit(rng) * placed.size())];
+      const AgentParams& other = placed[static_cast<std::size_t>(unit(rng) * static_cast<double>(placed.size()))];
       a.start = other.start + (other.radius + a.radius) * randomDirection(rng, dimension);
     } else {
       a.start = side * Vec3(2 * unit(rng) - 1, 2 * unit(rng) - 1, dimension == 3 ? 2 * unit(rng) - 1 : 0.0);

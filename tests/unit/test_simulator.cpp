@@ -103,7 +103,9 @@ TEST(SimulatorFaults, KillFreezeAddAndLeaveHappenAtTheirTimes) {
     if (std::abs(t - 1.0) < 1e-9) at[2] = agents[1].position;
     if (std::abs(t - 0.6) < 1e-9) at[1] = agents[0].position;
     sim.step();
-    if (t > 1.0 + 1e-9 && t < 1.9) EXPECT_EQ(agents[1].position, at[2]) << "frozen at t = " << t;
+    if (t > 1.0 + 1e-9 && t < 1.9) {
+      EXPECT_EQ(agents[1].position, at[2]) << "frozen at t = " << t;
+    }
   }
   EXPECT_EQ(agents[0].status, AgentStatus::Failed);
   EXPECT_TRUE(agents[0].frozen);

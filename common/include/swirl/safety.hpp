@@ -28,8 +28,9 @@ inline constexpr double kSafetyMargin = 1e-6;
 
 /// The bound that lets agent i close at most half of the surface gap to a neighbour in one step of dt:
 /// (x_j - x_i)/|x_j - x_i| . u <= (gap - margin) / (2 dt), or <= 0 from contact (the neighbour takes the other
-/// half). dt = 0 is continuous time: only a neighbour in contact bounds u.
-VelocityBound neighbourBound(const Vec3& offset, double gap, double dt);
+/// half), with `offset` = x_j - x_i and gap = |offset| - contact_distance (rho_i + rho_j). dt = 0 is continuous
+/// time: only a neighbour in contact bounds u.
+VelocityBound neighbourBound(const Vec3& offset, double contact_distance, double dt);
 
 /// The bound that keeps the agent out of the supporting half-space of a convex obstacle at its nearest boundary
 /// point: -normal . u <= (gap - margin) / dt, `normal` out of the obstacle.
