@@ -108,7 +108,8 @@ class ReadyListener : public dds::DataReaderListener {
 /// One agent of this process: its controller, its own admission and sensing topics, and where it stands.
 struct HostedAgent {
   HostedAgent(const swirl::AgentParams& p, ReadyQueue& queue, std::size_t index)
-      : params(p), incarnation(std::random_device{}() * 4294967296ULL + std::random_device{}()), listener(queue, index) {}
+      : params(p), incarnation(std::random_device{}() * 4294967296ULL + std::random_device{}()), listener(queue, index),
+        memory(p.radius) {}
   swirl::AgentParams params;
   std::uint64_t incarnation;
   ReadyListener listener;  // outlives the readers: the node is destroyed first (see AgentHost)

@@ -53,7 +53,7 @@ Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& 
       const Vec3 d = -n.offset;  // x_i - x_j
       const double sigma = weight(params.weight, d.norm(), params.radius + n.radius);
       const CrfTerms t = conflictField(crf, d, sigma);
-      cmd.ucr += t.radial;
+      if (!(n.still && params.safety)) cmd.ucr += t.radial;
       cmd.uct += n.sense * t.tangential;
     }
   }

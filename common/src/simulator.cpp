@@ -13,7 +13,7 @@ Simulator::Simulator(const Scenario& scenario) : world_(scenario) {
 
 void Simulator::admit(const AgentParams& a, bool update) {
   world_.addAgent(a, nullptr, update);  // every attempt takes a slot, a refused one too
-  memories_.emplace_back();
+  memories_.emplace_back(a.radius);
   const Scenario& s = world_.scenario();
   planners_.push_back(a.purpose.kind == PurposeKind::Harmonic
                           ? std::make_unique<HarmonicPlanner>(a, s.workspace_min, s.workspace_max, s.dimension,

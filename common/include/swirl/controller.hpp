@@ -49,6 +49,10 @@ struct NeighbourObservation {
   /// The circulation sense toward it: +1, the common sense of eq. 16; -1 for a body that this agent has seen hold
   /// still and passes on the other side (the agent's own memory, stillness.hpp; the world never sets it).
   int sense = 1;
+  /// True for a body this agent has seen hold still (stillness.hpp). With the safety filter on, such a body is
+  /// passed by circulation alone: the filter, not the radial push, keeps the gap, so ug can carry the agent to the
+  /// body's surface, where the circulation is strongest, and around it.
+  bool still = false;
 };
 
 /// An obstacle boundary point seen in the ring (S_i intersect Gamma, eq. 4).

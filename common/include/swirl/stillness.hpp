@@ -6,20 +6,21 @@
 
 #include "swirl/controller.hpp"
 
+#include <array>
 #include <vector>
 
 namespace swirl {
 
 class StillnessMemory {
  public:
-  /// A neighbour holds still once it has stayed within `tolerance` [m] of one place for `still_after` [s].
-  explicit StillnessMemory(double still_after = 2.0, double tolerance = 1e-3)
-      : still_after_(still_after), tolerance_(tolerance) {}
+  /// For an agent of radius `own_radius` [m]. A neighbour holds still once it has stayed within `tolerance` [m] of
+  /// one place for `still_after` [s].
+  explicit StillnessMemory(double own_radius, double still_after = 2.0, double tolerance = 1e-3)
+      : own_radius_(own_radius), still_after_(still_after), tolerance_(tolerance) {}
 
   /// Takes in one sample at `time` [s] from position `x`, and sets each neighbour's `sense` in `sensing`: the
-  /// common sense (+1) for a moving one; for a still one, the side to pass it on, chosen once when it is first
-  /// seen still: the tangent of eq. 16 or its reverse, whichever points more along ug and away from the sensed
-  /// obstacle boundary and the other still bodies. `axis` is the circulation axis.
+  /// common sense (+1) for a moving one; for a still one, the side to pass it on (chooseSide), and `still`.
+  /// `axis` is the circulation axis.
   void observe(const Vec3& x, double time, const Vec3& ug, const Vec3& axis, Sensing& sensing);
 
   /// Sets the senses as observe() would, from what is remembered, without taking the sample in (RK4's stages).
@@ -32,8 +33,26 @@ class StillnessMemory {
     double since;   ///< [s]
     int sense;      ///< 0 until it is seen still; then the side to pass it on
   };
-  const Remembered* find(const Vec3& place, double radius) const;
+  /// The remembered body at `place` (within the tolerance) of this radius, trying position `hint` first.
+  const Remembered* find(const Vec3& place, double radius, std::size_t hint) const;
+  bool isStill(const Remembered& r, double time) const { return time - r.since >= still_after_; }
+  /// The two ways around still body `k` to where the agent leaves it for its goal (the point of the circle its
+  /// centre follows around the body, in contact, in the direction of ug): [0] in the common sense of eq. 16, [1]
+  /// against it. A way is open when no obstacle boundary and no other still body that this agent senses stands
+  /// on it, so that the agent's disc fits between them and the body.
+  struct Ways {
+    std::array<bool, 2> open{true, true};
+    std::array<double, 2> length{0.0, 0.0};  ///< the angle each way turns through [rad]
+  };
+  Ways waysAround(std::size_t k, const Vec3& x, double time, const Vec3& ug, const Vec3& axis,
+                  const Sensing& sensing) const;
+  /// The side to pass still body `k` on: +1 (the common sense) or -1. When one way is open and the other is not,
+  /// the open one; otherwise the side chosen before, or, the first time, the shorter way. So a choice changes
+  /// only when its way is seen closed and the other open.
+  int chooseSide(std::size_t k, const Vec3& x, double time, const Vec3& ug, const Vec3& axis,
+                 const Sensing& sensing) const;
 
+  double own_radius_;
   double still_after_;
   double tolerance_;
   std::vector<Remembered> bodies_;

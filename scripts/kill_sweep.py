@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""Runs a scenario in-process again and again, each time with one agent killed at a seeded random time, and counts
+the survivors that arrive. Prints the schedules where some did not, with where they stopped.
+
+Usage: scripts/kill_sweep.py SCENARIO [--runs 40] [--seed 1] [--until 16] [--bin build/world]
+Each run is `swirl_sim SCENARIO --kill ID@T` with ID drawn from the scenario's agents and T uniform in [0, until].
+Exit status: 0, or 1 when any run overlapped.
+"""
+import argparse
+import json
+import os
+import random
+import re
+import subprocess
+import sys
+import tempfile
+
+
+def agent_ids(path):
+    """The ids under `agents:`, by a text scan for `id: N` (as swirl's scenarios and generators write them)."""
+    with open(path) as f:
+        text = f.read()
+    return sorted({int(m) for m in re.findall(r"\bid:\s*(\d+)", text.split("agents:", 1)[1])})
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("scenario")
+    p.add_argument("--runs", type=int, default=40)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--until", type=float, default=16.0, help="latest kill time [s]")
+    p.add_argument("--bin", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "world"))
+    a = p.parse_args()
+    rng = random.Random(a.seed)
+    ids = agent_ids(a.scenario)
+    survivors = arrived = overlapped = 0
+    with tempfile.TemporaryDirectory() as work:
+        for k in range(a.runs):
+            victim, t = rng.choice(ids), round(rng.uniform(0.0, a.until), 3)
+            out = os.path.join(work, str(k))
+            subprocess.run([os.path.join(a.bin, "swirl_sim"), a.scenario, "-o", out, "--kill", f"{victim}@{t}", "-q",
+                            "--no-trajectories"], check=True)
+            with open(os.path.join(out, "summary.json")) as f:
+                s = json.load(f)
+            others = [g for g in s["agents"] if g["id"] != victim]
+            stuck = [(g["id"], g["status"], [round(v, 2) for v in g["final_position"][:2]]) for g in others
+                     if g["status"] != "arrived"]
+            survivors += len(others)
+            arrived += len(others) - len(stuck)
+            bad = s["overlaps"] + s["obstacle_overlaps"]
+            overlapped += bad > 0
+            if stuck or bad:
+                dead = [g for g in s["agents"] if g["id"] == victim][0]
+                print(f"kill {victim}@{t}, dead at {[round(v, 2) for v in dead['final_position'][:2]]}: "
+                      f"not arrived {stuck}; overlaps {s['overlaps']}, obstacle {s['obstacle_overlaps']}")
+    print(f"{arrived} of {survivors} survivors arrived in {a.runs} runs; {overlapped} runs overlapped")
+    return 1 if overlapped else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
