@@ -3,6 +3,7 @@
 #include "swirl/safety.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace swirl {
 
@@ -49,11 +50,21 @@ Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& 
   if (params.cooperative) {
     CrfParams crf = params.crf;
     if (!params.circulation) crf.kt = 0.0;
+    // How hard the purpose field still pulls, from 1 (at its cap) to 0 (at the goal) [-].
+    const double urge = std::isfinite(params.purpose.max_speed) && params.purpose.max_speed > 0.0
+                            ? std::min(1.0, cmd.ug.norm() / params.purpose.max_speed)
+                            : 1.0;
     for (const NeighbourObservation& n : sensing.neighbours) {
       const Vec3 d = -n.offset;  // x_i - x_j
       const double sigma = weight(params.weight, d.norm(), params.radius + n.radius);
       const CrfTerms t = conflictField(crf, d, sigma);
-      if (!(n.still && params.safety)) cmd.ucr += t.radial;
+      if (n.still && params.safety) {
+        // Passed by circulation alone, which fades with ug as the agent nears its goal: one whose goal lies next
+        // to a dead body settles there instead of circling it.
+        cmd.uct += urge * n.sense * t.tangential;
+        continue;
+      }
+      cmd.ucr += t.radial;
       cmd.uct += n.sense * t.tangential;
     }
   }
