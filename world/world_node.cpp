@@ -568,7 +568,9 @@ class World {
   void chooseCommands(std::vector<Command>& out) {
     out.assign(world_.agents().size(), Command{});
     const Clock::time_point now = Clock::now();
+    bool every_answer = !options_.realtime;  // a lockstep step with every live agent's answer is repeatable
     for (auto& [id, link] : links_) {
+      if (world_.agents()[link.slot].moving() && !link.answer) every_answer = false;
       if (options_.realtime) {
         if (!link.has_latest) continue;
         // A stale command is held for `hold`, then decays linearly to zero over `decay`.
@@ -582,6 +584,8 @@ class World {
         link.answer.reset();
       }  // no answer by the deadline: the agent holds still this step
     }
+    // Only then is the step a deterministic map of the state, so that a fixed point or a cycle shows a deadlock.
+    world_.setRepeatable(every_answer);
   }
 
   // ---- what observers see: the ROS 2 mirror and the live view --------------------------------------------

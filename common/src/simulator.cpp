@@ -1,6 +1,9 @@
 #include "swirl/simulator.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -117,7 +120,86 @@ void Simulator::step(const std::vector<Command>* first_stage) {
     stage(k3, dt, k4);
     for (std::size_t s = 0; s < n; ++s) velocity[s] = (k1[s].u + 2.0 * k2[s].u + 2.0 * k3[s].u + k4[s].u) / 6.0;
   }
+  last_velocity_ = velocity;
   world_.step(velocity, dt);
+}
+
+std::vector<std::size_t> Simulator::clusterOf(std::size_t slot) const {
+  const auto& agents = world_.agents();
+  std::vector<char> in(agents.size(), 0);
+  std::vector<std::size_t> cluster{slot};
+  in[slot] = 1;
+  for (std::size_t next = 0; next < cluster.size(); ++next) {
+    const AgentRecord& a = agents[cluster[next]];
+    for (std::size_t s = 0; s < agents.size(); ++s) {
+      const AgentRecord& b = agents[s];
+      if (in[s] || !b.moving()) continue;
+      const double apart = (a.position - b.position).norm() - a.params.radius - b.params.radius;
+      if (apart < std::max(a.params.sensing_range, b.params.sensing_range)) {
+        in[s] = 1;
+        cluster.push_back(s);
+      }
+    }
+  }
+  return cluster;
+}
+
+double Simulator::stepGrowth(const std::vector<std::size_t>& cluster) const {
+  const int dims = world_.scenario().dimension;
+  const double dt = world_.scenario().run.dt;
+  const double h = 1e-5;  // [m]: well inside the stillness tolerance, well above rounding
+  const auto& agents = world_.agents();
+  std::vector<Vec3> at(agents.size());
+  for (std::size_t s = 0; s < agents.size(); ++s) at[s] = agents[s].position;
+  const Eigen::Index n = static_cast<Eigen::Index>(cluster.size()) * dims;
+  Eigen::MatrixXd step = Eigen::MatrixXd::Identity(n, n);
+  std::vector<Command> plus, minus;
+  for (std::size_t b = 0; b < cluster.size(); ++b) {
+    for (int l = 0; l < dims; ++l) {
+      std::vector<Vec3> moved = at;
+      moved[cluster[b]][l] += h;
+      evaluate(&moved, plus);
+      moved[cluster[b]][l] -= 2.0 * h;
+      evaluate(&moved, minus);
+      for (std::size_t a = 0; a < cluster.size(); ++a)
+        for (int k = 0; k < dims; ++k)
+          step(static_cast<Eigen::Index>(a) * dims + k, static_cast<Eigen::Index>(b) * dims + l) +=
+              dt * (plus[cluster[a]].u[k] - minus[cluster[a]].u[k]) / (2.0 * h);
+    }
+  }
+  return Eigen::EigenSolver<Eigen::MatrixXd>(step, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+void Simulator::confirmStalls() {
+  constexpr double kRest = 1e-4;          // [m/s]: slower than this, a body is at rest
+  constexpr std::size_t kLargest = 40;    // clusters above this are not examined (the cost grows as its cube)
+  const RunSettings& run = world_.scenario().run;
+  if (run.integrator != Integrator::Euler) return;
+  const auto& agents = world_.agents();
+  const auto stalled = [&](std::size_t s) { return agents[s].stalled && agents[s].status == AgentStatus::Active; };
+  bool any = false;
+  for (std::size_t s = 0; s < agents.size(); ++s) any = any || stalled(s);
+  if (!any || world_.time() < next_check_) return;
+  next_check_ = world_.time() + 0.5 * run.deadlock_window;
+  // An equilibrium of the whole run: no body that is driven moves, so nothing can come to free the cluster.
+  for (std::size_t s = 0; s < agents.size(); ++s)
+    if (agents[s].moving() && s < last_velocity_.size() && last_velocity_[s].norm() > kRest) return;
+  std::vector<char> seen(agents.size(), 0);
+  for (std::size_t s = 0; s < agents.size(); ++s) {
+    if (!stalled(s) || seen[s]) continue;
+    const std::vector<std::size_t> cluster = clusterOf(s);
+    for (std::size_t c : cluster) seen[c] = 1;
+    if (cluster.size() > kLargest) continue;
+    const double growth = stepGrowth(cluster);
+    if (!(growth < 1.0 - 1e-6)) continue;
+    char text[240];
+    std::snprintf(text, sizeof text,
+                  "a stable equilibrium of %zu agent(s): every small displacement dies out, the slowest by a factor "
+                  "%.6f per step; %.3f m from the goal",
+                  cluster.size(), growth, (agents[s].params.goal - agents[s].position).norm());
+    for (std::size_t c : cluster)
+      if (stalled(c)) world_.confirmDeadlock(static_cast<int>(c), text);
+  }
 }
 
 void Simulator::run(StepObserver* observer) {
@@ -134,6 +216,7 @@ void Simulator::run(StepObserver* observer) {
                                            [](const ScheduledFault& f) { return f.kind == FaultKind::Add; });
     if ((world_.settled() && !joins_pending) || world_.stepIndex() >= max_steps) break;
     step(&cmds);
+    confirmStalls();
     if (observer) observer->onEvents(world_.takeEvents());
   }
 }

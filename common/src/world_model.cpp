@@ -1,6 +1,8 @@
 #include "swirl/world_model.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace swirl {
 
@@ -131,6 +133,7 @@ void WorldModel::step(const std::vector<Vec3>& velocity_by_slot, double dt) {
   time_ = static_cast<double>(step_) * dt;
   evaluateContacts();
   updateStatuses();
+  confirmRepeats();
 }
 
 void WorldModel::evaluateContacts() {
@@ -181,6 +184,100 @@ double WorldModel::distanceToGoal(const AgentRecord& a) const {
   return (a.params.goal - a.position).norm();
 }
 
+std::string WorldModel::goalCovered(const AgentRecord& a) const {
+  if (finishDirection(a.params) != Vec3::Zero()) return {};  // a finish plane is never covered
+  const double tolerance = scenario_.run.arrival_tolerance;
+  for (const AgentRecord& b : agents_) {
+    if (!b.frozen || !b.present()) continue;
+    const double room = (b.position - a.params.goal).norm() - a.params.radius - b.params.radius;
+    if (room < -tolerance) {
+      char text[200];
+      std::snprintf(text, sizeof text, "its goal is covered by the body of agent %d at (%.2f, %.2f, %.2f), which never "
+                    "moves: it cannot come within %.2f m of it", b.params.id, b.position.x(), b.position.y(),
+                    b.position.z(), tolerance);
+      return text;
+    }
+  }
+  return {};
+}
+
+double WorldModel::period() const {
+  const auto same = [&](std::size_t a, std::size_t b) {
+    const std::vector<Vec3>& x = history_[a].second;
+    const std::vector<Vec3>& y = history_[b].second;
+    if (x.size() != y.size()) return false;
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if ((x[k] - y[k]).norm() > 1e-6) return false;
+    return true;
+  };
+  // The shortest lag over which the whole last stretch of that length repeats the stretch before it.
+  const std::size_t n = history_.size();
+  for (std::size_t lag = 1; 2 * lag <= n; ++lag) {
+    if (!same(n - 1, n - 1 - lag)) continue;
+    bool repeats = true;
+    double excursion = 0.0;  // how far the state goes within the stretch: a cycle, not a rest
+    for (std::size_t j = n - lag; repeats && j < n; ++j) {
+      repeats = same(j, j - lag);
+      for (std::size_t k = 0; k < history_[j].second.size(); ++k)
+        excursion = std::max(excursion, (history_[j].second[k] - history_[n - 1].second[k]).norm());
+    }
+    if (repeats && excursion >= 1e-3) return history_[n - 1].first - history_[n - 1 - lag].first;
+    if (repeats) return 0.0;  // at rest (or creeping): for the stability test, not a cycle
+  }
+  return 0.0;
+}
+
+void WorldModel::setRepeatable(bool repeatable) {
+  repeatable_ = repeatable;
+  if (!repeatable) history_.clear();
+}
+
+void WorldModel::confirmRepeats() {
+  constexpr std::size_t kRemembered = 200;  // runs with more driven agents keep no history
+  const RunSettings& run = scenario_.run;
+  const auto stalled = [](const AgentRecord& a) { return a.stalled && a.status == AgentStatus::Active; };
+  if (!repeatable_ || std::none_of(agents_.begin(), agents_.end(), stalled)) {
+    history_.clear();
+    return;
+  }
+  std::vector<Vec3> state;
+  for (const AgentRecord& a : agents_)
+    if (a.moving()) state.push_back(a.position);
+  if (state.size() > kRemembered) return;
+  history_.emplace_back(time_, std::move(state));
+  const std::size_t keep = static_cast<std::size_t>(std::lround(2.0 * run.deadlock_window / run.dt)) + 1;
+  if (history_.size() > keep) history_.erase(history_.begin(), history_.end() - static_cast<long>(keep));
+  if (time_ < repeat_check_at_) return;
+  repeat_check_at_ = time_ + 0.5 * run.deadlock_window;
+  char text[160] = "";
+  // Nothing driven has moved, to the last bit, for a whole window: the step maps the state onto itself, and so
+  // it will at every step from here on.
+  const std::size_t window = static_cast<std::size_t>(std::lround(run.deadlock_window / run.dt));
+  if (history_.size() > window &&
+      std::all_of(history_.end() - static_cast<long>(window) - 1, history_.end(),
+                  [&](const auto& h) { return h.second == history_.back().second; })) {
+    std::snprintf(text, sizeof text, "a fixed point: no driven agent has moved at all, to the last bit, for %g s",
+                  run.deadlock_window);
+  } else if (const double t = period(); t > 0.0) {
+    // The whole state comes back: the run repeats itself from here on, and every stalled agent with it.
+    std::snprintf(text, sizeof text, "a cycle without progress: every driven agent has repeated its last %.3f s, "
+                  "within 1 um", t);
+  }
+  if (text[0] == '\0') return;
+  for (AgentRecord& a : agents_) {
+    if (!stalled(a)) continue;
+    a.status = AgentStatus::Deadlocked;
+    emit(a.params.id, "deadlock", text);
+  }
+}
+
+void WorldModel::confirmDeadlock(int slot, const std::string& reason) {
+  AgentRecord& a = agents_.at(slot);
+  if (a.status != AgentStatus::Active) return;
+  a.status = AgentStatus::Deadlocked;
+  emit(a.params.id, "deadlock", reason);
+}
+
 void WorldModel::updateStatuses() {
   const RunSettings& run = scenario_.run;
   for (AgentRecord& a : agents_) {
@@ -191,11 +288,13 @@ void WorldModel::updateStatuses() {
       if (before != AgentStatus::Arrived) {
         a.status = AgentStatus::Arrived;
         a.arrival_time = time_;
+        a.stalled = false;
         emit(a.params.id, "arrive");
       }
       continue;
     }
     if (before == AgentStatus::Arrived) {  // pushed out of its goal zone: progress is measured afresh
+      a.status = AgentStatus::Active;
       a.best_distance = d;
       a.best_time = time_;
       a.arrival_time = std::numeric_limits<double>::quiet_NaN();
@@ -203,12 +302,28 @@ void WorldModel::updateStatuses() {
     if (d < a.best_distance - run.deadlock_min_progress) {
       a.best_distance = d;
       a.best_time = time_;
+      if (a.stalled) {
+        a.stalled = false;
+        // A verdict that running on disproves is reported as such: it should never happen.
+        emit(a.params.id, "unstall",
+             a.status == AgentStatus::Deadlocked ? "moving again: the deadlock verdict did not hold" : "moving again");
+        a.status = AgentStatus::Active;
+      }
     }
-    a.status = time_ - a.best_time >= run.deadlock_window ? AgentStatus::Deadlocked : AgentStatus::Active;
-    if (a.status == AgentStatus::Deadlocked && before != AgentStatus::Deadlocked)
-      emit(a.params.id, "deadlock",
-           "no progress of " + std::to_string(run.deadlock_min_progress) + " m in " +
-               std::to_string(run.deadlock_window) + " s, " + std::to_string(d) + " m from the goal");
+    if (!a.stalled && time_ - a.best_time >= run.deadlock_window) {
+      a.stalled = true;
+      char text[200];
+      std::snprintf(text, sizeof text, "no progress of %g m in %g s, %.3f m from the goal", run.deadlock_min_progress,
+                    run.deadlock_window, d);
+      emit(a.params.id, "stall", text);
+    }
+    if (a.stalled && a.status == AgentStatus::Active) {
+      const std::string why = goalCovered(a);
+      if (!why.empty()) {
+        a.status = AgentStatus::Deadlocked;
+        emit(a.params.id, "deadlock", why);
+      }
+    }
   }
 }
 

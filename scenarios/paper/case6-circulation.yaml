@@ -1,6 +1,7 @@
 # Case 6: D1-D7 hold their places (a gate of four, then a pocket of three); D8 crosses to C8.
 # The paper gives no coordinates; this layout is ours. D8 starts 0.05 off the axis, so a trap is not a
-# symmetric saddle. With circulation (Kt = 2): D8 gets through and D1-D7 return (figure 23).
+# symmetric saddle. The holders are stiffer than D8's goal field. With circulation (Kt = 4): D8 gets through and
+# D1-D7 return (figure 23). (With Kt = 2 it is held in a stable equilibrium.)
 name: case6-circulation
 dimension: 2
 workspace: {min: [-12, -10], max: [12, 10]}
@@ -9,8 +10,8 @@ agent_defaults:
   radius: 1
   delta: 0.5
   profile: linear
-  crf: {form: linear, kr: 2, kt: 2.0}
-  prf: {kind: attractor, kg: 1, max_speed: 1}
+  crf: {form: linear, kr: 2, kt: 4.0}
+  prf: {kind: attractor, kg: 4, max_speed: 4}   # the holders: four times stiffer than D8's goal field
 agents:
   - {id: 1, start: [-3, 1.6], goal: [-3, 1.6]}
   - {id: 2, start: [-3, -1.6], goal: [-3, -1.6]}

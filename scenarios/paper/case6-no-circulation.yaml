@@ -1,6 +1,7 @@
 # Case 6: D1-D7 hold their places (a gate of four, then a pocket of three); D8 crosses to C8.
 # The paper gives no coordinates; this layout is ours. D8 starts 0.05 off the axis, so a trap is not a
-# symmetric saddle. With no circulation (Kt = 0): D8 is trapped (figure 22).
+# symmetric saddle. The holders are stiffer than D8's goal field. With no circulation (Kt = 0): D8 is trapped at
+# the gate for good (figure 22); the trap is confirmed by a cycle that repeats itself, and holds for 3,000 s.
 name: case6-no-circulation
 dimension: 2
 workspace: {min: [-12, -10], max: [12, 10]}
@@ -10,7 +11,7 @@ agent_defaults:
   delta: 0.5
   profile: linear
   crf: {form: linear, kr: 2, kt: 0.0}
-  prf: {kind: attractor, kg: 1, max_speed: 1}
+  prf: {kind: attractor, kg: 4, max_speed: 4}   # the holders: four times stiffer than D8's goal field
 agents:
   - {id: 1, start: [-3, 1.6], goal: [-3, 1.6]}
   - {id: 2, start: [-3, -1.6], goal: [-3, -1.6]}

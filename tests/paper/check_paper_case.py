@@ -208,6 +208,31 @@ def case5_kill_sweep(args, work):
     return {"survivors": survivors, "arrived": arrived}
 
 
+def verdict_holds_with_a_longer_window(args, work, name, deadlocked_ids):
+    """Runs the same scene with the detector's window ten times as long (and time for it): the agents called
+    deadlocked are called so again, for the same kind of reason, and none of them arrived on the way."""
+    with open(os.path.join(args.scenarios, name + ".yaml")) as f:
+        text = f.read()
+    window = float(re.search(r"deadlock_window: ([0-9.]+)", text).group(1))
+    longer = re.sub(r"deadlock_window: [0-9.]+", f"deadlock_window: {10 * window:g}", text)
+    longer = re.sub(r"duration: [0-9.]+", f"duration: {30 * window:g}", longer)
+    path = os.path.join(work, name + "-window-x10.yaml")
+    with open(path, "w") as f:
+        f.write(longer)
+    out = os.path.join(work, "window-x10")
+    s = simulate(args, path, out, ("--no-trajectories",))
+    st = {a["id"]: a["status"] for a in s["agents"]}
+    check(all(st[i] == "deadlocked" for i in deadlocked_ids),
+          f"with a {10 * window:g} s window the verdict holds: {st}")
+    ev = events(out)
+    arrived = sorted({int(e["id"]) for e in ev if e["event"] == "arrive" and int(e["id"]) in deadlocked_ids})
+    check(not arrived, f"and none of {sorted(deadlocked_ids)} arrived on the way ({arrived})")
+    first = {int(e["id"]): e["detail"].split(":")[0] for e in reversed(events(work)) if e["event"] == "deadlock"}
+    again = {int(e["id"]): e["detail"].split(":")[0] for e in reversed(ev) if e["event"] == "deadlock"}
+    check(all(first.get(i) == again.get(i) for i in deadlocked_ids),
+          f"for the same reason: {first} and {again}")
+
+
 def case6(args, work, circulation):
     name = "case6-circulation" if circulation else "case6-no-circulation"
     s = simulate(args, os.path.join(args.scenarios, name + ".yaml"), work)
@@ -229,6 +254,7 @@ def case6(args, work, circulation):
             duration = float(re.search(r"duration: ([0-9.]+)", f.read()).group(1))
         check(s["time"] < duration, f"the deadlock ended the run at t = {s['time']:.1f} s, before the {duration:.0f} s time-out")
         check(any(e["event"] == "deadlock" and e["id"] == "8" for e in events(work)), "events.csv says D8 deadlocked")
+        verdict_holds_with_a_longer_window(args, work, name, [8])
     return {"d8_status": a[8]["status"], "time": s["time"], "holders_displaced": displaced}
 
 
@@ -290,6 +316,7 @@ def case8(args, work):
     check(s["time"] < duration, f"said so at t = {s['time']:.1f} s, long before the {duration:.0f} s time-out")
     check(sum(e["event"] == "deadlock" for e in events(work)) >= 2, "events.csv records both deadlocks")
     check(s["overlaps"] == 0, "and they never collided")
+    verdict_holds_with_a_longer_window(args, work, name, [1, 2])
     return {"time": s["time"], "statuses": st}
 
 

@@ -366,6 +366,17 @@ def test_multi_host(args, work):
         remove()
 
 
+def stalled_at_end(ev):
+    """The agents whose last stall had not ended (no unstall, arrival or deadlock after it) when the run ended."""
+    open_stalls = set()
+    for e in ev:
+        if e["event"] == "stall":
+            open_stalls.add(int(e["id"]))
+        elif e["event"] in ("unstall", "arrive", "deadlock"):
+            open_stalls.discard(int(e["id"]))
+    return open_stalls
+
+
 def test_kills(args, work, agents=50, kills=10, seed=7):
     """kill -9 `kills` of `agents` agent processes at seeded random times: the world keeps stepping, each dead
     agent is noticed, and every survivor arrives or is reported deadlocked with the reason. Nothing hangs.
@@ -389,19 +400,21 @@ def test_kills(args, work, agents=50, kills=10, seed=7):
         check(st.get(v) == "failed" and any(e["event"] == "fail" and e["id"] == str(v) for e in ev),
               f"agent {v}, killed at t = {times[v]} s, was noticed and is failed ({st.get(v)})")
     reasons = {int(e["id"]): e["detail"] for e in ev if e["event"] == "deadlock"}
+    stalled = stalled_at_end(ev)
     survivors = {i: v for i, v in st.items() if i not in victims}
-    check(all(v == "arrived" or (v == "deadlocked" and reasons.get(i)) for i, v in survivors.items()),
-          f"every survivor arrived or is deadlocked with a reason: {survivors} {reasons}")
+    check(all(v == "arrived" or (v == "deadlocked" and reasons.get(i)) or (v == "active" and i in stalled)
+              for i, v in survivors.items()),
+          f"every survivor arrived, or is deadlocked with a reason, or is reported stalled: {survivors} {reasons}")
     # A survivor that did not arrive is stuck at a dead body lying on or near its goal (pairs trade places, and a
     # victim killed early lies near its partner's goal).
     agents_by_id = {a["id"]: a for a in s["agents"]}
     for i, v in survivors.items():
-        if v != "deadlocked":
+        if v == "arrived":
             continue
         a = agents_by_id[i]
         blockers = [d for d in victims if math.dist(agents_by_id[d]["final_position"], a["goal"]) <
                     a["radius"] + agents_by_id[d]["radius"] + 2 * a["sensing_range"]]
-        check(bool(blockers), f"deadlocked agent {i} is blocked by the dead body of agent(s) {blockers} at its goal")
+        check(bool(blockers), f"{v} agent {i} is blocked by the dead body of agent(s) {blockers} at its goal")
     check(not [e for e in ev if e["event"] == "fail" and int(e["id"]) not in victims],
           "no survivor was taken for dead")
 
@@ -430,9 +443,11 @@ def test_agent_host(args, work):
     failed = sorted(int(e["id"]) for e in ev if e["event"] == "fail")
     check(failed == list(range(41, 61)), f"exactly the 20 agents of the killed host (41-60) failed: {failed}")
     reasons = {int(e["id"]): e["detail"] for e in ev if e["event"] == "deadlock"}
+    stalled = stalled_at_end(ev)
     others = {i: v for i, v in st.items() if i <= 40}
-    check(all(v == "arrived" or (v == "deadlocked" and reasons.get(i)) for i, v in others.items()),
-          f"every agent of the other hosts arrived or is deadlocked with a reason: {others}")
+    check(all(v == "arrived" or (v == "deadlocked" and reasons.get(i)) or (v == "active" and i in stalled)
+              for i, v in others.items()),
+          f"every agent of the other hosts arrived, or is deadlocked with a reason, or is reported stalled: {others}")
     check(sum(v == "arrived" for v in others.values()) >= 20,
           f"most of them arrived: {sum(v == 'arrived' for v in others.values())} of 40")
 

@@ -75,7 +75,8 @@ def main():
     run = simulate(os.path.join(args.root, "scenarios", "paper", "case8-tight-passage.yaml"), "case8")
     r, text = report(run)
     dead = [d["id"] for d in r["deadlocked"]]
-    check(dead and all("no progress" in d["reason"] for d in r["deadlocked"]),
+    reasons = ("a cycle without progress", "a stable equilibrium", "a fixed point", "its goal is covered")
+    check(dead and all(d["reason"].startswith(reasons) for d in r["deadlocked"]),
           f"case 8: deadlocked agents {dead} with their reason")
     check(r["makespan"] is None and r["arrival_rate"] < 1.0, "case 8: no makespan when not everyone arrived")
 

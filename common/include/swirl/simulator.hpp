@@ -46,6 +46,15 @@ class Simulator {
 
  private:
   int slotOf(int id) const;  ///< the slot of the present agent with this id, or -1
+  /// Confirms the stalls that are stable equilibria (docs/design.md, "Deadlock verdicts"), every half window.
+  /// (Fixed points and cycles are the world model's.)
+  void confirmStalls();
+  /// The moving agents that hold `slot` where it is: it and every moving agent within the ring of one of them,
+  /// transitively.
+  std::vector<std::size_t> clusterOf(std::size_t slot) const;
+  /// The spectral radius of the Euler step's Jacobian over the cluster's positions, by central differences: below
+  /// 1, every small displacement of the cluster dies out.
+  double stepGrowth(const std::vector<std::size_t>& cluster) const;
   bool held(std::size_t slot) const { return slot < held_until_.size() && world_.time() < held_until_[slot]; }
   void admit(const AgentParams& a, bool update);
 
@@ -56,6 +65,8 @@ class Simulator {
   std::vector<StillnessMemory> memories_;  ///< by slot: what each agent remembers of its neighbours
   std::vector<ScheduledFault> pending_;  ///< by time
   std::vector<double> held_until_;       ///< by slot: a frozen agent holds still until then [s]
+  std::vector<Vec3> last_velocity_;      ///< by slot: the velocity of the last step [m/s]
+  double next_check_ = 0.0;              ///< when confirmStalls() looks again [s]
 };
 
 }  // namespace swirl

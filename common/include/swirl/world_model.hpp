@@ -18,7 +18,7 @@ namespace swirl {
 enum class AgentStatus { Active, Arrived, Failed, Left, Deadlocked, Rejected };
 const char* toString(AgentStatus status);
 
-/// Something that happened to one agent: join, admit, reject, leave, fail, arrive, deadlock.
+/// Something that happened to one agent: join, admit, reject, leave, fail, arrive, stall, unstall, deadlock.
 struct Event {
   long step;
   double time;  ///< [s]
@@ -39,6 +39,9 @@ struct AgentRecord {
   // Progress bookkeeping for the deadlock detector.
   double best_distance = std::numeric_limits<double>::infinity();
   double best_time = 0.0;
+  /// No progress for run.deadlock_window: a stall, which keeps the run going until it ends, is shown to be a
+  /// deadlock (status Deadlocked, with the reason) or ends in progress.
+  bool stalled = false;
   Vec3 last_step = Vec3::Zero();
   bool has_last_step = false;
 
@@ -84,6 +87,14 @@ class WorldModel {
   void resumeAt(long step, double time, double min_separation, long overlaps, double min_obstacle_clearance,
                 long obstacle_overlaps);
 
+  /// Whether the run is a deterministic map from one step's state to the next, as in-process and in lockstep with
+  /// every answer in: only then do a fixed point and a repeating cycle show a deadlock. Default true.
+  void setRepeatable(bool repeatable);
+
+  /// Calls a stalled agent deadlocked, for `reason`: something shown to hold it for good (a stable equilibrium,
+  /// a goal covered by a body that never moves). Its status becomes Deadlocked and the event says why.
+  void confirmDeadlock(int slot, const std::string& reason);
+
   /// Marks an agent failed (kept as a frozen body when `freeze`) or gone; records the event.
   void markFailed(int slot, bool freeze, const std::string& detail);
   void markLeft(int slot, const std::string& detail);
@@ -127,6 +138,20 @@ class WorldModel {
   void evaluateContacts();
   void updateStatuses();
   double distanceToGoal(const AgentRecord& a) const;
+  /// Why `a` can never arrive, from the ground truth alone, or empty: a frozen body covers its goal, so that its
+  /// centre cannot come within run.arrival_tolerance of it without an overlap.
+  std::string goalCovered(const AgentRecord& a) const;
+  /// Records the state while an agent is stalled and, every half window, confirms the stalls of a fixed point or a
+  /// cycle (docs/design.md, "Deadlock verdicts").
+  void confirmRepeats();
+  /// The shortest T for which the whole last T of the history repeats the T before it, within 1 um for every
+  /// driven agent, while some agent moves at least 1 mm within it [s]; 0 for none, and for a state at rest.
+  double period() const;
+  bool repeatable_ = true;
+  /// While an agent is stalled: the positions of every driven agent at each step of the last two deadlock
+  /// windows, oldest first, with their times [s, m].
+  std::vector<std::pair<double, std::vector<Vec3>>> history_;
+  double repeat_check_at_ = 0.0;  ///< when confirmRepeats() looks again [s]
   void emit(int id, std::string kind, std::string detail = {});
 
   Scenario scenario_;
