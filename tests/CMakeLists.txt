@@ -120,6 +120,12 @@ add_test(NAME report.metrics
     --scenario $<TARGET_FILE:swirl_scenario> --root ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/report-runs)
 set_tests_properties(report.metrics PROPERTIES LABELS report TIMEOUT 300)
 
+# A slice of the campaign: 200 seeded scenes of every kind, with kills and freezes, judged on swirl's promises.
+add_test(NAME campaign.slice
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/campaign/check_campaign.py
+    --campaign $<TARGET_FILE:swirl_campaign> --work ${CMAKE_CURRENT_BINARY_DIR}/campaign-runs)
+set_tests_properties(campaign.slice PROPERTIES LABELS campaign TIMEOUT 900 PROCESSORS 2)
+
 # Progress lines on a terminal only.
 add_test(NAME cli.progress
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_progress.py --sim $<TARGET_FILE:swirl_sim>

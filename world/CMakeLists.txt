@@ -2,6 +2,12 @@
 add_executable(swirl_sim sim_main.cpp)
 target_link_libraries(swirl_sim PRIVATE swirl_core swirl_run CLI11::CLI11 swirl_warnings)
 
+# swirl_campaign: many seeded scenes in-process, judged on swirl's promises (docs/guarantees.md).
+find_package(Threads REQUIRED)
+add_executable(swirl_campaign campaign_main.cpp)
+target_link_libraries(swirl_campaign PRIVATE swirl_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
+  swirl_warnings)
+
 # The FCL proximity engine, behind world/proximity.hpp.
 find_package(fcl 0.7 REQUIRED)
 add_library(swirl_proximity fcl_proximity.cpp)
@@ -14,7 +20,6 @@ configure_file(live_page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/live_page.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS live.html)
 find_path(HTTPLIB_INCLUDE_DIR httplib.h REQUIRED)
 find_library(HTTPLIB_LIBRARY cpp-httplib REQUIRED)
-find_package(Threads REQUIRED)
 
 # swirl_world: the world process over Fast DDS.
 add_executable(swirl_world world_main.cpp world_node.cpp live_view.cpp)
@@ -26,6 +31,6 @@ target_link_libraries(swirl_world PRIVATE swirl_proximity swirl_wire swirl_run C
 add_executable(swirl_scenario scenario_main.cpp)
 target_link_libraries(swirl_scenario PRIVATE swirl_core CLI11::CLI11 swirl_warnings)
 
-install(TARGETS swirl_sim swirl_world swirl_scenario RUNTIME DESTINATION bin)
+install(TARGETS swirl_sim swirl_world swirl_scenario swirl_campaign RUNTIME DESTINATION bin)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/swirl_report ${PROJECT_SOURCE_DIR}/scripts/swirl_replay DESTINATION bin)
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/replay_template.html DESTINATION share/swirl)

@@ -190,6 +190,8 @@ void Simulator::confirmStalls() {
     const std::vector<std::size_t> cluster = clusterOf(s);
     for (std::size_t c : cluster) seen[c] = 1;
     if (cluster.size() > kLargest) continue;
+    // Every memory must have settled: a neighbour not yet seen still would change the field when it is.
+    if (!std::all_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return memories_[c].allStill(); })) continue;
     const double growth = stepGrowth(cluster);
     if (!(growth < 1.0 - 1e-6)) continue;
     char text[240];

@@ -23,6 +23,14 @@ class StillnessMemory {
   /// `axis` is the circulation axis.
   void observe(const Vec3& x, double time, const Vec3& ug, const Vec3& axis, Sensing& sensing);
 
+  /// True when every neighbour of the last sample has been seen still: then, while they stay put, nothing this
+  /// memory says will change.
+  bool allStill() const {
+    for (const Remembered& r : bodies_)
+      if (r.sense == 0) return false;
+    return true;
+  }
+
   /// Sets the senses as observe() would, from what is remembered, without taking the sample in (RK4's stages).
   void mark(const Vec3& x, Sensing& sensing) const;
 

@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""A slice of the campaign, as a user would run it: swirl_campaign over seeded scenes of every kind, with kills and
+freezes, in-process on both cores; then its campaign.json must show no overlap of any kind, no scene that failed
+to run, no deadlock verdict that a tenfold window disproves, and at least 98 % of the survivors arriving among
+those for whom a way exists (the goal is 99.5 %; docs/guarantees.md has where it stands). campaign.csv has a row
+per scene."""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--campaign", required=True)
+    p.add_argument("--work", required=True)
+    p.add_argument("--scenes", type=int, default=200)
+    p.add_argument("--max-agents", type=int, default=120)
+    a = p.parse_args()
+    out = os.path.join(a.work, "campaign")
+    proc = subprocess.run([a.campaign, "--scenes", str(a.scenes), "--seed", "1", "--max-agents", str(a.max_agents),
+                           "--out", out], capture_output=True, text=True, timeout=900)
+    print(proc.stdout, proc.stderr[-2000:], sep="\n")
+    failures = 0
+
+    def check(ok, what):
+        nonlocal failures
+        print(("ok   " if ok else "FAIL ") + what)
+        failures += not ok
+
+    check(proc.returncode == 0, f"swirl_campaign exited 0 (every promise held): {proc.returncode}")
+    with open(os.path.join(out, "campaign.json")) as f:
+        c = json.load(f)
+    check(c["scenes"] == a.scenes and len(c["rows"]) == a.scenes, f"{c['scenes']} scenes ran")
+    check(len({r["kind"] for r in c["rows"]}) == 7, f"every generator kind was drawn: {sorted({r['kind'] for r in c['rows']})}")
+    check(sum(bool(r["faults"]) for r in c["rows"]) > a.scenes // 3, "many scenes had kills or freezes")
+    check(c["scene_errors"] == 0, f"no scene failed to run ({c['scene_errors']})")
+    check(c["agent_overlap_pair_steps"] == 0 and c["obstacle_overlap_agent_steps"] == 0,
+          f"no overlap: {c['agent_overlap_pair_steps']} agent pair-steps, {c['obstacle_overlap_agent_steps']} obstacle")
+    check(c["false_deadlock_verdicts"] == 0,
+          f"no false deadlock verdict ({c['false_deadlock_verdicts']} of {c['deadlock_verdicts']})")
+    rate = c["survivor_arrival_rate_where_a_way_exists"]
+    check(rate >= 0.98, f"{100 * rate:.2f} % (at least 98 %) of the survivors for whom a way exists arrived "
+                         f"({c['survivors_arrived']} of {c['survivors'] - c['survivors_blocked']})")
+    with open(os.path.join(out, "campaign.csv")) as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == a.scenes and sum(int(r["survivors_arrived"]) for r in rows) == c["survivors_arrived"],
+          "campaign.csv has a row per scene, and its counts add up to the totals")
+    print(f"campaign: {failures} failed check(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

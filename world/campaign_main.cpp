@@ -1,0 +1,181 @@
+// swirl_campaign --scenes K --seed S --out DIR: runs K seeded scenes in-process, one per worker thread, and judges
+// each on swirl's promises (docs/guarantees.md). Writes DIR/campaign.json (the totals and every scene) and
+// DIR/campaign.csv (one row per scene), and prints the totals.
+// Exit status: 0 when every promise held, 3 when one did not (an overlap or a false verdict), 2 for bad input.
+
+#include "swirl/campaign.hpp"
+
+#include "cli_checks.hpp"
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+namespace {
+
+struct Totals {
+  int scenes = 0, errors = 0;
+  long agent_overlaps = 0, obstacle_overlaps = 0;
+  long survivors = 0, arrived = 0, blocked = 0, unfinished = 0, verdicts = 0, false_verdicts = 0;
+  double longest_stall = 0.0, seconds = 0.0;
+
+  void add(const swirl::SceneOutcome& o) {
+    ++scenes;
+    errors += !o.error.empty();
+    agent_overlaps += o.agent_overlap_pair_steps;
+    obstacle_overlaps += o.obstacle_overlap_agent_steps;
+    survivors += o.survivors;
+    arrived += o.survivors_arrived;
+    blocked += o.survivors_blocked;
+    unfinished += o.survivors_unfinished;
+    verdicts += o.deadlock_verdicts;
+    false_verdicts += o.false_deadlock_verdicts;
+    longest_stall = std::max(longest_stall, o.longest_stall_s);
+    seconds += o.seconds;
+  }
+  /// Survivors that arrived, among those for whom a way exists [-].
+  double arrivalRate() const {
+    return survivors - blocked > 0 ? static_cast<double>(arrived) / static_cast<double>(survivors - blocked) : 1.0;
+  }
+  bool held() const { return agent_overlaps == 0 && obstacle_overlaps == 0 && false_verdicts == 0 && errors == 0; }
+};
+
+nlohmann::json rowOf(const swirl::SceneOutcome& o) {
+  const swirl::GeneratorOptions& g = o.scene.generator;
+  nlohmann::json faults = nlohmann::json::array();
+  for (const auto& [kind, text] : o.scene.faults) faults.push_back(std::string(swirl::flagOf(kind)) + " " + text);
+  return {{"index", o.scene.index},     {"kind", g.kind},
+          {"agents_drawn", g.agents},   {"seed", g.seed},
+          {"radius", g.radius},         {"delta", g.delta},
+          {"dt", g.dt},                 {"faults", faults},
+          {"error", o.error},           {"agents", o.agents},
+          {"steps", o.steps},           {"time", o.time},
+          {"agent_overlap_pair_steps", o.agent_overlap_pair_steps},
+          {"obstacle_overlap_agent_steps", o.obstacle_overlap_agent_steps},
+          {"survivors", o.survivors},   {"survivors_arrived", o.survivors_arrived},
+          {"survivors_blocked", o.survivors_blocked},
+          {"survivors_unfinished", o.survivors_unfinished},
+          {"deadlock_verdicts", o.deadlock_verdicts},
+          {"false_deadlock_verdicts", o.false_deadlock_verdicts},
+          {"longest_stall_s", o.longest_stall_s}, {"verdicts", o.verdicts},
+          {"seconds", o.seconds}};
+}
+
+void writeCsv(const std::string& path, const std::vector<swirl::SceneOutcome>& outcomes) {
+  std::ofstream f(path);
+  f << "index,kind,agents_drawn,seed,radius,delta,dt,faults,error,agents,steps,time,agent_overlap_pair_steps,"
+       "obstacle_overlap_agent_steps,survivors,survivors_arrived,survivors_blocked,survivors_unfinished,"
+       "deadlock_verdicts,false_deadlock_verdicts,longest_stall_s,seconds\n";
+  for (const swirl::SceneOutcome& o : outcomes) {
+    const nlohmann::json r = rowOf(o);
+    std::string faults, error = o.error;
+    for (const auto& t : r["faults"]) faults += (faults.empty() ? "" : " ") + t.get<std::string>();
+    for (char& c : error)
+      if (c == '"' || c == '\n') c = '\'';
+    f << o.scene.index << ',' << o.scene.generator.kind << ',' << o.scene.generator.agents << ',' << o.scene.seed << ','
+      << o.scene.generator.radius << ',' << o.scene.generator.delta << ',' << o.scene.generator.dt << ",\"" << faults
+      << "\",\"" << error << "\"," << o.agents << ',' << o.steps << ',' << o.time << ',' << o.agent_overlap_pair_steps
+      << ',' << o.obstacle_overlap_agent_steps << ',' << o.survivors << ',' << o.survivors_arrived << ','
+      << o.survivors_blocked << ',' << o.survivors_unfinished << ',' << o.deadlock_verdicts << ','
+      << o.false_deadlock_verdicts << ',' << o.longest_stall_s << ',' << o.seconds << '\n';
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swirl_campaign: run many seeded scenes in-process and judge swirl's promises on them"};
+  int scenes = 200, threads = 2, max_agents = 1000, first = 0;
+  unsigned seed = 1;
+  std::string out_dir;
+  bool quiet = false;
+  app.add_option("--scenes,-k", scenes, "how many scenes")->check(CLI::Range(1, 10000000));
+  app.add_option("--seed,-s", seed, "the campaign's seed: the same seed gives the same scenes");
+  app.add_option("--first", first, "the index of the first scene (to run a campaign in parts)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--max-agents", max_agents, "the largest N drawn (default 1,000)")->check(CLI::Range(4, 100000));
+  app.add_option("--threads,-j", threads, "worker threads, one scene each at a time (default 2)")
+      ->check(CLI::Range(1, 256));
+  app.add_option("--out,-o", out_dir, "directory for campaign.json and campaign.csv")->required();
+  app.add_flag("--quiet,-q", quiet, "print nothing but errors");
+  if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;
+
+  return swirl::cli::exitStatusOf([&] {
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec) throw std::runtime_error(out_dir + ": cannot be created: " + ec.message());
+    std::vector<swirl::SceneOutcome> outcomes(static_cast<std::size_t>(scenes));
+    std::atomic<int> next{0}, done{0};
+    std::mutex shown;
+    const bool bar = !quiet && isatty(STDERR_FILENO);
+    const auto worker = [&] {
+      for (int k; (k = next++) < scenes;) {
+        const auto began = std::chrono::steady_clock::now();
+        swirl::SceneOutcome o = swirl::runScene(swirl::drawScene(seed, first + k, max_agents));
+        o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+        outcomes[static_cast<std::size_t>(k)] = std::move(o);
+        const int finished = ++done;
+        if (bar) {
+          const std::lock_guard<std::mutex> lock(shown);
+          const int width = 40, filled = finished * width / scenes;
+          std::fprintf(stderr, "\rswirl_campaign: [%s%s] %d/%d scenes", std::string(filled, '#').c_str(),
+                       std::string(width - filled, '.').c_str(), finished, scenes);
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (std::thread& t : pool) t.join();
+    if (bar) std::fprintf(stderr, "\n");
+
+    Totals totals;
+    nlohmann::json rows = nlohmann::json::array();
+    for (const swirl::SceneOutcome& o : outcomes) {
+      totals.add(o);
+      rows.push_back(rowOf(o));
+    }
+    const nlohmann::json summary = {
+        {"seed", seed},
+        {"first", first},
+        {"max_agents", max_agents},
+        {"scenes", totals.scenes},
+        {"scene_errors", totals.errors},
+        {"agent_overlap_pair_steps", totals.agent_overlaps},
+        {"obstacle_overlap_agent_steps", totals.obstacle_overlaps},
+        {"survivors", totals.survivors},
+        {"survivors_arrived", totals.arrived},
+        {"survivors_blocked", totals.blocked},
+        {"survivors_unfinished", totals.unfinished},
+        {"survivor_arrival_rate_where_a_way_exists", totals.arrivalRate()},
+        {"deadlock_verdicts", totals.verdicts},
+        {"false_deadlock_verdicts", totals.false_verdicts},
+        {"longest_stall_s", totals.longest_stall},
+        {"scene_seconds", totals.seconds},
+        {"rows", rows}};
+    std::ofstream(out_dir + "/campaign.json") << summary.dump(1) << "\n";
+    writeCsv(out_dir + "/campaign.csv", outcomes);
+    if (!quiet) {
+      std::printf("swirl_campaign: %d scenes (seed %u, N up to %d), %.0f scene-seconds\n", totals.scenes, seed,
+                  max_agents, totals.seconds);
+      std::printf("  overlaps            %ld agent pair-steps, %ld obstacle agent-steps\n", totals.agent_overlaps,
+                  totals.obstacle_overlaps);
+      std::printf("  survivors           %ld: %ld arrived, %ld blocked (no way exists), %ld unfinished\n",
+                  totals.survivors, totals.arrived, totals.blocked, totals.unfinished);
+      std::printf("  arrival rate        %.2f %% of the survivors for whom a way exists\n",
+                  100.0 * totals.arrivalRate());
+      std::printf("  deadlock verdicts   %ld, false %ld (freed when run on with a tenfold window)\n",
+                  totals.verdicts, totals.false_verdicts);
+      std::printf("  longest stall       %.1f s before an arrival\n", totals.longest_stall);
+      if (totals.errors) std::printf("  scene errors        %d (see campaign.csv)\n", totals.errors);
+      std::printf("wrote %s/campaign.json and campaign.csv\n", out_dir.c_str());
+    }
+    return totals.held() ? 0 : 3;
+  });
+}
