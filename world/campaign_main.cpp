@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenes,-k", scenes, "how many scenes")->check(CLI::Range(1, 10000000));
   app.add_option("--seed,-s", seed, "the campaign's seed: the same seed gives the same scenes");
   app.add_option("--first", first, "the index of the first scene (to run a campaign in parts)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1000000000));
   app.add_option("--max-agents", max_agents, "the largest N drawn (default 1,000)")->check(CLI::Range(4, 100000));
   app.add_option("--threads,-j", threads, "worker threads, one scene each at a time (default 2)")
       ->check(CLI::Range(1, 256));

@@ -27,9 +27,13 @@ class StallWatch : public StepObserver {
         longest_[s] = std::max(longest_[s], world.time() - agents[s].best_time);
   }
   void onEvents(const std::vector<Event>& events) override {
-    for (const Event& e : events)
+    for (const Event& e : events) {
       if (e.kind == "deadlock") reason_[e.id] = e.detail;
+      if (e.kind == "unstall" && e.detail.find("did not hold") != std::string::npos) disproved_.insert(e.id);
+    }
   }
+  bool disproved(int id) const { return disproved_.count(id) > 0; }
+  int disprovedCount() const { return static_cast<int>(disproved_.size()); }
   const std::vector<double>& longest() const { return longest_; }
   std::string reason(int id) const {
     const auto it = reason_.find(id);
@@ -39,6 +43,7 @@ class StallWatch : public StepObserver {
  private:
   std::vector<double> longest_;       ///< by slot [s]
   std::map<int, std::string> reason_;  ///< the last deadlock verdict of each id
+  std::set<int> disproved_;            ///< ids whose verdict the run itself disproved
 };
 
 struct Run {
@@ -95,16 +100,10 @@ CampaignScene drawScene(unsigned seed, int index, int max_agents) {
   return scene;
 }
 
-SceneOutcome runScene(const CampaignScene& scene) {
-  SceneOutcome out;
-  out.scene = scene;
-  Run first;
-  try {
-    first = prepare(scene);
-  } catch (const std::exception& e) {
-    out.error = e.what();
-    return out;
-  }
+namespace {
+
+void judge(const CampaignScene& scene, SceneOutcome& out) {
+  const Run first = prepare(scene);
   std::set<int> killed;
   for (const ScheduledFault& f : first.faults)
     if (f.kind == FaultKind::Kill) killed.insert(f.id);
@@ -137,10 +136,12 @@ SceneOutcome runScene(const CampaignScene& scene) {
       ++out.survivors_unfinished;
     }
   }
-  if (verdicts.empty()) return out;
+  // A verdict the run itself disproved (the agent moved on, or arrived) is false too.
+  out.false_deadlock_verdicts = watch.disprovedCount();
+  if (verdicts.empty()) return;
 
   // Each verdict is put to the test: the same scene, run on with the window ten times as long.
-  Run longer = prepare(scene);
+  Run longer = first;
   RunSettings& run = longer.scenario.run;
   run.deadlock_window *= 10.0;
   run.duration = std::max(run.duration, out.time + 3.0 * run.deadlock_window);  // time for the longer window
@@ -151,9 +152,23 @@ SceneOutcome runScene(const CampaignScene& scene) {
     bool freed = false;
     for (const AgentRecord& a : again.world().agents())
       freed = freed || (a.params.id == id && a.status == AgentStatus::Arrived);
-    out.false_deadlock_verdicts += freed;
+    out.false_deadlock_verdicts += freed && !watch.disproved(id);
     out.verdicts.push_back(std::to_string(id) + ": " + watch.reason(id) +
                            (freed ? " (FALSE: it arrives when the run goes on)" : ""));
+  }
+}
+
+}  // namespace
+
+SceneOutcome runScene(const CampaignScene& scene) {
+  SceneOutcome out;
+  out.scene = scene;
+  try {
+    judge(scene, out);
+  } catch (const std::exception& e) {
+    out = SceneOutcome{};
+    out.scene = scene;
+    out.error = e.what();
   }
   return out;
 }

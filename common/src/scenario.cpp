@@ -1,4 +1,6 @@
 #include "swirl/scenario.hpp"
+
+#include "swirl/stillness.hpp"
 #include "swirl/validation.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -439,6 +441,12 @@ Scenario parseScenarioUnguarded(const std::string& text, const std::string& sour
     if (run["curvature_min_speed"])
       s.run.curvature_min_speed = r.nonNegative(run["curvature_min_speed"], "run.curvature_min_speed");
     if (s.run.dt > s.run.duration) r.fail(run["dt"], "run.dt", "must not exceed run.duration");
+    // A stall is a window without progress; a verdict needs the window to outlast the time a body takes to count
+    // as still (stillness.hpp) and to hold more than one step.
+    if (run["deadlock_window"] && (s.run.deadlock_window <= kStillAfter || s.run.deadlock_window < 2.0 * s.run.dt))
+      r.fail(run["deadlock_window"], "run.deadlock_window",
+             "must be longer than " + std::to_string(static_cast<int>(kStillAfter)) +
+                 " s (the time a body takes to count as still) and at least 2 run.dt");
   }
 
   AgentParams defaults = defaultAgentParams();

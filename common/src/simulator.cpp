@@ -120,8 +120,12 @@ void Simulator::step(const std::vector<Command>* first_stage) {
     stage(k3, dt, k4);
     for (std::size_t s = 0; s < n; ++s) velocity[s] = (k1[s].u + 2.0 * k2[s].u + 2.0 * k3[s].u + k4[s].u) / 6.0;
   }
-  last_velocity_ = velocity;
+  // A held agent or a fault still to come will change the run: until then a repeat proves nothing.
+  bool someone_held = false;
+  for (std::size_t s = 0; s < n; ++s) someone_held = someone_held || held(s);
+  world_.setRepeatable(!someone_held && pending_.empty());
   world_.step(velocity, dt);
+  last_velocity_ = std::move(velocity);
 }
 
 std::vector<std::size_t> Simulator::clusterOf(std::size_t slot) const {
@@ -181,6 +185,9 @@ void Simulator::confirmStalls() {
   for (std::size_t s = 0; s < agents.size(); ++s) any = any || stalled(s);
   if (!any || world_.time() < next_check_) return;
   next_check_ = world_.time() + 0.5 * run.deadlock_window;
+  if (!pending_.empty()) return;  // a fault still to come will change the run
+  for (std::size_t s = 0; s < agents.size(); ++s)
+    if (held(s)) return;
   // An equilibrium of the whole run: no body that is driven moves, so nothing can come to free the cluster.
   for (std::size_t s = 0; s < agents.size(); ++s)
     if (agents[s].moving() && s < last_velocity_.size() && last_velocity_[s].norm() > kRest) return;
@@ -194,13 +201,19 @@ void Simulator::confirmStalls() {
     if (!std::all_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return memories_[c].allStill(); })) continue;
     const double growth = stepGrowth(cluster);
     if (!(growth < 1.0 - 1e-6)) continue;
-    char text[240];
-    std::snprintf(text, sizeof text,
-                  "a stable equilibrium of %zu agent(s): every small displacement dies out, the slowest by a factor "
-                  "%.6f per step; %.3f m from the goal",
-                  cluster.size(), growth, (agents[s].params.goal - agents[s].position).norm());
-    for (std::size_t c : cluster)
-      if (stalled(c)) world_.confirmDeadlock(static_cast<int>(c), text);
+    // The equilibrium itself is within |v| dt / (1 - growth) of here: it must lie within the progress that counts.
+    double fastest = 0.0;
+    for (std::size_t c : cluster) fastest = std::max(fastest, last_velocity_[c].norm());
+    if (fastest * run.dt / (1.0 - growth) >= run.deadlock_min_progress) continue;
+    for (std::size_t c : cluster) {
+      if (!stalled(c)) continue;
+      char text[240];
+      std::snprintf(text, sizeof text,
+                    "a stable equilibrium of %zu agent(s): every small displacement dies out, the slowest by a "
+                    "factor %.6f per step; %.3f m from the goal",
+                    cluster.size(), growth, (agents[c].params.goal - agents[c].position).norm());
+      world_.confirmDeadlock(static_cast<int>(c), text);
+    }
   }
 }
 

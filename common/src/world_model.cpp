@@ -6,6 +6,10 @@
 
 namespace swirl {
 
+namespace {
+constexpr const char* kVerdictDidNotHold = "moving again: the deadlock verdict did not hold";
+}  // namespace
+
 const char* toString(AgentStatus status) {
   switch (status) {
     case AgentStatus::Active: return "active";
@@ -236,7 +240,16 @@ void WorldModel::confirmRepeats() {
   constexpr std::size_t kRemembered = 200;  // runs with more driven agents keep no history
   const RunSettings& run = scenario_.run;
   const auto stalled = [](const AgentRecord& a) { return a.stalled && a.status == AgentStatus::Active; };
-  if (!repeatable_ || std::none_of(agents_.begin(), agents_.end(), stalled)) {
+  if (std::none_of(agents_.begin(), agents_.end(), stalled)) {
+    history_.clear();
+    return;
+  }
+  if (time_ >= covered_check_at_) {  // a body killed since the stall began may cover a goal now
+    covered_check_at_ = time_ + 0.5 * run.deadlock_window;
+    for (AgentRecord& a : agents_)
+      if (stalled(a)) confirmCoveredGoal(a);
+  }
+  if (!repeatable_) {
     history_.clear();
     return;
   }
@@ -246,13 +259,13 @@ void WorldModel::confirmRepeats() {
   if (state.size() > kRemembered) return;
   history_.emplace_back(time_, std::move(state));
   const std::size_t keep = static_cast<std::size_t>(std::lround(2.0 * run.deadlock_window / run.dt)) + 1;
-  if (history_.size() > keep) history_.erase(history_.begin(), history_.end() - static_cast<long>(keep));
+  while (history_.size() > keep) history_.pop_front();
   if (time_ < repeat_check_at_) return;
   repeat_check_at_ = time_ + 0.5 * run.deadlock_window;
   char text[160] = "";
   // Nothing driven has moved, to the last bit, for a whole window: the step maps the state onto itself, and so
   // it will at every step from here on.
-  const std::size_t window = static_cast<std::size_t>(std::lround(run.deadlock_window / run.dt));
+  const std::size_t window = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(run.deadlock_window / run.dt)));
   if (history_.size() > window &&
       std::all_of(history_.end() - static_cast<long>(window) - 1, history_.end(),
                   [&](const auto& h) { return h.second == history_.back().second; })) {
@@ -271,6 +284,13 @@ void WorldModel::confirmRepeats() {
   }
 }
 
+void WorldModel::confirmCoveredGoal(AgentRecord& a) {
+  const std::string why = goalCovered(a);
+  if (why.empty() || a.status != AgentStatus::Active) return;
+  a.status = AgentStatus::Deadlocked;
+  emit(a.params.id, "deadlock", why);
+}
+
 void WorldModel::confirmDeadlock(int slot, const std::string& reason) {
   AgentRecord& a = agents_.at(slot);
   if (a.status != AgentStatus::Active) return;
@@ -286,6 +306,7 @@ void WorldModel::updateStatuses() {
     const AgentStatus before = a.status;
     if (d <= run.arrival_tolerance) {
       if (before != AgentStatus::Arrived) {
+        if (before == AgentStatus::Deadlocked) emit(a.params.id, "unstall", kVerdictDidNotHold);
         a.status = AgentStatus::Arrived;
         a.arrival_time = time_;
         a.stalled = false;
@@ -305,8 +326,7 @@ void WorldModel::updateStatuses() {
       if (a.stalled) {
         a.stalled = false;
         // A verdict that running on disproves is reported as such: it should never happen.
-        emit(a.params.id, "unstall",
-             a.status == AgentStatus::Deadlocked ? "moving again: the deadlock verdict did not hold" : "moving again");
+        emit(a.params.id, "unstall", a.status == AgentStatus::Deadlocked ? kVerdictDidNotHold : "moving again");
         a.status = AgentStatus::Active;
       }
     }
@@ -316,13 +336,7 @@ void WorldModel::updateStatuses() {
       std::snprintf(text, sizeof text, "no progress of %g m in %g s, %.3f m from the goal", run.deadlock_min_progress,
                     run.deadlock_window, d);
       emit(a.params.id, "stall", text);
-    }
-    if (a.stalled && a.status == AgentStatus::Active) {
-      const std::string why = goalCovered(a);
-      if (!why.empty()) {
-        a.status = AgentStatus::Deadlocked;
-        emit(a.params.id, "deadlock", why);
-      }
+      confirmCoveredGoal(a);
     }
   }
 }

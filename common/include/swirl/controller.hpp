@@ -51,8 +51,8 @@ struct NeighbourObservation {
   int sense = 1;
   /// True for a body this agent has seen hold still (stillness.hpp). With the safety filter on, such a body is
   /// passed by circulation alone: the filter, not the radial push, keeps the gap, so ug can carry the agent to the
-  /// body's surface, where the circulation is strongest, and around it. The circulation is weighted by how far ug
-  /// points into the body (the cosine, 0 when ug points past it), so it ends where the body no longer blocks.
+  /// body's surface, where the circulation is strongest, and around it. The circulation is weighted by how hard ug
+  /// still pulls (|ug| over its cap), so it fades as the agent reaches a goal that lies beside the body.
   bool still = false;
 };
 

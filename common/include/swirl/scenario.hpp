@@ -18,7 +18,7 @@ struct RunSettings {
   double duration = 60.0;            ///< longest run [s]
   Integrator integrator = Integrator::Euler;
   double arrival_tolerance = 0.05;   ///< arrived when |x - C| <= this [m]
-  double deadlock_window = 10.0;     ///< deadlocked after this long without progress [s]
+  double deadlock_window = 10.0;     ///< stalled after this long without progress [s] (world_model.hpp)
   double deadlock_min_progress = 0.05;  ///< progress that counts: this much closer to the goal [m]
   double curvature_min_speed = 0.01;    ///< curvature is measured only above this speed [m/s]
 };

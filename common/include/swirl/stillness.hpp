@@ -11,11 +11,14 @@
 
 namespace swirl {
 
+/// How long a neighbour must hold still to count as still [s].
+inline constexpr double kStillAfter = 2.0;
+
 class StillnessMemory {
  public:
   /// For an agent of radius `own_radius` [m]. A neighbour holds still once it has stayed within `tolerance` [m] of
   /// one place for `still_after` [s].
-  explicit StillnessMemory(double own_radius, double still_after = 2.0, double tolerance = 1e-3)
+  explicit StillnessMemory(double own_radius, double still_after = kStillAfter, double tolerance = 1e-3)
       : own_radius_(own_radius), still_after_(still_after), tolerance_(tolerance) {}
 
   /// Takes in one sample at `time` [s] from position `x`, and sets each neighbour's `sense` in `sensing`: the

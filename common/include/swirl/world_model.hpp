@@ -6,6 +6,7 @@
 #include "swirl/scenario.hpp"
 #include "swirl/sensing.hpp"
 
+#include <deque>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -150,8 +151,11 @@ class WorldModel {
   bool repeatable_ = true;
   /// While an agent is stalled: the positions of every driven agent at each step of the last two deadlock
   /// windows, oldest first, with their times [s, m].
-  std::vector<std::pair<double, std::vector<Vec3>>> history_;
-  double repeat_check_at_ = 0.0;  ///< when confirmRepeats() looks again [s]
+  std::deque<std::pair<double, std::vector<Vec3>>> history_;
+  double repeat_check_at_ = 0.0;   ///< when confirmRepeats() looks for repeats again [s]
+  double covered_check_at_ = 0.0;  ///< and for covered goals [s]
+  /// Calls a stalled agent deadlocked when a frozen body covers its goal.
+  void confirmCoveredGoal(AgentRecord& a);
   void emit(int id, std::string kind, std::string detail = {});
 
   Scenario scenario_;
