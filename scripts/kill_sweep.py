@@ -2,7 +2,7 @@
 """Runs a scenario in-process again and again, each time with one agent killed at a seeded random time, and counts
 the survivors that arrive. Prints the schedules where some did not, with where they stopped.
 
-Usage: scripts/kill_sweep.py SCENARIO [--runs 40] [--seed 1] [--until 16] [--bin build/world]
+Usage: scripts/kill_sweep.py SCENARIO [--runs 40] [--seed 1] [--until 16] [--bin build/world] [--json FILE]
 Each run is `swirl_sim SCENARIO --kill ID@T` with ID drawn from the scenario's agents and T uniform in [0, until].
 Exit status: 0, or 1 when any run overlapped.
 """
@@ -30,7 +30,9 @@ def main():
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--until", type=float, default=16.0, help="latest kill time [s]")
     p.add_argument("--bin", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "world"))
+    p.add_argument("--json", help="also write every run here: victim, time, fates and overlaps")
     a = p.parse_args()
+    runs = []
     rng = random.Random(a.seed)
     ids = agent_ids(a.scenario)
     survivors = arrived = overlapped = 0
@@ -49,11 +51,16 @@ def main():
             arrived += len(others) - len(stuck)
             bad = s["overlaps"] + s["obstacle_overlaps"]
             overlapped += bad > 0
+            runs.append({"victim": victim, "time": t, "fates": {str(g["id"]): g["status"] for g in s["agents"]},
+                         "overlaps": s["overlaps"], "obstacle_overlaps": s["obstacle_overlaps"]})
             if stuck or bad:
                 dead = [g for g in s["agents"] if g["id"] == victim][0]
                 print(f"kill {victim}@{t}, dead at {[round(v, 2) for v in dead['final_position'][:2]]}: "
                       f"not arrived {stuck}; overlaps {s['overlaps']}, obstacle {s['obstacle_overlaps']}")
     print(f"{arrived} of {survivors} survivors arrived in {a.runs} runs; {overlapped} runs overlapped")
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"survivors": survivors, "arrived": arrived, "runs": runs}, f, indent=1)
     return 1 if overlapped else 0
 
 

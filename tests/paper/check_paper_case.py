@@ -10,7 +10,6 @@ import csv
 import json
 import math
 import os
-import random
 import re
 import subprocess
 import sys
@@ -186,26 +185,26 @@ def case5(args, work, paper):
 
 
 def case5_kill_sweep(args, work):
-    """Case 5 with one agent killed at a seeded random time, 20 schedules: nothing overlaps in any of them, and the
-    survivors get past the dead body (docs/guarantees.md has the full numbers and the places where they do not)."""
-    rng = random.Random(2024)
-    survivors = arrived = 0
-    for k in range(20):
-        victim, t = rng.randint(1, 8), round(rng.uniform(0.0, 16.0), 3)
-        out = os.path.join(work, f"kill-{k}")
-        s = simulate(args, os.path.join(args.scenarios, "case5-lanes.yaml"), out,
-                     ("--kill", f"{victim}@{t}", "--no-trajectories", "--quiet"))
-        check(s["overlaps"] == 0 and s["obstacle_overlaps"] == 0,
-              f"kill {victim}@{t}: no overlap ({s['overlaps']} agent, {s['obstacle_overlaps']} obstacle pair-steps)")
-        fates = {a["id"]: a["status"] for a in s["agents"]}
-        check(fates[victim] == "failed", f"kill {victim}@{t}: the victim is recorded failed ({fates[victim]})")
-        stuck = [i for i, f in fates.items() if i != victim and f != "arrived"]
-        survivors += len(fates) - 1
-        arrived += len(fates) - 1 - len(stuck)
-        if stuck:
-            print(f"kill {victim}@{t}: {stuck} did not arrive")
-    check(arrived >= 0.9 * survivors, f"{arrived} of {survivors} survivors arrived")
-    return {"survivors": survivors, "arrived": arrived}
+    """Case 5 with one agent killed at a seeded random time, 20 schedules, through scripts/kill_sweep.py: nothing
+    overlaps in any of them, every victim is recorded failed, and the survivors get past the dead body
+    (docs/guarantees.md has the full numbers and the places where they do not)."""
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    out = os.path.join(work, "sweep.json")
+    proc = subprocess.run([sys.executable, os.path.join(root, "scripts", "kill_sweep.py"),
+                           os.path.join(args.scenarios, "case5-lanes.yaml"), "--runs", "20", "--seed", "2024",
+                           "--bin", os.path.dirname(args.sim), "--json", out], capture_output=True, text=True,
+                          timeout=600)
+    print(proc.stdout[-3000:], proc.stderr[-2000:])
+    check(proc.returncode == 0, f"kill_sweep.py exited {proc.returncode}")
+    with open(out) as f:
+        sweep = json.load(f)
+    for r in sweep["runs"]:
+        kill = f"kill {r['victim']}@{r['time']}"
+        check(r["overlaps"] == 0 and r["obstacle_overlaps"] == 0,
+              f"{kill}: no overlap ({r['overlaps']} agent, {r['obstacle_overlaps']} obstacle pair-steps)")
+        check(r["fates"][str(r["victim"])] == "failed", f"{kill}: the victim is recorded failed")
+    check(sweep["arrived"] >= 0.9 * sweep["survivors"], f"{sweep['arrived']} of {sweep['survivors']} survivors arrived")
+    return {"survivors": sweep["survivors"], "arrived": sweep["arrived"]}
 
 
 def verdict_holds_with_a_longer_window(args, work, name, deadlocked_ids):
