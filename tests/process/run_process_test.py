@@ -85,6 +85,25 @@ def test_case5(args, work):
     check(all(y[i] > 0 for i in (1, 2, 3, 4)) and all(y[i] < 0 for i in (5, 6, 7, 8)), f"two lanes: {y}")
 
 
+def test_case5_kills(args, work, schedules=3, seed=5):
+    """Case 5 as nine processes, with one agent killed (SIGKILL) at a seeded random time, three times: the dead
+    agent is noticed, nothing overlaps, and every survivor gets past its body and arrives."""
+    import random
+    rng = random.Random(seed)
+    for k in range(schedules):
+        victim, t = rng.randint(1, 8), round(rng.uniform(1.0, 10.0), 2)
+        out = os.path.join(work, f"kill-{k}")
+        proc = launch(args.root, args.bin, args.domain, scenario(args, "case5-lanes"), out, f"--kill={victim}@{t}")
+        check(proc.returncode == 0, f"kill {victim}@{t}: the launcher exited {proc.returncode}")
+        s = summary(out)
+        st = statuses(s)
+        check(st.get(victim) == "failed", f"kill {victim}@{t}: the victim was noticed and is failed ({st.get(victim)})")
+        check(s["overlaps"] == 0 and s["obstacle_overlaps"] == 0,
+              f"kill {victim}@{t}: no overlap ({s['overlaps']} agent, {s['obstacle_overlaps']} obstacle pair-steps)")
+        check(all(v == "arrived" for i, v in st.items() if i != victim),
+              f"kill {victim}@{t}: every survivor arrived: {st}")
+
+
 def circle8_until(args, ps, out, t):
     """Starts the world and the eight agents of circle-8, and waits until the run reaches time t."""
     name = scenario(args, "circle-8")
@@ -714,6 +733,7 @@ TESTS = {
     "case1-three-processes": test_case1,
     "lockstep-reproduces-sim": test_reproduces,
     "case5-nine-processes": test_case5,
+    "case5-kills": test_case5_kills,
     "case7-processes": test_case7,
     "kill-detected": test_kill,
     "silent-agent": test_silent_agent,
