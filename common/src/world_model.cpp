@@ -288,6 +288,7 @@ void WorldModel::confirmCoveredGoal(AgentRecord& a) {
   const std::string why = goalCovered(a);
   if (why.empty() || a.status != AgentStatus::Active) return;
   a.status = AgentStatus::Deadlocked;
+  a.goal_covered = true;
   emit(a.params.id, "deadlock", why);
 }
 
@@ -323,7 +324,7 @@ void WorldModel::updateStatuses() {
     if (d < a.best_distance - run.deadlock_min_progress) {
       a.best_distance = d;
       a.best_time = time_;
-      if (a.stalled) {
+      if (a.stalled && !a.goal_covered) {
         a.stalled = false;
         // A verdict that running on disproves is reported as such: it should never happen.
         emit(a.params.id, "unstall", a.status == AgentStatus::Deadlocked ? kVerdictDidNotHold : "moving again");

@@ -43,6 +43,8 @@ struct AgentRecord {
   /// No progress for run.deadlock_window: a stall, which keeps the run going until it ends, is shown to be a
   /// deadlock (status Deadlocked, with the reason) or ends in progress.
   bool stalled = false;
+  /// Deadlocked because a frozen body covers its goal: it may still come closer, but it can never arrive.
+  bool goal_covered = false;
   Vec3 last_step = Vec3::Zero();
   bool has_last_step = false;
 
