@@ -284,6 +284,38 @@ void WorldModel::confirmRepeats() {
   }
 }
 
+std::string WorldModel::passagesBeside(const AgentRecord& a) const {
+  const auto metres = [](double w) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f m", w);
+    return std::string(text);
+  };
+  const double near = 4.0 * a.params.radius;  // wider gaps are not the question
+  std::string out;
+  for (const AgentRecord& b : agents_) {
+    if (!b.frozen || !b.present()) continue;
+    const double apart = (b.position - a.position).norm() - a.params.radius - b.params.radius;
+    if (apart >= 2.0 * a.params.radius + a.params.sensing_range) continue;  // not where a's way is
+    std::string widths;
+    for (std::size_t o = 0; o < scenario_.obstacles.size(); ++o) {
+      const double w = nearestBoundary(scenario_.obstacles[o], b.position).signed_distance - b.params.radius;
+      if (w < near) widths += (widths.empty() ? " " : ", ") + metres(w) + " to obstacles[" + std::to_string(o) + "]";
+    }
+    for (const AgentRecord& c : agents_) {
+      if (&c == &b || !c.frozen || !c.present()) continue;
+      const double w = (c.position - b.position).norm() - b.params.radius - c.params.radius;
+      if (w < near) widths += (widths.empty() ? " " : ", ") + metres(w) + " to the body of agent " +
+                              std::to_string(c.params.id);
+    }
+    if (widths.empty()) continue;
+    char place[120];
+    std::snprintf(place, sizeof place, "; beside the dead body of agent %d at (%.2f, %.2f, %.2f), the free widths are",
+                  b.params.id, b.position.x(), b.position.y(), b.position.z());
+    out += place + widths + " (it needs " + metres(2.0 * a.params.radius) + ")";
+  }
+  return out;
+}
+
 void WorldModel::confirmCoveredGoal(AgentRecord& a) {
   const std::string why = goalCovered(a);
   if (why.empty() || a.status != AgentStatus::Active) return;
@@ -336,7 +368,7 @@ void WorldModel::updateStatuses() {
       char text[200];
       std::snprintf(text, sizeof text, "no progress of %g m in %g s, %.3f m from the goal", run.deadlock_min_progress,
                     run.deadlock_window, d);
-      emit(a.params.id, "stall", text);
+      emit(a.params.id, "stall", text + passagesBeside(a));
       confirmCoveredGoal(a);
     }
   }

@@ -105,3 +105,27 @@ TEST(WorldModel, CountsOverlapsAndTheSmallestSeparation) {
 
 }  // namespace
 }  // namespace swirl
+
+namespace swirl {
+namespace {
+
+TEST(WorldModel, AStallBesideADeadBodyNamesThePassageAndItsWidths) {
+  Scenario s = emptyWorld();
+  s.obstacles.push_back(HalfSpace{Vec3(0, 1.5, 0), Vec3(0, -1, 0)});  // a wall above: free space below y = 1.5
+  WorldModel w(s);
+  w.addAgent(agentAt(1, Vec3(0, 0, 0), Vec3(0, -5, 0)));
+  w.addAgent(agentAt(2, Vec3(-2.5, 0, 0), Vec3(8, 0, 0)));
+  w.markFailed(0, true, "killed");
+  std::string stall;
+  for (int k = 0; k < 400 && stall.empty(); ++k) {
+    w.step({Vec3::Zero(), Vec3::Zero()}, s.run.dt);  // agent 2 holds still: it stalls
+    for (const Event& e : w.takeEvents())
+      if (e.kind == "stall") stall = e.detail;
+  }
+  EXPECT_NE(stall.find("beside the dead body of agent 1 at (0.00, 0.00, 0.00)"), std::string::npos) << stall;
+  EXPECT_NE(stall.find("0.50 m to obstacles[0]"), std::string::npos) << stall;
+  EXPECT_NE(stall.find("it needs 2.00 m"), std::string::npos) << stall;
+}
+
+}  // namespace
+}  // namespace swirl

@@ -156,6 +156,9 @@ class WorldModel {
   std::deque<std::pair<double, std::vector<Vec3>>> history_;
   double repeat_check_at_ = 0.0;   ///< when confirmRepeats() looks for repeats again [s]
   double covered_check_at_ = 0.0;  ///< and for covered goals [s]
+  /// For a stall: the free widths beside each dead (frozen) body within a diameter of `a`'s ring, to the obstacles
+  /// and the other dead bodies, those narrower than twice `a`'s diameter, and the width `a` needs; empty for none.
+  std::string passagesBeside(const AgentRecord& a) const;
   /// Calls a stalled agent deadlocked when a frozen body covers its goal.
   void confirmCoveredGoal(AgentRecord& a);
   void emit(int id, std::string kind, std::string detail = {});
