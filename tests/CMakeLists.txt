@@ -123,7 +123,7 @@ set_tests_properties(report.metrics PROPERTIES LABELS report TIMEOUT 300)
 # A slice of the campaign: 200 seeded scenes of every kind, with kills and freezes, judged on swirl's promises.
 add_test(NAME campaign.slice
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/campaign/check_campaign.py
-    --campaign $<TARGET_FILE:swirl_campaign> --work ${CMAKE_CURRENT_BINARY_DIR}/campaign-runs)
+    --campaign $<TARGET_FILE:swirl_campaign> --sim $<TARGET_FILE:swirl_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/campaign-runs)
 set_tests_properties(campaign.slice PROPERTIES LABELS campaign TIMEOUT 900 PROCESSORS 2)
 
 # Progress lines on a terminal only.

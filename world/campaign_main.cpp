@@ -96,6 +96,7 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   std::string out_dir;
   bool quiet = false;
+  int export_index = -1;
   app.add_option("--scenes,-k", scenes, "how many scenes")->check(CLI::Range(1, 10000000));
   app.add_option("--seed,-s", seed, "the campaign's seed: the same seed gives the same scenes");
   app.add_option("--first", first, "the index of the first scene (to run a campaign in parts)")
@@ -105,12 +106,25 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_option("--out,-o", out_dir, "directory for campaign.json and campaign.csv")->required();
   app.add_flag("--quiet,-q", quiet, "print nothing but errors");
+  app.add_option("--export", export_index,
+                 "write scene INDEX of the campaign as DIR/scene-INDEX.yaml, print the swirl_sim command that runs it "
+                 "with its faults, and run nothing")
+      ->check(CLI::Range(0, 1000000000));
   if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;
 
   return swirl::cli::exitStatusOf([&] {
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
     if (ec) throw std::runtime_error(out_dir + ": cannot be created: " + ec.message());
+    if (export_index >= 0) {
+      const swirl::CampaignScene scene = swirl::drawScene(seed, export_index, max_agents);
+      const std::string path = out_dir + "/scene-" + std::to_string(export_index) + ".yaml";
+      std::ofstream(path) << swirl::generateScenario(scene.generator);
+      std::string command = "swirl_sim " + path + " --out " + out_dir + "/run-" + std::to_string(export_index);
+      for (const auto& [kind, text] : scene.faults) command += " " + std::string(swirl::flagOf(kind)) + " " + text;
+      std::printf("%s\n", command.c_str());
+      return 0;
+    }
     std::vector<swirl::SceneOutcome> outcomes(static_cast<std::size_t>(scenes));
     std::atomic<int> next{0}, done{0};
     std::mutex shown;

@@ -3,7 +3,7 @@
 freezes, in-process on both cores; then its campaign.json must show no overlap of any kind, no scene that failed
 to run, no deadlock verdict that a tenfold window disproves, and at least 98 % of the survivors arriving among
 those for whom a way exists (the goal is 99.5 %; docs/guarantees.md has where it stands). campaign.csv has a row
-per scene."""
+per scene. A scene exported with --export and run with the swirl_sim command it prints gives the same counts."""
 import argparse
 import csv
 import json
@@ -15,6 +15,7 @@ import sys
 def main():
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--campaign", required=True)
+    p.add_argument("--sim", required=True)
     p.add_argument("--work", required=True)
     p.add_argument("--scenes", type=int, default=200)
     p.add_argument("--max-agents", type=int, default=120)
@@ -48,6 +49,28 @@ def main():
         rows = list(csv.DictReader(f))
     check(len(rows) == a.scenes and sum(int(r["survivors_arrived"]) for r in rows) == c["survivors_arrived"],
           "campaign.csv has a row per scene, and its counts add up to the totals")
+
+    # The scene with faults that ran fastest, exported and run again by hand, as a user looking into it would.
+    row = min((r for r in c["rows"] if r["faults"] and not r["error"]), key=lambda r: r["seconds"])
+    export = subprocess.run([a.campaign, "--seed", "1", "--max-agents", str(a.max_agents), "--export",
+                             str(row["index"]), "--out", os.path.join(a.work, "export")],
+                            capture_output=True, text=True, timeout=60)
+    command = export.stdout.split()
+    check(export.returncode == 0 and command[:1] == ["swirl_sim"],
+          f"--export {row['index']} printed a swirl_sim command: {export.stdout.strip()} {export.stderr.strip()}")
+    if command[:1] == ["swirl_sim"]:
+        rerun = subprocess.run([a.sim] + command[1:] + ["--quiet", "--no-trajectories"], capture_output=True,
+                               text=True, timeout=300)
+        summary_path = command[command.index("--out") + 1] + "/summary.json"
+        check(rerun.returncode == 0 and os.path.exists(summary_path), f"the exported scene ran: {rerun.stderr[-500:]}")
+        if os.path.exists(summary_path):
+            with open(summary_path) as f:
+                s = json.load(f)
+            killed = {int(command[k + 1].split("@")[0]) for k in range(len(command) - 1) if command[k] == "--kill"}
+            arrived = sum(ag["status"] == "arrived" and ag["id"] not in killed for ag in s["agents"])
+            check(s["steps"] == row["steps"] and arrived == row["survivors_arrived"],
+                  f"scene {row['index']} run alone: {s['steps']} steps and {arrived} survivors arrived, against the campaign's "
+                  f"{row['steps']} and {row['survivors_arrived']}")
     print(f"campaign: {failures} failed check(s)")
     return 1 if failures else 0
 
