@@ -4,7 +4,10 @@
 A circle of radius 0.8 N m, discs of radius 1.5 m, each bound for the antipodal point, preferred speed 1 m/s
 (the attractor PRF saturated at 1 m/s), delta 1 m so that the target zones meet no one (eq. 3), Euler.
 Prints, for each N and dt, the CPU time, the steps, the makespan, the minimum separation and the overlap
-pair-steps, with the safety filter on and (with --compare-off) off.
+pair-steps, with the safety filter on and (with --compare-off) off; and, where RVO2's figures are known, the
+CPU time as a multiple of RVO2's for the whole scene and RVO2's makespan. RVO2 is not packaged by Debian, so it is
+not run here: its figures are its own doStep time, measured on this machine class (single-threaded, RVO2's Circle
+defaults, dt 0.25).
 
 Usage: bench/rvo2_circle.py [--agents 250,1000] [--dt 0.05,0.25] [--compare-off] [--bin build/world]
 """
@@ -16,6 +19,10 @@ import resource
 import subprocess
 import sys
 import tempfile
+
+
+# RVO2 on the same scene at dt 0.25: N -> (CPU for the whole scene [s], makespan [s]).
+RVO2 = {250: (0.44, 860.0), 1000: (6.46, 2837.0), 5000: (120.0, 10114.0)}
 
 
 def scenario(n, dt, safety):
@@ -69,16 +76,18 @@ def main():
     sim = os.path.join(a.bin, "swirl_sim")
     rows = []
     print(f"{'N':>6} {'dt':>5} {'safety':>6} {'CPU s':>8} {'steps':>7} {'arrived':>8} {'makespan s':>10} "
-          f"{'min sep m':>10} {'overlaps':>9}", flush=True)
+          f"{'min sep m':>10} {'overlaps':>9} {'x RVO2 CPU':>10} {'RVO2 makespan':>13}", flush=True)
     with tempfile.TemporaryDirectory() as work:
         for n in [int(v) for v in a.agents.split(",")]:
             for dt in [float(v) for v in a.dt.split(",")]:
                 for safety in ([True, False] if a.compare_off else [True]):
                     r = run(sim, n, dt, safety, work)
+                    rvo2_cpu, rvo2_makespan = RVO2.get(n, (float("nan"), float("nan")))
+                    r["cpu_over_rvo2"] = r["cpu_s"] / rvo2_cpu
                     rows.append(r)
                     print(f"{n:>6} {dt:>5} {'on' if safety else 'off':>6} {r['cpu_s']:>8.2f} {r['steps']:>7} "
                           f"{r['arrived']:>5}/{n:<3}{'':>0} {r['makespan_s']:>9.1f} {r['min_separation_m']:>10.4f} "
-                          f"{r['overlaps']:>9}", flush=True)
+                          f"{r['overlaps']:>9} {r['cpu_over_rvo2']:>10.2f} {rvo2_makespan:>13.0f}", flush=True)
     if a.json:
         with open(a.json, "w") as f:
             json.dump(rows, f, indent=1)

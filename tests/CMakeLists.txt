@@ -114,6 +114,15 @@ add_test(NAME web.live
 set_tests_properties(web.live PROPERTIES LABELS web TIMEOUT 240)
 math(EXPR domain "${domain} + 1")
 
+# run.record and --record-every / --no-trajectories: the same summary and events whatever is recorded.
+add_test(NAME cli.recording
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_recording.py --sim $<TARGET_FILE:swirl_sim>
+    --report ${PROJECT_SOURCE_DIR}/scripts/swirl_report --scenario ${PROJECT_SOURCE_DIR}/scenarios/paper/case5-lanes.yaml
+    --launch ${PROJECT_SOURCE_DIR}/scripts/launch --bin ${PROJECT_BINARY_DIR} --domain ${domain}
+    --work ${CMAKE_CURRENT_BINARY_DIR}/recording-runs)
+set_tests_properties(cli.recording PROPERTIES LABELS cli TIMEOUT 300)
+math(EXPR domain "${domain} + 1")
+
 # swirl_report against the world model's own measures.
 add_test(NAME report.metrics
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/check_report.py --sim $<TARGET_FILE:swirl_sim>

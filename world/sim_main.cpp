@@ -44,23 +44,6 @@ class Progress : public swirl::StepObserver {
   bool shown_ = false;
 };
 
-/// Passes on every K-th step's rows (and none without trajectories) and every event. The summary and the run's
-/// measures come from the world model, which sees every step, so they are exact whatever is recorded.
-class RecordEvery : public swirl::StepObserver {
- public:
-  RecordEvery(swirl::StepObserver& next, long every, bool trajectories)
-      : next_(next), every_(every), trajectories_(trajectories) {}
-  void onStep(const swirl::WorldModel& world, const std::vector<swirl::Command>& commands) override {
-    if (trajectories_ && world.stepIndex() % every_ == 0) next_.onStep(world, commands);
-  }
-  void onEvents(const std::vector<swirl::Event>& events) override { next_.onEvents(events); }
-
- private:
-  swirl::StepObserver& next_;
-  long every_;
-  bool trajectories_;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -71,7 +54,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   bool no_trajectories = false;
   std::vector<std::string> kills, freezes, adds, leaves;
-  long record_every = 1;
+  long record_every = 0;
   app.add_option("scenario", scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
   app.add_option("--out,-o", out_dir, "run directory to write")->required();
   app.add_option("--integrator", integrator, "override run.integrator")->check(CLI::IsMember({"euler", "rk4"}));
@@ -80,8 +63,8 @@ int main(int argc, char** argv) {
   app.add_option("--freeze", freezes, "agent ID holds still from T for SECONDS, then carries on (ID@T:SECONDS)");
   app.add_option("--add", adds, "a new agent joins at T: ID:X,Y:GX,GY@T or '{id: 9, start: [..], goal: [..]}@T'");
   app.add_option("--leave", leaves, "agent ID leaves the run at T; its body goes (ID@T)");
-  app.add_flag("--no-trajectories", no_trajectories, "write no trajectories.csv rows (events and summary stay exact)");
-  app.add_option("--record-every", record_every, "write trajectories.csv rows every K steps (default 1)")
+  app.add_flag("--no-trajectories", no_trajectories, "write no trajectories.csv rows (events and summary stay exact); overrides run.record.trajectories");
+  app.add_option("--record-every", record_every, "write trajectories.csv rows every K steps; overrides run.record.every")
       ->check(CLI::Range(1L, 1000000000L));
   if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;
 
@@ -96,16 +79,18 @@ int main(int argc, char** argv) {
                                        {swirl::FaultKind::Add, &adds}, {swirl::FaultKind::Leave, &leaves}})
       for (const std::string& v : *values) faults.push_back(swirl::parseFault(kind, v, scenario));
     swirl::checkFaults(faults, scenario);
+    if (record_every > 0) scenario.run.record.every = record_every;
+    if (no_trajectories) scenario.run.record.trajectories = false;
     swirl::RunRecorder recorder(out_dir);
     recorder.copyScenario(scenario_path);
+    recorder.setRecording(scenario.run.record);
     swirl::Simulator sim(scenario);
     sim.schedule(std::move(faults));
-    RecordEvery recorded(recorder, record_every, !no_trajectories);
     if (!quiet && isatty(STDERR_FILENO)) {
-      Progress progress(recorded);
+      Progress progress(recorder);
       sim.run(&progress);
     } else {
-      sim.run(&recorded);
+      sim.run(&recorder);
     }
     recorder.writeSummary(sim.world());
 

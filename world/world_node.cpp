@@ -93,6 +93,7 @@ class World {
         command_listener_(wakeup_),
         node_(nodeOptions(o)) {
     for (const std::string& w : scenario_.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    recorder_.setRecording(scenario_.run.record);
     if (o.resume) {
       resumeFromRecord();
     } else {

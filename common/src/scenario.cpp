@@ -428,7 +428,7 @@ Scenario parseScenarioUnguarded(const std::string& text, const std::string& sour
 
   if (const YAML::Node run = root["run"]) {
     r.requireMap(run, "run", {"dt", "duration", "integrator", "arrival_tolerance", "deadlock_window",
-                              "deadlock_min_progress", "curvature_min_speed"});
+                              "deadlock_min_progress", "curvature_min_speed", "record"});
     if (run["dt"]) s.run.dt = r.positive(run["dt"], "run.dt");
     if (run["duration"]) s.run.duration = r.positive(run["duration"], "run.duration");
     if (run["integrator"])
@@ -440,6 +440,15 @@ Scenario parseScenarioUnguarded(const std::string& text, const std::string& sour
       s.run.deadlock_min_progress = r.positive(run["deadlock_min_progress"], "run.deadlock_min_progress");
     if (run["curvature_min_speed"])
       s.run.curvature_min_speed = r.nonNegative(run["curvature_min_speed"], "run.curvature_min_speed");
+    if (const YAML::Node record = run["record"]) {
+      r.requireMap(record, "run.record", {"every", "trajectories"});
+      if (record["every"]) {
+        const int every = r.integer(record["every"], "run.record.every");
+        if (every < 1) r.fail(record["every"], "run.record.every", "must be at least 1 (a row every this many steps)");
+        s.run.record.every = every;
+      }
+      if (record["trajectories"]) s.run.record.trajectories = r.boolean(record["trajectories"], "run.record.trajectories");
+    }
     if (s.run.dt > s.run.duration) r.fail(run["dt"], "run.dt", "must not exceed run.duration");
     // A stall is a window without progress; a verdict needs the window to outlast the time a body takes to count
     // as still (stillness.hpp) and to hold more than one step.

@@ -2,6 +2,7 @@
 // The run directory: trajectories.csv and events.csv, append-only and flushed every step, and summary.json,
 // written at the end (and rewritten atomically, so a reader never sees half of it).
 
+#include "swirl/scenario.hpp"
 #include "swirl/simulator.hpp"
 
 #include <cstdio>
@@ -53,6 +54,10 @@ class RunRecorder : public StepObserver {
   /// atomically, so a reader (or a run killed with SIGKILL) never sees half of it.
   void writeSummary(const WorldModel& world, bool complete = true);
 
+  /// What onStep writes from now on: every `record.every`-th step's rows, or none (scenario run.record). The
+  /// summary does not depend on it: it comes from the world model, which sees every step.
+  void setRecording(const RecordSettings& record) { record_ = record; }
+
   /// A count that the next summary reports under "counters" (the world's refused and late commands).
   void setCounter(const std::string& name, long value) { counters_[name] = value; }
 
@@ -65,6 +70,7 @@ class RunRecorder : public StepObserver {
   std::map<int, int> replans_;  ///< the latest re-plan count each agent reported
   std::map<std::string, long> counters_;
   std::string line_;            ///< one row of trajectories.csv, reused
+  RecordSettings record_;
 };
 
 }  // namespace swirl

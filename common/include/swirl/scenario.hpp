@@ -13,6 +13,13 @@ namespace swirl {
 
 enum class Integrator { Euler, RK4 };
 
+/// What trajectories.csv holds (docs/recording.md). The summary, the events and every metric see every step,
+/// whatever is recorded.
+struct RecordSettings {
+  long every = 1;            ///< a row per agent at every this many steps (step index divisible by it), >= 1
+  bool trajectories = true;  ///< false: no rows at all
+};
+
 struct RunSettings {
   double dt = 0.01;                  ///< time step [s]
   double duration = 60.0;            ///< longest run [s]
@@ -21,6 +28,7 @@ struct RunSettings {
   double deadlock_window = 10.0;     ///< stalled after this long without progress [s] (world_model.hpp)
   double deadlock_min_progress = 0.05;  ///< progress that counts: this much closer to the goal [m]
   double curvature_min_speed = 0.01;    ///< curvature is measured only above this speed [m/s]
+  RecordSettings record;
 };
 
 struct Scenario {
