@@ -123,6 +123,12 @@ add_test(NAME cli.recording
 set_tests_properties(cli.recording PROPERTIES LABELS cli TIMEOUT 300)
 math(EXPR domain "${domain} + 1")
 
+# swirl_sim --threads 2: the same run as one thread, to the last bit.
+add_test(NAME cli.threads
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_threads.py --sim $<TARGET_FILE:swirl_sim>
+    --scenario $<TARGET_FILE:swirl_scenario> --root ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/thread-runs)
+set_tests_properties(cli.threads PROPERTIES LABELS cli TIMEOUT 300 PROCESSORS 2)
+
 # swirl_report against the world model's own measures.
 add_test(NAME report.metrics
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/check_report.py --sim $<TARGET_FILE:swirl_sim>

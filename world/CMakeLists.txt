@@ -1,6 +1,7 @@
 # swirl_sim: the in-process simulator (pure core, no DDS, no FCL).
 add_executable(swirl_sim sim_main.cpp)
-target_link_libraries(swirl_sim PRIVATE swirl_core swirl_run CLI11::CLI11 swirl_warnings)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(swirl_sim PRIVATE swirl_core swirl_run CLI11::CLI11 swirl_warnings OpenMP::OpenMP_CXX)
 
 # swirl_campaign: many seeded scenes in-process, judged on swirl's promises (docs/guarantees.md).
 find_package(Threads REQUIRED)

@@ -6,6 +6,7 @@
 #include "swirl/simulator.hpp"
 
 #include "cli_checks.hpp"
+#include "openmp_for.hpp"
 
 #include <unistd.h>
 
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
   bool no_trajectories = false;
   std::vector<std::string> kills, freezes, adds, leaves;
   long record_every = 0;
+  int threads = 1;
   app.add_option("scenario", scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
   app.add_option("--out,-o", out_dir, "run directory to write")->required();
   app.add_option("--integrator", integrator, "override run.integrator")->check(CLI::IsMember({"euler", "rk4"}));
@@ -66,6 +68,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-trajectories", no_trajectories, "write no trajectories.csv rows (events and summary stay exact); overrides run.record.trajectories");
   app.add_option("--record-every", record_every, "write trajectories.csv rows every K steps; overrides run.record.every")
       ->check(CLI::Range(1L, 1000000000L));
+  app.add_option("--threads,-j", threads,
+                 "threads for each step's controllers (default 1); the run is the same to the last bit")
+      ->check(CLI::Range(1, 256));
   if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;
 
   return swirl::cli::exitStatusOf([&] {
@@ -86,6 +91,7 @@ int main(int argc, char** argv) {
     recorder.setRecording(scenario.run.record);
     swirl::Simulator sim(scenario);
     sim.schedule(std::move(faults));
+    sim.setParallel(swirl::openmpFor(threads));
     if (!quiet && isatty(STDERR_FILENO)) {
       Progress progress(recorder);
       sim.run(&progress);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <initializer_list>
 #include <set>
@@ -296,6 +297,8 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
     return true;
   };
   std::set<int> ids;
+  std::vector<int> striding;  // agents whose step outruns delta/10, told in one warning
+  double longest_step = 0.0, tightest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.agents.size(); ++i) {
     const AgentParams& a = s.agents[i];
     const std::string field = "agents[" + std::to_string(i) + "]";
@@ -360,10 +363,23 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
                                ? a.purpose.velocity.norm()
                                : std::min(a.purpose.max_speed, a.purpose.kg * (a.goal - a.start).norm());
     const double v_est = std::min(a.max_speed, v_guess);
-    if (v_est * s.run.dt > a.weight.delta / 10.0)
-      s.warnings.push_back(r.source() + ": run.dt: " + showNumber(s.run.dt) + " moves agent " + std::to_string(a.id) +
-                           " up to " + showNumber(v_est * s.run.dt) + " m a step, more than delta/10 = " +
-                           showNumber(a.weight.delta / 10.0) + "; discs may stride over the interaction shell");
+    if (v_est * s.run.dt > a.weight.delta / 10.0) {
+      striding.push_back(a.id);
+      longest_step = std::max(longest_step, v_est * s.run.dt);
+      tightest = std::min(tightest, a.weight.delta / 10.0);
+    }
+  }
+  if (!striding.empty()) {
+    std::string who = striding.size() == 1 ? "agent " + std::to_string(striding[0])
+                                           : std::to_string(striding.size()) + " agents (";
+    if (striding.size() > 1) {
+      for (std::size_t k = 0; k < std::min<std::size_t>(3, striding.size()); ++k)
+        who += (k ? ", " : "") + std::to_string(striding[k]);
+      who += striding.size() > 3 ? " and " + std::to_string(striding.size() - 3) + " more)" : ")";
+    }
+    s.warnings.push_back(r.source() + ": run.dt: " + showNumber(s.run.dt) + " moves " + who + " up to " +
+                         showNumber(longest_step) + " m a step, more than delta/10 = " + showNumber(tightest) +
+                         "; discs may stride over the interaction shell");
   }
 }
 

@@ -66,14 +66,16 @@ void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector
   world_.senseAll(sensing, positions_by_slot);
   const auto& agents = world_.agents();
   out.assign(agents.size(), Command{});
-  for (std::size_t s = 0; s < agents.size(); ++s) {
-    if (!agents[s].moving() || held(s)) continue;
-    const Vec3& x = positions_by_slot ? (*positions_by_slot)[s] : agents[s].position;
-    const HarmonicPlanner* planner = planners_[s].get();
-    memories_[s].mark(x, sensing[s]);
-    out[s] = computeCommand(agents[s].params, x, sensing[s], planner, world_.scenario().run.dt);
-    if (planner) out[s].replans = planner->replans();
-  }
+  parallel_(agents.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s) {
+      if (!agents[s].moving() || held(s)) continue;
+      const Vec3& x = positions_by_slot ? (*positions_by_slot)[s] : agents[s].position;
+      const HarmonicPlanner* planner = planners_[s].get();
+      memories_[s].mark(x, sensing[s]);
+      out[s] = computeCommand(agents[s].params, x, sensing[s], planner, world_.scenario().run.dt);
+      if (planner) out[s].replans = planner->replans();
+    }
+  });
 }
 
 void Simulator::commands(std::vector<Command>& by_slot) {
@@ -81,16 +83,18 @@ void Simulator::commands(std::vector<Command>& by_slot) {
   world_.senseAll(sensing);
   const auto& agents = world_.agents();
   by_slot.assign(agents.size(), Command{});
-  for (std::size_t s = 0; s < agents.size(); ++s) {
-    if (!agents[s].moving() || held(s)) continue;
-    HarmonicPlanner* planner = planners_[s].get();
-    const AgentParams& p = agents[s].params;
-    const Vec3& x = agents[s].position;
-    if (planner) planner->observe(x, sensing[s]);
-    memories_[s].observe(x, world_.time(), purposeVelocity(p, x, planner), p.crf.axis, sensing[s]);
-    by_slot[s] = computeCommand(p, x, sensing[s], planner, world_.scenario().run.dt);
-    if (planner) by_slot[s].replans = planner->replans();
-  }
+  parallel_(agents.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s) {
+      if (!agents[s].moving() || held(s)) continue;
+      HarmonicPlanner* planner = planners_[s].get();
+      const AgentParams& p = agents[s].params;
+      const Vec3& x = agents[s].position;
+      if (planner) planner->observe(x, sensing[s]);
+      memories_[s].observe(x, world_.time(), purposeVelocity(p, x, planner), p.crf.axis, sensing[s]);
+      by_slot[s] = computeCommand(p, x, sensing[s], planner, world_.scenario().run.dt);
+      if (planner) by_slot[s].replans = planner->replans();
+    }
+  });
 }
 
 void Simulator::step(const std::vector<Command>* first_stage) {

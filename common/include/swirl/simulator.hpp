@@ -2,6 +2,7 @@
 // The in-process simulator: every agent's controller called directly, on the shared WorldModel.
 
 #include "swirl/faults.hpp"
+#include "swirl/parallel.hpp"
 #include "swirl/planner.hpp"
 #include "swirl/stillness.hpp"
 #include "swirl/world_model.hpp"
@@ -39,6 +40,10 @@ class Simulator {
   /// Scheduled faults are applied at the first step at or after their times.
   void run(StepObserver* observer);
 
+  /// Spreads each step's per-agent work (the controllers, their memories and maps) with `parallel`. The run is
+  /// the same, to the last bit, whatever the executor.
+  void setParallel(ParallelFor parallel) { parallel_ = std::move(parallel); }
+
   /// Faults for run() to apply (checkFaults() should have passed them).
   void schedule(std::vector<ScheduledFault> faults);
   /// Applies the scheduled faults whose time has come.
@@ -67,6 +72,7 @@ class Simulator {
   std::vector<double> held_until_;       ///< by slot: a frozen agent holds still until then [s]
   std::vector<Vec3> last_velocity_;      ///< by slot: the velocity of the last step [m/s]
   double next_check_ = 0.0;              ///< when confirmStalls() looks again [s]
+  ParallelFor parallel_ = serialFor;
 };
 
 }  // namespace swirl
