@@ -29,7 +29,6 @@ StillnessMemory::Ways StillnessMemory::waysAround(std::size_t k, const Vec3& x, 
   const double exit = ug.dot(e1) * ug.dot(e1) + ug.dot(e2) * ug.dot(e2) > 0.0 ? angle(ug) : M_PI;
   const double ahead = exit >= 0.0 ? exit : exit + 2.0 * M_PI;  // how far the common sense goes to the exit
   const double behind = exit <= 0.0 ? exit : exit - 2.0 * M_PI;  // and the other way (negative)
-  ways.length = {ahead, -behind};
   // Blocks the part of the circle where cos(angle - centre) > c: where the agent's disc would meet a blocker.
   const auto block = [&](double centre, double c) {
     if (c >= 1.0) return;
@@ -71,7 +70,9 @@ int StillnessMemory::chooseSide(std::size_t k, const Vec3& x, double time, const
   const Ways ways = waysAround(k, x, time, ug, axis, sensing);
   if (ways.open[0] != ways.open[1]) return ways.open[0] ? 1 : -1;
   if (next_[k].sense != 0) return next_[k].sense;  // nothing new seen: the choice stands
-  return ways.length[1] < ways.length[0] ? -1 : 1;
+  // Both open (or both closed), the first time: the common sense. A jam of living agents looks still too, and there
+  // the common sense is what lets two flows pass each other.
+  return 1;
 }
 
 void StillnessMemory::observe(const Vec3& x, double time, const Vec3& ug, const Vec3& axis, Sensing& sensing) {

@@ -53,12 +53,11 @@ class StillnessMemory {
   /// on it, so that the agent's disc fits between them and the body.
   struct Ways {
     std::array<bool, 2> open{true, true};
-    std::array<double, 2> length{0.0, 0.0};  ///< the angle each way turns through [rad]
   };
   Ways waysAround(std::size_t k, const Vec3& x, double time, const Vec3& ug, const Vec3& axis,
                   const Sensing& sensing) const;
   /// The side to pass still body `k` on: +1 (the common sense) or -1. When one way is open and the other is not,
-  /// the open one; otherwise the side chosen before, or, the first time, the shorter way. So a choice changes
+  /// the open one; otherwise the side chosen before, or, the first time, the common sense. So a choice changes
   /// only when its way is seen closed and the other open.
   int chooseSide(std::size_t k, const Vec3& x, double time, const Vec3& ug, const Vec3& axis,
                  const Sensing& sensing) const;
