@@ -10,6 +10,7 @@
 #include <limits>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -387,6 +388,29 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
 
 namespace {
 Scenario parseScenarioUnguarded(const std::string& text, const std::string& source);
+
+/// YAML keys are unique within a mapping, but the parser keeps one of two silently: refuse the second, naming it.
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& field, const std::string& source) {
+  if (node.IsSequence()) {
+    for (std::size_t k = 0; k < node.size(); ++k)
+      rejectDuplicateKeys(node[k], field + "[" + std::to_string(k) + "]", source);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const std::string key = it->first.Scalar();
+    const int line = it->first.Mark().line + 1;
+    const auto [seen, fresh] = first_line.emplace(key, line);
+    const std::string path = field.empty() ? key : field + "." + key;
+    if (!fresh)
+      throw ScenarioError(source, line, path, "'" + key + "'",
+                          "the key appears twice in one mapping (first on line " + std::to_string(seen->second) +
+                              "); YAML keys must be unique");
+    rejectDuplicateKeys(it->second, path, source);
+  }
+}
 }  // namespace
 
 Scenario parseScenario(const std::string& text, const std::string& source) {
@@ -406,6 +430,7 @@ Scenario parseScenarioUnguarded(const std::string& text, const std::string& sour
   } catch (const YAML::Exception& e) {
     throw ScenarioError(source, e.mark.line + 1, "(file)", "", "not valid YAML: " + e.msg);
   }
+  rejectDuplicateKeys(root, "", source);
   Reader top(source, 2);
   if (!root.IsMap()) top.fail(root, "(file)", "a scenario must be a mapping");
   top.requireMap(root, "", {"name", "dimension", "workspace", "circulation_axis", "run", "agent_defaults",
@@ -529,6 +554,7 @@ AgentParams parseAgentSpec(const Scenario& scenario, const std::string& text, co
   } catch (const YAML::Exception& e) {
     throw ScenarioError(source, e.mark.line + 1, "agent", "", "not valid YAML: " + e.msg);
   }
+  rejectDuplicateKeys(node, "agent", source);
   const Reader r(source, scenario.dimension);
   AgentParams a = scenario.agent_defaults;
   bool has_range = scenario.defaults_set_sensing_range, has_target = scenario.defaults_set_target_radius;
