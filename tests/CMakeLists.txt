@@ -56,16 +56,24 @@ target_link_libraries(swirl_rogue PRIVATE swirl_wire CLI11::CLI11)
 set(SWIRL_PROCESS_TESTS
   case1-three-processes lockstep-reproduces-sim case5-nine-processes kill-detected add-mid-run
   agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime launcher-interrupt agent-leaves case7-processes world-killed agent-frozen lossy-10 lossy-30 agents-killed world-resumed secure-case5
-  agent-host multi-host silent-agent lapse-before-start case5-kills)
+  agent-host multi-host silent-agent lapse-before-start case5-kills run-ends-first nobody-comes)
 set(domain 100)
 foreach(t IN LISTS SWIRL_PROCESS_TESTS)
   add_test(NAME process.${t}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/process/run_process_test.py ${t}
       --bin ${PROJECT_BINARY_DIR} --root ${PROJECT_SOURCE_DIR} --domain ${domain}
       --work ${CMAKE_CURRENT_BINARY_DIR}/process-runs)
-  set_tests_properties(process.${t} PROPERTIES LABELS process TIMEOUT 300 SKIP_RETURN_CODE 77)
+  # One process test at a time: they time leases and deadlines, and one starts 51 processes.
+  set_tests_properties(process.${t} PROPERTIES LABELS process TIMEOUT 300 SKIP_RETURN_CODE 77
+    RESOURCE_LOCK swirl_processes)
   math(EXPR domain "${domain} + 1")
 endforeach()
+
+# A process test that cannot run here is skipped, and fails instead under CI (SWIRL_REQUIRE_ALL_TESTS=1).
+add_test(NAME process.skips-fail-under-ci
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/process/check_skips.py --bin ${PROJECT_BINARY_DIR}
+    --root ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/skip-runs)
+set_tests_properties(process.skips-fail-under-ci PROPERTIES LABELS process TIMEOUT 300)
 
 # The pictures (scripts/plot, Debian's matplotlib).
 add_test(NAME pictures.frames_and_plots
@@ -84,7 +92,7 @@ add_test(NAME ros2.mirror_cross_vendor
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ros2/check_ros2_mirror.py
     --bin ${PROJECT_BINARY_DIR} --echo $<TARGET_FILE:swirl_ros2_echo> --root ${PROJECT_SOURCE_DIR}
     --domain ${domain} --work ${CMAKE_CURRENT_BINARY_DIR}/ros2-runs)
-set_tests_properties(ros2.mirror_cross_vendor PROPERTIES LABELS ros2 TIMEOUT 180)
+set_tests_properties(ros2.mirror_cross_vendor PROPERTIES LABELS ros2 TIMEOUT 180 RESOURCE_LOCK swirl_processes)
 math(EXPR domain "${domain} + 1")
 
 # The Python module, with pytest (Debian's python3-pytest), as a notebook user would use it.
@@ -111,7 +119,7 @@ set_tests_properties(web.replay PROPERTIES LABELS web TIMEOUT 180)
 add_test(NAME web.live
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/check_live.py --bin ${PROJECT_BINARY_DIR}
     --root ${PROJECT_SOURCE_DIR} --domain ${domain} --work ${CMAKE_CURRENT_BINARY_DIR}/web-live)
-set_tests_properties(web.live PROPERTIES LABELS web TIMEOUT 240)
+set_tests_properties(web.live PROPERTIES LABELS web TIMEOUT 240 RESOURCE_LOCK swirl_processes)
 math(EXPR domain "${domain} + 1")
 
 # run.record and --record-every / --no-trajectories: the same summary and events whatever is recorded.
@@ -120,7 +128,7 @@ add_test(NAME cli.recording
     --report ${PROJECT_SOURCE_DIR}/scripts/swirl_report --scenario ${PROJECT_SOURCE_DIR}/scenarios/paper/case5-lanes.yaml
     --launch ${PROJECT_SOURCE_DIR}/scripts/launch --bin ${PROJECT_BINARY_DIR} --domain ${domain}
     --work ${CMAKE_CURRENT_BINARY_DIR}/recording-runs)
-set_tests_properties(cli.recording PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(cli.recording PROPERTIES LABELS cli TIMEOUT 300 RESOURCE_LOCK swirl_processes)
 math(EXPR domain "${domain} + 1")
 
 # swirl_sim --threads 2: the same run as one thread, to the last bit.

@@ -134,7 +134,13 @@ class World {
       std::printf("swirl_world: %s, domain %d, %s; waiting for %zu agents\n", scenario_.name.c_str(),
                   options_.domain, options_.realtime ? "realtime" : "lockstep", expected_.size());
     std::fflush(stdout);
-    waitForStart();
+    if (!waitForStart()) {
+      std::fprintf(stderr, "swirl_world: no agent announced itself within --start-timeout %g s; the run ends "
+                           "without a step\n", options_.start_timeout);
+      flushEvents();
+      finish();
+      return 1;
+    }
     const long max_steps = std::lround(scenario_.run.duration / scenario_.run.dt);
     std::vector<Command> commands;
     Clock::time_point tick = Clock::now();
@@ -240,7 +246,9 @@ class World {
     }
   }
 
-  void waitForStart() {
+  /// Waits for the scenario's agents, up to --start-timeout, then admits those that came. False when the timeout
+  /// passed and nobody came: there is nothing to run.
+  bool waitForStart() {
     const Clock::time_point began = Clock::now();
     const Clock::time_point give_up = after(options_.start_timeout);
     while (!stop_) {
@@ -251,6 +259,10 @@ class World {
       for (const auto& p : pending_) present.insert(p.first.params.id);
       const bool all = std::all_of(expected_.begin(), expected_.end(), [&](int id) { return present.count(id); });
       if (all || (Clock::now() >= give_up && !pending_.empty())) break;
+      if (Clock::now() >= give_up) {  // and nobody came
+        if (recorded_.empty()) return false;
+        break;  // a resumed run: the agents that did not come back are failed bodies, below
+      }
       wakeup_.waitFor(wakeup_.count(), after(0.05));
     }
     const double announced_after = std::chrono::duration<double>(Clock::now() - began).count();
@@ -291,6 +303,7 @@ class World {
                   links_.size(), announced_after, std::chrono::duration<double>(Clock::now() - began).count());
     std::fflush(stdout);
     flushEvents();
+    return true;
   }
 
   std::size_t rank(int id) const {

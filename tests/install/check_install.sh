@@ -21,6 +21,9 @@ PYTHONPATH="$work/prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
   "import swirl; s = swirl.load_scenario('$source/scenarios/paper/case1-swap.yaml'); print('python:', s)"
 # The installed report and replay page, on the consumer's own in-process run.
 "$work/prefix/bin/swirl_sim" "$source/scenarios/paper/case1-swap.yaml" --out "$work/run" -q
-"$work/prefix/bin/swirl_report" -q "$work/run" && [ -s "$work/run/report.json" ]
-"$work/prefix/bin/swirl_replay" "$work/run" && [ -s "$work/run/replay.html" ]
+# One command per line: under set -e, a failure on the left of && would not stop the script.
+"$work/prefix/bin/swirl_report" -q "$work/run"
+test -s "$work/run/report.json"
+"$work/prefix/bin/swirl_replay" "$work/run"
+test -s "$work/run/replay.html"
 echo "installed and consumed"

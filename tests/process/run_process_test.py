@@ -18,6 +18,15 @@ from harness import (Processes, check, events, exited, finish, launch, sim_time,
                      trajectories, wait_for)
 
 
+def skip():
+    """The exit status of a test that cannot run here: 77, which ctest counts as skipped, or, with
+    SWIRL_REQUIRE_ALL_TESTS=1 (as .ci/run sets), 1: under CI a skip must not hide."""
+    if os.environ.get("SWIRL_REQUIRE_ALL_TESTS") == "1":
+        print("FAIL: SWIRL_REQUIRE_ALL_TESTS=1, and this test cannot run here")
+        return 1
+    return 77
+
+
 def scenario(args, name):
     return os.path.join(args.root, "scenarios", "paper", name + ".yaml")
 
@@ -40,14 +49,15 @@ def test_case1(args, work):
 def compare(sim_out, dist_out, label):
     a, b = trajectories(sim_out), trajectories(dist_out)
     check(len(a) == len(b) and len(a) > 0, f"{label}: the same rows ({len(a)} in-process, {len(b)} distributed)")
+    # Bit for bit: the rows hold the shortest round-trip form of each double, so equal text is equal bits.
+    differ = [key for key, ra in a.items() if b.get(key) != ra]
     worst = 0.0
-    for key, ra in a.items():
+    for key in differ[:1000]:
         rb = b.get(key)
-        if rb is None:
-            worst = math.inf
-            break
-        worst = max(worst, max(abs(float(ra[c]) - float(rb[c])) for c in ("x", "y", "z")))
-    check(worst <= 1e-9, f"{label}: every position at every step within 1e-9 (largest difference {worst:.3g} m)")
+        worst = math.inf if rb is None else max(
+            worst, max(abs(float(a[key][c]) - float(rb[c])) for c in a[key] if c not in ("status", "id", "step")))
+    check(not differ, f"{label}: every row at every step is the same, bit for bit, state and every command term "
+                      f"({len(differ)} rows differ, by up to {worst:.3g})")
 
 
 def test_reproduces(args, work):
@@ -252,14 +262,19 @@ def test_freeze(args, work):
         if not wait_for(lambda: sim_time(out) >= 2.0, 60, "the run to reach t = 2 s"):
             return
         os.killpg(agents[4].pid, signal.SIGSTOP)
-        stopped_at = sim_time(out)
+        stopped_at, wall = sim_time(out), time.monotonic()
         time.sleep(3.0)
         resumed_at = sim_time(out)
+        wall = time.monotonic() - wall
         os.killpg(agents[4].pid, signal.SIGCONT)
-        check(resumed_at - stopped_at > 0.5,
-              f"the others moved on while agent 4 was stopped: t = {stopped_at:.2f} -> {resumed_at:.2f} s")
         the_rest_finish(world, agents, but=None)
     rows = trajectories(out)
+    # Judged by steps, not by sim time against the wall: while agent 4 is stopped, each step waits the whole
+    # deadline (0.05 s) for it, so the world makes at most wall / 0.05 steps, and it makes some.
+    stepped = len({k[0] for k in rows if stopped_at < float(rows[k]["time"]) <= resumed_at})
+    check(10 <= stepped <= wall / 0.05 + 2,
+          f"the others moved on while agent 4 was stopped, each step waiting out the deadline: {stepped} steps in "
+          f"{wall:.2f} s (at most {wall / 0.05 + 2:.0f})")
     held = [rows[k] for k in sorted(rows) if k[1] == 4 and stopped_at + 0.3 <= float(rows[k]["time"]) <= resumed_at - 0.1]
     check(len(held) > 10 and len({(r["x"], r["y"]) for r in held}) == 1,
           f"agent 4 held still while stopped ({len(held)} steps at one place)")
@@ -291,7 +306,7 @@ def test_lossy(args, work, percent):
         if bad is not None:
             print(f"SKIP: cannot make a network namespace with {percent} % packet loss here "
                   f"({' '.join(bad.args)}: {bad.stderr.strip()}); needs root, iproute2 and nftables")
-            sys.exit(77)
+            sys.exit(skip())
         out = os.path.join(work, "run")
         cmd = ["ip", "netns", "exec", ns, sys.executable, os.path.join(args.root, "scripts", "launch"),
                os.path.join(args.root, "tests", "process", "lossy-scene.yaml"), "--out", out, "--domain",
@@ -351,7 +366,7 @@ def test_multi_host(args, work):
         if bad is not None:
             print(f"SKIP: cannot make network namespaces joined by veth here ({' '.join(bad.args)}: "
                   f"{bad.stderr.strip()}); needs root and iproute2")
-            sys.exit(77)
+            sys.exit(skip())
         for role, ns in spaces.items():
             links = sorted(line.split(":")[1].strip().split("@")[0] for line in sh("ip", "-n", ns, "-o", "link").stdout.splitlines())
             check(links == ["lo", "v0"], f"the {role} namespace has only its loopback and its veth link: {links}")
@@ -498,8 +513,12 @@ def test_world_killed(args, work):
         if world is None:
             return
         wait_for(lambda: os.path.exists(os.path.join(out, "summary.json")), 10, "a first summary")
+        time.sleep(1.5)  # past the first rewrite, so that the age below is the rewrite period's, not the start's
+        killed_at = time.time()
         os.killpg(world.pid, signal.SIGKILL)
         world.wait()
+    age = killed_at - os.path.getmtime(os.path.join(out, "summary.json"))
+    check(age <= 1.5, f"the summary left behind was written {age:.2f} s before the kill (it is rewritten every second)")
     s = summary(out)
     check(s["complete"] is False, "the summary left behind says the run did not complete")
     with open(os.path.join(out, "trajectories.csv")) as f:
@@ -556,6 +575,44 @@ def test_world_resumed(args, work):
         jump = max(jump, max(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(rows, rows[1:])))
     check(gaps == 0, f"every agent's steps follow each other without a gap ({gaps} gaps)")
     check(jump < 0.05, f"no agent jumps across the resume: largest move in one step {jump:.4f} m")
+
+
+def test_run_ends_first(args, work):
+    """Case 1 with a run too short to arrive (duration 2 s): the world completes the run and exits 0, and each
+    agent, told the run is over without having arrived, exits 4 (docs/interface.md)."""
+    with open(scenario(args, "case1-swap")) as f:
+        text = f.read()
+    short = os.path.join(work, "case1-short.yaml")
+    with open(short, "w") as f:
+        f.write(text.replace("duration: 40", "duration: 2"))
+    out = os.path.join(work, "run")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(short, out)
+        agents = {i: ps.agent(f"agent-{i}", "--scenario", short, "--id", str(i)) for i in (1, 2)}
+        check(exited(world, 120) and world.returncode == 0, f"the world finished and exited {world.returncode}")
+        for i, p in agents.items():
+            check(exited(p, 20) and p.returncode == 4, f"agent {i}, not arrived when the run ended, exited "
+                                                       f"{p.returncode} (4 expected)")
+    s = summary(out)
+    check(s["complete"] is True and abs(s["time"] - 2.0) < 0.01, f"the run ended at t = {s['time']} s, complete")
+    check(all(v == "active" for v in statuses(s).values()), f"neither agent arrived: {statuses(s)}")
+
+
+def test_nobody_comes(args, work):
+    """No agent announces itself: after --start-timeout the world ends, with exit status 1, a message, and a
+    complete record with no step."""
+    out = os.path.join(work, "run")
+    with Processes(args.bin, args.domain, work) as ps:
+        began = time.monotonic()
+        world = ps.world(scenario(args, "case1-swap"), out, "--start-timeout", "3")
+        ended = exited(world, 30)
+        waited = time.monotonic() - began
+        check(ended and world.returncode == 1, f"the world ended by itself and exited {world.returncode} (1 expected)")
+        check(3.0 <= waited, f"it waited out the start timeout ({waited:.1f} s)")
+        check("no agent announced" in ps.log_of(world), "its log says why")
+    s = summary(out)
+    check(s["complete"] is True and s["steps"] == 0 and s["agents"] == [],
+          f"the record is complete, with no step and no agent (complete {s['complete']}, steps {s['steps']})")
 
 
 def test_add(args, work):
@@ -724,12 +781,15 @@ def test_interrupt(args, work):
     check(swirl_processes(args.domain) == [], "no swirl process is left behind")
     s = summary(out)
     check(s["time"] > 1.0 and len(s["agents"]) == 16, f"the world wrote its summary at t = {s['time']:.2f} s")
+    check(s["complete"] is True, "the summary says the run completed (the world finished its step and wrote it)")
     check(all(v == "left" for v in statuses(s).values()), f"every agent left: {statuses(s)}")
     check(sum(e["event"] == "leave" for e in events(out)) == 16, "events.csv records sixteen leaves")
 
 
 TESTS = {
     "launcher-interrupt": test_interrupt,
+    "run-ends-first": test_run_ends_first,
+    "nobody-comes": test_nobody_comes,
     "case1-three-processes": test_case1,
     "lockstep-reproduces-sim": test_reproduces,
     "case5-nine-processes": test_case5,
