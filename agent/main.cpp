@@ -413,7 +413,7 @@ int main(int argc, char** argv) {
   app.add_option("--discovery-server", discovery_server,
                  "discover through the Fast DDS Discovery Server at IP:PORT[;IP:PORT...] (docs/deployment.md)")
       ->check(swirl::cli::fromCheck(swirl::wire::checkDiscoveryServer, "IP:PORT"));
-  app.add_option("--liveliness", lease, "liveliness lease of the command writer [s]")->check(CLI::Range(0.05, 60.0));
+  app.add_option("--liveliness", lease, "the lease [s] of this participant (announced every quarter lease) and of its command writer's liveliness; the world must use the same value")->check(CLI::Range(0.05, 60.0));
   app.add_option("--dimension", dimension, "2 or 3, without a scenario")->check(CLI::IsMember({2, 3}));
   app.add_option("--start", start, "start, x,y[,z] [m] (required unless the scenario lists the id)");
   app.add_option("--goal", goal, "goal, x,y[,z] [m] (required unless the scenario lists the id)");

@@ -376,18 +376,25 @@ class World {
     warnIncompatible();
   }
 
-  /// A command writer that cannot match (its liveliness lease is longer than ours) would look like an agent that
-  /// never answers: say why, once per writer.
+  /// A command or announcement writer that cannot match (a liveliness lease longer than ours, a data
+  /// representation other than XCDR1) would look like an agent that never answers or never comes: say why, once
+  /// per writer.
   void warnIncompatible() {
-    const auto [count, policy] = command_listener_.takeIncompatible();
-    if (count <= 0) return;
-    const bool lease = policy == wire::dds::LIVELINESS_QOS_POLICY_ID;
-    const std::string why = std::to_string(count) + " command writer(s) cannot match the world's reader: " +
-                            (lease ? "their liveliness lease is longer than the world's --liveliness " +
-                                         std::to_string(options_.liveliness_lease) + " s; give both the same value"
-                                   : "incompatible QoS policy " + std::to_string(policy));
-    std::fprintf(stderr, "swirl_world: warning: %s\n", why.c_str());
-    world_.note(-1, "incompatible_qos", why);
+    for (auto [listener, what] : {std::pair{&command_listener_, "command"}, {&announce_listener_, "announcement"}}) {
+      const auto [count, policy] = listener->takeIncompatible();
+      if (count <= 0) continue;
+      std::string reason = "incompatible QoS policy " + std::to_string(policy);
+      if (policy == wire::dds::LIVELINESS_QOS_POLICY_ID)
+        reason = "their liveliness lease is longer than the world's --liveliness " +
+                 std::to_string(options_.liveliness_lease) + " s; give both the same value";
+      if (policy == wire::dds::DATAREPRESENTATION_QOS_POLICY_ID)
+        reason = "their data representation is not XCDR1; swirl's types are read as XCDR1 (XCDR_DATA_REPRESENTATION) "
+                 "only";
+      const std::string why =
+          std::to_string(count) + " " + what + " writer(s) cannot match the world's reader: " + reason;
+      std::fprintf(stderr, "swirl_world: warning: %s\n", why.c_str());
+      world_.note(-1, "incompatible_qos", why);
+    }
   }
 
   // ---- failing and leaving -------------------------------------------------------------------------------
