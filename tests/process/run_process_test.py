@@ -684,12 +684,19 @@ def test_rogue(args, work):
         wait_for(lambda: sim_time(out) >= 0.5, 60, "the run to start")
         r = ps.start("rogue", [rogue, "--domain", str(args.domain), "--victim", "3", "--duration", "3"])
         check(exited(r, 30) and r.returncode == 0, "the rogue participant ran")
+        # A forger with agent 3's real incarnation: only the sending participant tells its commands from agent 3's.
+        f = ps.start("forger", [rogue, "--domain", str(args.domain), "--victim", "3", "--duration", "2",
+                                "--forge-incarnation"])
+        check(exited(f, 30) and f.returncode == 0 and "incarnation is" in ps.log_of(f),
+              "the forger read agent 3's incarnation from the announce topic and ran")
         check(exited(world, 180) and world.returncode == 0, f"the world finished ({world.returncode})")
     rejected = [e["detail"] for e in events(out) if e["event"] == "command_rejected"]
     for what, needle in (("NaN", "nan"), ("Inf", "inf"), ("an absurd speed", "beyond"),
                          ("an unknown id", "no admitted agent has id 999"),
                          ("another agent's id", "another process than the admitted agent 3")):
         check(any(needle in d for d in rejected), f"a command with {what} was refused and logged")
+    check(not any(e["event"] == "leave" for e in events(out)), "no forged leave was taken, the one with agent 3's "
+                                                               "incarnation included")
     check(any("agent_id" in d and "-5" in d for d in rejected), "a command with a negative id was refused and logged")
     s = summary(out)
     counters = s.get("counters", {})

@@ -1,6 +1,8 @@
 // swirl_rogue: a hostile participant for tests. It publishes on swirl/command, for --duration seconds, commands
 // with NaN, Inf and absurd velocities, commands for an unknown id, and commands for a real agent's id from
-// another process. The world must refuse and log each kind, and carry on.
+// another process. The world must refuse and log each kind, and carry on. With --forge-incarnation the commands
+// for the victim carry its real incarnation, read from the announce topic as any participant can: then only the
+// world's check of the sending participant tells them from the victim's own.
 // With --secure it joins a secure domain with an identity and a partition of scripts/make-security; it also
 // counts the world states it receives and the readers its writer matched, and prints both at the end.
 // Exit: 0, 1 when its writes did not go out (plain mode), 3 when it may not even make its writer.
@@ -33,6 +35,8 @@ int main(int argc, char** argv) {
   app.add_option("--secure", secure, "join a secure domain with the files of scripts/make-security");
   app.add_option("--identity", identity, "with --secure: the identity to use (e.g. agent_3)");
   app.add_option("--partition", partition, "the publisher's partition (e.g. agent_5)");
+  bool forge = false;
+  app.add_flag("--forge-incarnation", forge, "read the victim's incarnation from swirl/announce and use it");
   CLI11_PARSE(app, argc, argv);
 
   namespace dds = swirl::wire::dds;
@@ -61,6 +65,29 @@ int main(int argc, char** argv) {
     std::printf("swirl_rogue: may not read the world state: %s\n", e.what());
   }
   long received = 0;
+  std::uint64_t incarnation = 0;
+  if (forge) {  // the victim's announcement, as every participant of a plain domain can read it
+    dds::TypeSupport announce_type(new swirl::msg::AnnouncementPubSubType());
+    dds::DataReader* announcements =
+        node.reader(node.topic(swirl::wire::kAnnounceTopic, announce_type), node.stateReaderQos(true, 1), nullptr);
+    bool found = false;
+    for (const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+         !found && std::chrono::steady_clock::now() < give_up;) {
+      swirl::msg::Announcement a;
+      dds::SampleInfo info;
+      while (announcements->take_next_sample(&a, &info) == ReturnCode_t::RETCODE_OK)
+        if (info.valid_data && a.agent_id() == victim) {
+          incarnation = a.incarnation();
+          found = true;
+        }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (!found) {
+      std::fprintf(stderr, "swirl_rogue: fail: no announcement of agent %d within 10 s\n", victim);
+      return 1;
+    }
+    std::printf("swirl_rogue: agent %d's incarnation is %llu\n", victim, static_cast<unsigned long long>(incarnation));
+  }
 
   // A secure participant can take seconds to authenticate under load: the duration starts once it is matched.
   for (const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_match);
@@ -80,20 +107,20 @@ int main(int argc, char** argv) {
     for (const swirl::Vec3& u : {swirl::Vec3(nan, 0, 0), swirl::Vec3(0, inf, 0), swirl::Vec3(1e9, 0, 0)}) {
       swirl::Command c;
       c.u = u;
-      swirl::msg::CommandSample m = swirl::wire::toMessage(victim, 0, step, c, false);
+      swirl::msg::CommandSample m = swirl::wire::toMessage(victim, incarnation, step, c, false);
       send(m);
     }
     swirl::Command push;
     push.u = swirl::Vec3(5, 5, 0);
     swirl::msg::CommandSample stranger = swirl::wire::toMessage(unknown, 0, step, push, false);
     send(stranger);
-    swirl::msg::CommandSample impostor = swirl::wire::toMessage(victim, 0, step, push, false);
+    swirl::msg::CommandSample impostor = swirl::wire::toMessage(victim, incarnation, step, push, false);
     send(impostor);
-    swirl::msg::CommandSample leave = swirl::wire::toMessage(victim, 0, step, push, true);
+    swirl::msg::CommandSample leave = swirl::wire::toMessage(victim, incarnation, step, push, true);
     send(leave);  // a forged "leaving" for the victim
     swirl::msg::CommandSample negative = swirl::wire::toMessage(-5, 0, step, push, false);
     send(negative);  // an id no agent can have
-    swirl::msg::CommandSample backwards = swirl::wire::toMessage(victim, 0, ~std::uint64_t{0} - step, push, false);
+    swirl::msg::CommandSample backwards = swirl::wire::toMessage(victim, incarnation, ~std::uint64_t{0} - step, push, false);
     send(backwards);  // steps running backwards from the largest
     ++step;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
