@@ -227,16 +227,23 @@ class World {
   }
 
   // ---- joining -----------------------------------------------------------------------------------------
-  void drainAnnouncements() {
+  /// Takes the new announcements; returns how many were taken (each is noted as a join or a refusal).
+  int drainAnnouncements() {
     msg::Announcement sample;
     SampleInfo info;
+    int taken = 0;
     while (announce_reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      ++taken;
       try {
         wire::Announced a = wire::fromMessage(sample);
         const auto key = std::make_pair(a.params.id, a.incarnation);
         if (seen_.count(key)) continue;  // an agent repeats its announcement until it is answered
         seen_.insert(key);
+        if (const std::string why = wrongPartition(a.params.id, info.publication_handle); !why.empty()) {
+          world_.note(a.params.id, "announce_rejected", why);
+          continue;
+        }
         a.params.target_radius = a.params.radius + a.params.sensing_range;
         pending_.push_back({a, wire::participantOf(info.publication_handle)});
         world_.note(a.params.id, "join", "incarnation " + std::to_string(a.incarnation));
@@ -244,6 +251,20 @@ class World {
         world_.note(sample.agent_id(), "announce_rejected", e.what());
       }
     }
+    return taken;
+  }
+
+  /// In secure mode, why a sample for `id` from this writer is not the agent's own: access control lets only
+  /// agent k's identity publish in partition agent_k, so an id is taken only from its own partition. Empty when
+  /// it is (and always in plain mode, which has no partitions).
+  std::string wrongPartition(int id, const wire::dds::InstanceHandle_t& writer) const {
+    if (options_.secure.empty()) return "";
+    const std::string own = "agent_" + std::to_string(id);
+    const auto partitions = node_.writerPartitions().of(writer);
+    if (partitions && std::find(partitions->begin(), partitions->end(), own) != partitions->end()) return "";
+    std::string from = partitions && !partitions->empty() ? "partition " + partitions->front() : "no known partition";
+    return "announced as agent " + std::to_string(id) + " from " + from + "; in secure mode an identity speaks only "
+           "for its own id (partition " + own + ")";
   }
 
   /// Waits for the scenario's agents, up to --start-timeout, then admits those that came. False when the timeout
@@ -252,9 +273,7 @@ class World {
     const Clock::time_point began = Clock::now();
     const Clock::time_point give_up = after(options_.start_timeout);
     while (!stop_) {
-      const std::size_t before = pending_.size();
-      drainAnnouncements();
-      if (pending_.size() != before) flushEvents();  // each join is in events.csv and the log as it happens
+      if (drainAnnouncements() > 0) flushEvents();  // each join or refusal is in events.csv as it happens
       std::set<int> present;
       for (const auto& p : pending_) present.insert(p.first.params.id);
       const bool all = std::all_of(expected_.begin(), expected_.end(), [&](int id) { return present.count(id); });

@@ -54,6 +54,34 @@ std::string participantOf(const dds::InstanceHandle_t& handle) {
   return std::string(reinterpret_cast<const char*>(bytes), 12);
 }
 
+namespace {
+std::string guidBytes(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  return std::string(reinterpret_cast<const char*>(guid.guidPrefix.value), 12) +
+         std::string(reinterpret_cast<const char*>(guid.entityId.value), 4);
+}
+}  // namespace
+
+void WriterPartitions::on_publisher_discovery(dds::DomainParticipant*,
+                                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+  const std::string key = guidBytes(info.info.guid());
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (info.status == Status::REMOVED_WRITER) {
+    partitions_.erase(key);
+    return;
+  }
+  partitions_[key] = info.info.m_qos.m_partition.names();
+}
+
+std::optional<std::vector<std::string>> WriterPartitions::of(const dds::InstanceHandle_t& writer) const {
+  const eprosima::fastrtps::rtps::octet* bytes = writer.value;
+  const std::string key(reinterpret_cast<const char*>(bytes), 16);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = partitions_.find(key);
+  if (it == partitions_.end()) return std::nullopt;
+  return it->second;
+}
+
 std::string checkDiscoveryServer(const std::string& list) {
   eprosima::fastdds::rtps::RemoteServerList_t servers;
   if (list.empty() || !eprosima::fastdds::rtps::load_environment_server_info(list, servers) || servers.empty())
@@ -105,7 +133,7 @@ Node::Node(const NodeOptions& options) : options_(options) {
     p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", dir + "permissions_" + options.identity + ".p7s");
     p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
   }
-  participant_ = factory->create_participant(options.domain, qos);
+  participant_ = factory->create_participant(options.domain, qos, &writer_partitions_, dds::StatusMask::none());
   if (!participant_) eprosima::fastdds::dds::Log::Flush();  // Fast DDS logs why, asynchronously
   if (!participant_)
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain) +

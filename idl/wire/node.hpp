@@ -3,6 +3,7 @@
 // every entity it made. Topic names and QoS are those of docs/interface.md.
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -15,6 +16,7 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -107,6 +109,20 @@ class SignallingListener : public dds::DataReaderListener {
   dds::QosPolicyId_t incompatible_policy_ = dds::INVALID_QOS_POLICY_ID;
 };
 
+/// What discovery says about the remote writers: the partitions of each one's publisher, by the writer's handle
+/// (a sample's publication_handle). DDS Security's access control admits a writer in partition agent_<k> only
+/// from an identity allowed to publish there, so in secure mode the world takes an id only from its partition.
+class WriterPartitions : public dds::DomainParticipantListener {
+ public:
+  void on_publisher_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+  /// The partitions of the remote writer with this handle, or nullopt when discovery never reported it.
+  std::optional<std::vector<std::string>> of(const dds::InstanceHandle_t& writer) const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, std::vector<std::string>> partitions_;  ///< by the writer's 16 GUID bytes
+};
+
 class Node {
  public:
   explicit Node(const NodeOptions& options);
@@ -135,9 +151,12 @@ class Node {
   dds::DataReaderQos commandReaderQos() const;
 
   const NodeOptions& options() const { return options_; }
+  /// The partitions of the remote writers this participant discovered.
+  const WriterPartitions& writerPartitions() const { return writer_partitions_; }
 
  private:
   NodeOptions options_;
+  WriterPartitions writer_partitions_;  ///< the participant's listener: outlives the participant
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;

@@ -33,7 +33,7 @@ def scenario(args, name):
 
 def everyone_arrived(s, but=()):
     st = {i: v for i, v in statuses(s).items() if i not in but}
-    check(all(v == "arrived" for v in st.values()), f"every agent arrived: {st}")
+    check(st and all(v == "arrived" for v in st.values()), f"every agent arrived: {st}")
     check(s["overlaps"] == 0, f"no overlap (pair-steps with overlap: {s['overlaps']})")
 
 
@@ -749,6 +749,32 @@ def test_secure(args, work):
     everyone_arrived(summary(out))
 
 
+def test_secure_impersonation(args, work):
+    """Agent 3's identity announces itself as agent 5, before the real agent 5 comes: the world refuses it, and the
+    event log says why; then the real agent 5 (its own identity) is admitted and arrives with the others."""
+    sec = os.path.join(work, "sec")
+    subprocess.run([os.path.join(args.root, "scripts", "make-security"), sec, "1-8"], check=True, timeout=120,
+                   capture_output=True)
+    out = os.path.join(work, "run")
+    name = scenario(args, "case5-lanes")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out, "--secure", sec, "--start-timeout", "60")
+        ps.start("agent3-as-5", [os.path.join(args.bin, "tests", "swirl_rogue"), "--domain", str(args.domain),
+                                 "--secure", sec, "--identity", "agent_3", "--partition", "agent_3",
+                                 "--announce-as", "5", "--start", "-2", "1.3", "--victim", "5", "--duration", "30"])
+        check(wait_for(lambda: any(e["event"] == "announce_rejected" and e["id"] == "5" for e in events(out)), 60,
+                       "the impostor's announcement to be refused"), "the world refused agent 3's identity as agent 5")
+        for i in range(1, 9):
+            ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i), "--secure", sec)
+        check(exited(world, 180) and world.returncode == 0, f"the secure world finished ({world.returncode})")
+    refused = [e["detail"] for e in events(out) if e["event"] == "announce_rejected" and e["id"] == "5"]
+    check(any("partition agent_3" in d and "its own id" in d for d in refused),
+          f"the event log says why: {refused[:1]}")
+    admitted = [e for e in events(out) if e["event"] == "admit" and e["id"] == "5"]
+    check(len(admitted) == 1, f"agent 5 was admitted once, as itself ({len(admitted)} admissions)")
+    everyone_arrived(summary(out))
+
+
 def test_realtime(args, work):
     out = os.path.join(work, "run")
     proc = launch(args.root, args.bin, args.domain, scenario(args, "case1-swap"), out,
@@ -797,6 +823,7 @@ TESTS = {
     "launcher-interrupt": test_interrupt,
     "run-ends-first": test_run_ends_first,
     "nobody-comes": test_nobody_comes,
+    "secure-impersonation": test_secure_impersonation,
     "case1-three-processes": test_case1,
     "lockstep-reproduces-sim": test_reproduces,
     "case5-nine-processes": test_case5,

@@ -35,6 +35,10 @@ int main(int argc, char** argv) {
   app.add_option("--secure", secure, "join a secure domain with the files of scripts/make-security");
   app.add_option("--identity", identity, "with --secure: the identity to use (e.g. agent_3)");
   app.add_option("--partition", partition, "the publisher's partition (e.g. agent_5)");
+  int announce_as = 0;
+  app.add_option("--announce-as", announce_as, "announce itself as this agent id (at --start), then send as above");
+  std::vector<double> start{0.0, 0.0};
+  app.add_option("--start", start, "with --announce-as: the announced start, X Y [m]")->expected(2);
   bool forge = false;
   app.add_flag("--forge-incarnation", forge, "read the victim's incarnation from swirl/announce and use it");
   CLI11_PARSE(app, argc, argv);
@@ -66,6 +70,23 @@ int main(int argc, char** argv) {
   }
   long received = 0;
   std::uint64_t incarnation = 0;
+  if (announce_as != 0) {  // an announcement as another agent would write it, repeated as agents repeat theirs
+    dds::TypeSupport announce_type(new swirl::msg::AnnouncementPubSubType());
+    dds::DataWriter* announcer =
+        node.writer(node.topic(swirl::wire::kAnnounceTopic, announce_type), node.stateWriterQos(true, 1));
+    swirl::AgentParams p;
+    p.id = announce_as;
+    p.start = swirl::Vec3(start[0], start[1], 0.0);
+    p.goal = p.start + swirl::Vec3(1.0, 0.0, 0.0);
+    incarnation = 0x5eed;
+    swirl::msg::Announcement a = swirl::wire::toMessage(p, incarnation);
+    for (int k = 0; k < 20; ++k) {
+      announcer->write(&a);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    std::printf("swirl_rogue: announced as agent %d\n", announce_as);
+    std::fflush(stdout);
+  }
   if (forge) {  // the victim's announcement, as every participant of a plain domain can read it
     dds::TypeSupport announce_type(new swirl::msg::AnnouncementPubSubType());
     dds::DataReader* announcements =
