@@ -543,6 +543,8 @@ class World {
       }
       auto it = links_.find(c.id);
       if (it == links_.end()) {
+        // The other copies of a leave already done (an agent writes five, since commands are best-effort).
+        if (c.leaving && gone_.count({c.id, c.incarnation})) continue;
         refuse(c.id, "no admitted agent has id " + std::to_string(c.id));
         continue;
       }
@@ -553,6 +555,7 @@ class World {
       }
       if (c.leaving) {
         world_.markLeft(link.slot, "the agent left");
+        gone_.insert({c.id, c.incarnation});
         drop(it);
         continue;
       }
@@ -802,6 +805,7 @@ class World {
   FclProximity proximity_;
   WorldModel world_;
   RunRecorder recorder_;
+  std::set<std::pair<int, std::uint64_t>> gone_;  ///< (id, incarnation) of the agents that left
   std::vector<int> expected_;
 
   // The listeners outlive the node, whose destructor deletes the readers that call them.

@@ -499,6 +499,10 @@ def test_leave(args, work):
     check(statuses(s)[2] == "left", f"agent 2 is left ({statuses(s)[2]})")
     leave = [e for e in events(out) if e["event"] == "leave" and e["id"] == "2"]
     check(len(leave) == 1, "events.csv records one leave")
+    refused = [e for e in events(out) if e["event"] == "command_rejected" and e["id"] == "2"]
+    check(not refused and s.get("counters", {}).get("commands_refused", 0) == 0,
+          f"the other copies of the leave are not refusals ({len(refused)} logged, "
+          f"{s.get('counters', {}).get('commands_refused')} counted)")
     rows = trajectories(out)
     if leave:
         after = [k for k in rows if k[1] == 2 and k[0] > int(leave[0]["step"])]
