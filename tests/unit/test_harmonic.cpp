@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <numeric>
 #include <random>
@@ -468,6 +469,80 @@ TEST(HarmonicMultigrid, AutomaticTakesMultigridInLargeOpenSpaceAndTheDirectSolve
   HarmonicField space(g, Vec3(7, 7, 7));
   space.solve();
   EXPECT_EQ(space.lastSolver(), HarmonicSolver::Multigrid);
+}
+
+/// The largest residual of the discrete Laplace equation over the free cells joined to the goal (the goal cell
+/// aside), each relative to the largest u among the cell and its face neighbours: at every such cell, the sum over
+/// its faces of (u_neighbour - u_cell) is zero, where a face on the outer boundary, or (Dirichlet) on an obstacle,
+/// has u = 0 and (Neumann) a face on an obstacle is left out. 2-D maps.
+double largestRelativeResidual(const HarmonicField& f, const Map& m, ObstacleCondition condition) {
+  int gx, gy, gz;
+  f.cellOf(f.goal(), gx, gy, gz);
+  double worst = 0.0;
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < m.width(); ++x) {
+      if (m.wall(x, y) || (x == gx && y == gy)) continue;
+      const double here = f.u(x, y);
+      if (here <= 0.0) continue;
+      double sum = 0.0, scale = here;
+      const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (const auto& s : d) {
+        const int nx = x + s[0], ny = y + s[1];
+        const bool outside = nx < 0 || ny < 0 || nx >= m.width() || ny >= m.height();
+        if (!outside && m.wall(nx, ny) && condition == ObstacleCondition::Neumann) continue;
+        const double there = outside || m.wall(nx, ny) ? 0.0 : f.u(nx, ny);
+        sum += there - here;
+        scale = std::max(scale, there);
+      }
+      worst = std::max(worst, std::abs(sum) / scale);
+    }
+  return worst;
+}
+
+TEST(Harmonic, TheDiscreteLaplacianVanishesAtEveryFreeCellRelativeToUsOwnSize) {
+  // u spans 1 to below 1e-150 along the serpentine: a residual relative to max u would say nothing there.
+  const std::vector<std::pair<std::string, Map>> maps = {
+      {"maze", maze(12, 12, 3, 7)}, {"rooms", rooms(4, 4, 15, 3)}, {"serpentine", serpentine(60, 12, 4)}};
+  for (const auto& [name, map] : maps)
+    for (ObstacleCondition condition : {ObstacleCondition::Dirichlet, ObstacleCondition::Neumann}) {
+      const HarmonicField f = fieldOf(map, condition, HarmonicSolver::Direct);
+      const double worst = largestRelativeResidual(f, map, condition);
+      EXPECT_LT(worst, 1e-10) << name << (condition == ObstacleCondition::Neumann ? ", Neumann" : ", Dirichlet");
+      std::printf("%s (%s): largest relative residual %.2g\n", name.c_str(),
+                  condition == ObstacleCondition::Neumann ? "Neumann" : "Dirichlet", worst);
+    }
+  // Multigrid is accurate relative to u's own size only to its peeling tolerance.
+  const Map open = openSquare(300, false);
+  const HarmonicField mg = fieldOf(open, ObstacleCondition::Dirichlet, HarmonicSolver::Multigrid);
+  ASSERT_EQ(mg.lastSolver(), HarmonicSolver::Multigrid);
+  EXPECT_LT(largestRelativeResidual(mg, open, ObstacleCondition::Dirichlet), 1e-6) << "multigrid, open square";
+}
+
+TEST(Harmonic, BetweenConcentricBoundariesItIsTheLogarithm) {
+  // The goal cell at the centre of a disc of radius R cells whose outside is obstacle. On the 5-point lattice the
+  // field of a point source is the lattice Green's function, ln r + gamma + (3/2) ln 2 (over 2 pi) up to O(1/r^2),
+  // so the goal cell acts as a circle of radius r0 = exp(-gamma) / (2 sqrt 2) cells, and u = ln(R/r) / ln(R/r0)
+  // between the two circles. The disc's staircase edge moves R by a fraction of a cell.
+  const int R = 100, n = 2 * R + 1;
+  Map disc{std::vector<std::string>(n, std::string(n, '.'))};
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      if (std::hypot(x - R, y - R) > R) disc.rows[y][x] = '#';
+  disc.rows[R][R] = 'G';
+  const HarmonicField f = fieldOf(disc, ObstacleCondition::Dirichlet, HarmonicSolver::Direct);
+  const double r0 = std::exp(-0.5772156649015329) / (2.0 * std::sqrt(2.0));
+  double worst = 0.0;
+  int compared = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const double r = std::hypot(x - R, y - R);
+      if (r < 5.0 || r > R - 5.0) continue;
+      worst = std::max(worst, std::abs(f.u(x, y) - std::log(R / r) / std::log(R / r0)));
+      ++compared;
+    }
+  EXPECT_GT(compared, 20000);
+  EXPECT_LT(worst, 2e-3) << "largest difference from ln(R/r) / ln(R/r0)";
+  std::printf("concentric boundaries: %d cells, largest difference from the closed form %.2g\n", compared, worst);
 }
 
 }  // namespace
