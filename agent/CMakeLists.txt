@@ -1,4 +1,3 @@
 add_executable(swirl_agent main.cpp)
-target_link_libraries(swirl_agent PRIVATE swirl_wire CLI11::CLI11 swirl_warnings)
-target_include_directories(swirl_agent PRIVATE ${PROJECT_SOURCE_DIR}/world)
+target_link_libraries(swirl_agent PRIVATE swirl_wire swirl_cli swirl_warnings)
 install(TARGETS swirl_agent RUNTIME DESTINATION bin)

@@ -17,7 +17,7 @@
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
-#include "cli_checks.hpp"
+#include "swirl/cli.hpp"
 
 #include <algorithm>
 #include <atomic>

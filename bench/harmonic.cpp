@@ -419,7 +419,7 @@ int main(int argc, char** argv) {
     const std::string grid = (c.nz == 1 ? std::to_string(c.n) + "^2" : std::to_string(c.n) + "^3") + (c.map == 1 ? ", no walls" : c.map == 2 ? ", maze" : "");
     std::printf("| %s | %zu | %.3f s | %.3f s | %.3f s | %.1f ms | %.1f ms | %s (%ld trapped) | %.2g | %.0f MiB |",
                 grid.c_str(), wall.size(), cold, firsts[2], l.seconds, resolves[2] * 1e3, resolves_whole[2] * 1e3,
-                l.trapped ? "fails" : "passes", l.trapped, l.smallest, bytes / 1048576.0);
+                l.trapped ? "fails" : "passes", l.trapped, l.smallest, static_cast<double>(bytes) / 1048576.0);
     const Result a = sor(wall, c.n, c.nz, 1e-6, false);
     std::printf(" %.3f s | %s (%ld trapped) |", a.seconds, a.trapped ? "fails" : "passes", a.trapped);
     if (c.sor) {

@@ -29,7 +29,10 @@ int main(int argc, char** argv) {
   using Clock = std::chrono::steady_clock;
   swirl::wire::Wakeup wakeup;
   swirl::wire::SignallingListener listener(wakeup);
-  swirl::wire::Node node({domain, "swirl_pingpong_" + role, 1.0});
+  swirl::wire::NodeOptions options;
+  options.domain = domain;
+  options.name = "swirl_pingpong_" + role;
+  swirl::wire::Node node(options);
   dds::TypeSupport sensing_type(new swirl::msg::SensingSamplePubSubType());
   dds::TypeSupport command_type(new swirl::msg::CommandSamplePubSubType());
   dds::Topic* ping_topic = node.topic("swirl_bench/ping", sensing_type);

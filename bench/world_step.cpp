@@ -4,7 +4,7 @@
 // ratios to the naive loop and the log-log slope of each engine.
 //   swirl_bench_world [--quick] [Google Benchmark flags]    --quick: 1k to 5k only
 
-#include "proximity.hpp"
+#include "swirl/proximity.hpp"
 
 #include "swirl/controller.hpp"
 #include "swirl/world_model.hpp"

@@ -37,13 +37,18 @@ target_link_libraries(swirl_run PUBLIC swirl_core PRIVATE nlohmann_json::nlohman
 set_target_properties(swirl_run PROPERTIES EXPORT_NAME run)
 add_library(swirl::run ALIAS swirl_run)
 
+# swirl_cli: what every swirl program's main shares (checks that name the flag and the value, exit statuses).
+add_library(swirl_cli INTERFACE)
+target_include_directories(swirl_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(swirl_cli INTERFACE swirl_core CLI11::CLI11)
+
 # The Python module `swirl` (docs/python.md): a thin pybind11 binding of swirl_core and swirl_run.
 if(SWIRL_BUILD_PYTHON)
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(swirl_python python/swirl_module.cpp)
   set_target_properties(swirl_python PROPERTIES OUTPUT_NAME swirl LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-  target_link_libraries(swirl_python PRIVATE swirl_core swirl_run)
+  target_link_libraries(swirl_python PRIVATE swirl_core swirl_run swirl_warnings)
   install(TARGETS swirl_python LIBRARY DESTINATION lib/python3/dist-packages COMPONENT python)
 endif()
 

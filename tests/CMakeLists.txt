@@ -52,7 +52,7 @@ set_tests_properties(cli.bad_input PROPERTIES LABELS cli TIMEOUT 120)
 
 # Real world and agent processes over real Fast DDS on loopback, each test on its own DDS domain.
 add_executable(swirl_rogue tools/rogue.cpp)
-target_link_libraries(swirl_rogue PRIVATE swirl_wire CLI11::CLI11)
+target_link_libraries(swirl_rogue PRIVATE swirl_wire CLI11::CLI11 swirl_warnings)
 set(SWIRL_PROCESS_TESTS
   case1-three-processes lockstep-reproduces-sim case5-nine-processes kill-detected add-mid-run
   agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime launcher-interrupt agent-leaves case7-processes world-killed agent-frozen lossy-10 lossy-30 agents-killed world-resumed secure-case5
@@ -88,7 +88,7 @@ enable_language(C)
 idlc_generate(TARGET swirl_ros2_idl_c FILES ${PROJECT_SOURCE_DIR}/idl/ros2/ros2_mirror.idl
   WARNINGS no-implicit-extensibility)
 add_executable(swirl_ros2_echo ros2/ros2_echo.c)
-target_link_libraries(swirl_ros2_echo PRIVATE swirl_ros2_idl_c CycloneDDS::ddsc)
+target_link_libraries(swirl_ros2_echo PRIVATE swirl_ros2_idl_c CycloneDDS::ddsc swirl_warnings)
 add_test(NAME ros2.mirror_cross_vendor
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ros2/check_ros2_mirror.py
     --bin ${PROJECT_BINARY_DIR} --echo $<TARGET_FILE:swirl_ros2_echo> --root ${PROJECT_SOURCE_DIR}
@@ -109,6 +109,11 @@ add_test(NAME install.consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/install-check)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 300)
+# The core alone: -DSWIRL_CORE_ONLY=ON configures and builds with Fast DDS and FCL out of reach, and installs.
+add_test(NAME install.core-only
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_core_only.sh ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/core-only-check)
+set_tests_properties(install.core-only PROPERTIES LABELS install TIMEOUT 900 PROCESSORS 2)
 
 # The replay page in headless Chromium (Debian's chromium, driven over the DevTools protocol).
 add_test(NAME web.replay

@@ -1,18 +1,30 @@
 # swirl_sim: the in-process simulator (pure core, no DDS, no FCL).
-add_executable(swirl_sim sim_main.cpp)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-target_link_libraries(swirl_sim PRIVATE swirl_core swirl_run CLI11::CLI11 swirl_warnings OpenMP::OpenMP_CXX)
+add_executable(swirl_sim sim_main.cpp)
+target_link_libraries(swirl_sim PRIVATE swirl_core swirl_run swirl_cli swirl_warnings OpenMP::OpenMP_CXX)
 
 # swirl_campaign: many seeded scenes in-process, judged on swirl's promises (docs/guarantees.md).
 find_package(Threads REQUIRED)
 add_executable(swirl_campaign campaign_main.cpp)
-target_link_libraries(swirl_campaign PRIVATE swirl_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(swirl_campaign PRIVATE swirl_core swirl_cli nlohmann_json::nlohmann_json Threads::Threads
   swirl_warnings)
 
-# The FCL proximity engine, behind world/proximity.hpp.
+# swirl_scenario: the scene generators and the checks of the paper's conditions.
+add_executable(swirl_scenario scenario_main.cpp)
+target_link_libraries(swirl_scenario PRIVATE swirl_core swirl_cli swirl_warnings)
+
+install(TARGETS swirl_sim swirl_scenario swirl_campaign RUNTIME DESTINATION bin)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/swirl_report ${PROJECT_SOURCE_DIR}/scripts/swirl_replay DESTINATION bin)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/replay_template.html DESTINATION share/swirl)
+
+if(SWIRL_CORE_ONLY)
+  return()
+endif()
+
+# The FCL proximity engine, behind world/proximity/swirl/proximity.hpp: the only header it exports.
 find_package(fcl 0.7 REQUIRED)
 add_library(swirl_proximity fcl_proximity.cpp)
-target_include_directories(swirl_proximity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(swirl_proximity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/proximity)
 target_link_libraries(swirl_proximity PUBLIC swirl_core PRIVATE fcl swirl_warnings)
 
 # The live view's page, embedded in the world (world/live.html).
@@ -25,13 +37,7 @@ find_library(HTTPLIB_LIBRARY cpp-httplib REQUIRED)
 # swirl_world: the world process over Fast DDS.
 add_executable(swirl_world world_main.cpp world_node.cpp live_view.cpp)
 target_include_directories(swirl_world PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${HTTPLIB_INCLUDE_DIR})
-target_link_libraries(swirl_world PRIVATE swirl_proximity swirl_wire swirl_run CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(swirl_world PRIVATE swirl_proximity swirl_wire swirl_run swirl_cli nlohmann_json::nlohmann_json
   ${HTTPLIB_LIBRARY} Threads::Threads swirl_warnings)
 
-# swirl_scenario: the scene generators and the checks of the paper's conditions.
-add_executable(swirl_scenario scenario_main.cpp)
-target_link_libraries(swirl_scenario PRIVATE swirl_core CLI11::CLI11 swirl_warnings)
-
-install(TARGETS swirl_sim swirl_world swirl_scenario swirl_campaign RUNTIME DESTINATION bin)
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/swirl_report ${PROJECT_SOURCE_DIR}/scripts/swirl_replay DESTINATION bin)
-install(FILES ${PROJECT_SOURCE_DIR}/scripts/replay_template.html DESTINATION share/swirl)
+install(TARGETS swirl_world RUNTIME DESTINATION bin)

@@ -5,7 +5,7 @@
 
 #include "swirl/campaign.hpp"
 
-#include "cli_checks.hpp"
+#include "swirl/cli.hpp"
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>

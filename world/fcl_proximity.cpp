@@ -1,4 +1,4 @@
-#include "proximity.hpp"
+#include "swirl/proximity.hpp"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>

@@ -5,7 +5,7 @@
 #include "swirl/scenario.hpp"
 #include "swirl/simulator.hpp"
 
-#include "cli_checks.hpp"
+#include "swirl/cli.hpp"
 #include "openmp_for.hpp"
 
 #include <unistd.h>

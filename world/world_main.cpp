@@ -6,7 +6,7 @@
 
 #include "swirl/scenario.hpp"
 
-#include "cli_checks.hpp"
+#include "swirl/cli.hpp"
 
 #include <csignal>
 #include <cstdio>

@@ -1,7 +1,7 @@
 #include "world_node.hpp"
 
 #include "live_view.hpp"
-#include "proximity.hpp"
+#include "swirl/proximity.hpp"
 #include "wire/adapter.hpp"
 #include "wire/node.hpp"
 #include "wire/type_support.hpp"

@@ -44,7 +44,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   namespace dds = swirl::wire::dds;
-  swirl::wire::NodeOptions options{domain, "swirl_rogue", 1.0};
+  swirl::wire::NodeOptions options;
+  options.domain = domain;
+  options.name = "swirl_rogue";
   options.security_dir = secure;
   options.identity = identity;
   options.publish_partition = partition;

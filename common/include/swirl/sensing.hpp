@@ -78,7 +78,7 @@ struct ProximityAnswer {
 /// Answers the broadphase questions of a step: which bodies may see each other, and which obstacles may come
 /// within a body's reach (radius + sensing_range). Both come from one update of the engine. The exact tests that
 /// follow are shared (inRing, senseObstacle), so every engine gives the same sensing. The world process uses FCL
-/// (world/proximity.hpp); GridProximity is pure.
+/// (world/proximity/swirl/proximity.hpp); GridProximity is pure.
 class ProximityEngine {
  public:
   virtual ~ProximityEngine() = default;

@@ -13,6 +13,14 @@
 
 namespace swirl::cli {
 
+/// The exit statuses every swirl program shares. swirl_agent adds 3 (rejected) and 4 (the run ended first);
+/// swirl_campaign adds 3 (a promise did not hold).
+enum ExitStatus : int {
+  kSuccess = 0,
+  kFailure = 1,   ///< anything else that stopped the program
+  kBadInput = 2,  ///< a bad command line, scenario file or value; the message names it
+};
+
 /// A finite number for which `ok` holds; the message says what was wanted and what came.
 template <class Predicate>
 CLI::Validator number(Predicate ok, const std::string& wanted) {
@@ -48,7 +56,7 @@ inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? kSuccess : kBadInput;
   }
   return std::nullopt;
 }
@@ -61,10 +69,10 @@ int exitStatusOf(Work&& work) {
     return work();
   } catch (const ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 1;
+    return kFailure;
   }
 }
 
