@@ -36,6 +36,13 @@
 
 namespace {
 
+using swirl::cli::kBadInput;
+using swirl::cli::kFailure;
+using swirl::cli::kSuccess;
+/// The agent's own exit statuses (docs/interface.md), beyond swirl::cli's.
+constexpr int kRejected = 3;       ///< the world refused it
+constexpr int kRunEndedFirst = 4;  ///< the run ended before it arrived
+
 std::atomic<bool> g_stop{false};
 void onSignal(int) { g_stop = true; }
 
@@ -278,7 +285,7 @@ class AgentHost {
       const std::string reason = m.reason().to_string();
       if (m.state() == swirl::msg::REJECTED) {
         std::fprintf(stderr, "swirl_agent %d: rejected by the world: %s\n", a.params.id, reason.c_str());
-        a.exit_code = 3;
+        a.exit_code = kRejected;
       } else if (m.state() == swirl::msg::ADMITTED && !a.admitted) {
         a.admitted = true;
         a.last_sensing = Clock::now();
@@ -286,10 +293,10 @@ class AgentHost {
       } else if (m.state() == swirl::msg::RUN_FINISHED) {
         if (reason == "arrived" || reason == "left") {
           say(a, "the run finished: " + reason);
-          a.exit_code = 0;
+          a.exit_code = kSuccess;
         } else {
           std::fprintf(stderr, "swirl_agent %d: the run finished and this agent is %s\n", a.params.id, reason.c_str());
-          a.exit_code = 4;
+          a.exit_code = kRunEndedFirst;
         }
       }
     }
@@ -361,18 +368,18 @@ class AgentHost {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    int code = 0, arrived = 0, rejected = 0, unfinished = 0;
+    int code = kSuccess, arrived = 0, rejected = 0, unfinished = 0;
     for (auto& a : agents_) {
       if (a->exit_code < 0) {
-        a->exit_code = 0;
+        a->exit_code = kSuccess;
         if (agents_.size() == 1) say(*a, "left");
       }
-      rejected += a->exit_code == 3;
-      unfinished += a->exit_code == 4;
-      arrived += a->exit_code == 0;
+      rejected += a->exit_code == kRejected;
+      unfinished += a->exit_code == kRunEndedFirst;
+      arrived += a->exit_code == kSuccess;
     }
-    if (rejected) code = 3;
-    else if (unfinished) code = 4;
+    if (rejected) code = kRejected;
+    else if (unfinished) code = kRunEndedFirst;
     if (agents_.size() > 1)
       sayHost(std::to_string(arrived) + " arrived or left, " + std::to_string(unfinished) + " did not arrive, " +
               std::to_string(rejected) + " rejected");
@@ -513,11 +520,10 @@ int main(int argc, char** argv) {
       swirl::completeAgent(p, true, false);
     }
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? kSuccess : kBadInput;
   } catch (const swirl::ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return kBadInput;
   }
 
   std::signal(SIGINT, onSignal);
@@ -546,6 +552,6 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "swirl_agent " << (agents.size() == 1 ? std::to_string(first) : ids_text) << ": error: " << e.what()
               << "\n";
-    return 1;
+    return kFailure;
   }
 }
