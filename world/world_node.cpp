@@ -364,8 +364,11 @@ class World {
         slot = world_.restoreAgent(a.params, r.position, r.status, false, r.arrival_time, r.path_length,
                                    r.max_curvature);
         recorded_.erase(back);
-      } else {
+      } else if (reason = differsFromScenario(a.params); reason.empty()) {
         slot = world_.addAgent(a.params, &reason, false);
+      } else {
+        slot = -1;
+        world_.note(a.params.id, "reject", reason);
       }
       if (slot < 0) {
         answers.push_back({a.params.id, a.incarnation, msg::REJECTED, reason});
@@ -386,6 +389,37 @@ class World {
     // by then.
     if (!answers.empty()) flushEvents();
     for (const auto& [id, incarnation, state, reason] : answers) answer(id, incarnation, state, reason);
+  }
+
+  /// The world owns the scenario: an agent it lists must announce its entry (radius, delta, sensing range, start,
+  /// goal, cooperation), or a lockstep run would not be the scenario's. Returns why not, or empty. Agents the
+  /// scenario does not list bring their own values.
+  std::string differsFromScenario(const AgentParams& announced) const {
+    const auto listed = std::find_if(scenario_.agents.begin(), scenario_.agents.end(),
+                                     [&](const AgentParams& p) { return p.id == announced.id; });
+    if (listed == scenario_.agents.end()) return "";
+    const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
+    const auto show = [](const Vec3& v) {
+      return "(" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ", " + std::to_string(v.z()) + ")";
+    };
+    const std::string prefix = "announced ";
+    const std::string suffix = " for agent " + std::to_string(announced.id) + "; a listed agent announces its entry";
+    const std::pair<const char*, std::pair<double, double>> numbers[] = {
+        {"radius", {announced.radius, listed->radius}},
+        {"delta", {announced.weight.delta, listed->weight.delta}},
+        {"sensing_range", {announced.sensing_range, listed->sensing_range}}};
+    for (const auto& [name, values] : numbers)
+      if (!near(values.first, values.second))
+        return prefix + name + " " + std::to_string(values.first) + " m, but the scenario gives " +
+               std::to_string(values.second) + " m" + suffix;
+    for (const auto& [name, a, b] : {std::tuple{"start", announced.start, listed->start},
+                                     std::tuple{"goal", announced.goal, listed->goal}})
+      if (!near(a.x(), b.x()) || !near(a.y(), b.y()) || !near(a.z(), b.z()))
+        return prefix + name + " " + show(a) + ", but the scenario gives " + show(b) + suffix;
+    if (announced.cooperative != listed->cooperative)
+      return prefix + (announced.cooperative ? "cooperative" : "non-cooperative") + ", but the scenario says " +
+             (listed->cooperative ? "cooperative" : "non-cooperative") + suffix;
+    return "";
   }
 
   void serviceDiscovery() {

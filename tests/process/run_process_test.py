@@ -619,6 +619,25 @@ def test_nobody_comes(args, work):
           f"the record is complete, with no step and no agent (complete {s['complete']}, steps {s['steps']})")
 
 
+def test_announced_differs(args, work):
+    """The world owns the scenario: an agent it lists that announces other values than its entry (here agent 1 of
+    Case 1 with --radius 0.8, against the scenario's 1) is rejected, exits 3, and the event says which value; the
+    other agent is admitted and arrives."""
+    out = os.path.join(work, "run")
+    name = scenario(args, "case1-swap")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out)
+        odd = ps.agent("agent-1", "--scenario", name, "--id", "1", "--radius", "0.8")
+        other = ps.agent("agent-2", "--scenario", name, "--id", "2")
+        check(exited(odd, 60) and odd.returncode == 3, f"agent 1 was rejected and exited {odd.returncode} (3)")
+        check(exited(world, 120) and world.returncode == 0, f"the world finished and exited {world.returncode}")
+        check(exited(other, 20) and other.returncode == 0, f"agent 2 exited {other.returncode}")
+    rejects = [e["detail"] for e in events(out) if e["event"] == "reject" and e["id"] == "1"]
+    check(any("announced radius 0.8" in d and "the scenario gives 1" in d for d in rejects),
+          f"the event says which value differs: {rejects[:1]}")
+    check(statuses(summary(out)).get(2) == "arrived", f"agent 2 arrived: {statuses(summary(out))}")
+
+
 def test_add(args, work):
     out = os.path.join(work, "run")
     proc = launch(args.root, args.bin, args.domain, scenario(args, "circle-8"), out, "--add", "20:-10,-10:10,10@3",
@@ -827,6 +846,7 @@ TESTS = {
     "launcher-interrupt": test_interrupt,
     "run-ends-first": test_run_ends_first,
     "nobody-comes": test_nobody_comes,
+    "announced-differs": test_announced_differs,
     "secure-impersonation": test_secure_impersonation,
     "case1-three-processes": test_case1,
     "lockstep-reproduces-sim": test_reproduces,
