@@ -15,7 +15,7 @@ extern "C" {
 
 namespace swirl {
 
-using detail::Big;
+using detail::HugePageVector;
 
 namespace {
 /// Automatic: 3-D maps with at least this many free cells are solved by multigrid.
@@ -42,9 +42,9 @@ void forEachFace(const GridSpec& g, std::int64_t k, Visit&& visit) {
 
 /// number[c] = 0 for the free cells a path of free cells joins to the goal (the goal excepted), else -1.
 void markJoinedToTheGoal(const GridSpec& g, const std::vector<std::uint8_t>& obstacle, std::int64_t goal,
-                         Big<int>& number) {
+                         HugePageVector<int>& number) {
   number.assign(static_cast<std::size_t>(g.cells()), -1);
-  Big<std::int64_t> queue{goal};
+  HugePageVector<std::int64_t> queue{goal};
   number[goal] = 0;
   for (std::size_t head = 0; head < queue.size(); ++head)
     forEachFace(g, queue[head], [&](std::int64_t m) {
@@ -78,7 +78,7 @@ GridSpec GridSpec::over(const Vec3& min, const Vec3& max, double cell, int dimen
 /// full box (open space) reuses the order of an earlier full box of the same size (AMD is deterministic).
 class SliceDissection {
  public:
-  SliceDissection(const Big<int>& number, int nx, int ny, int nz) : number_(number), size_{nx, ny, nz} {
+  SliceDissection(const HugePageVector<int>& number, int nx, int ny, int nz) : number_(number), size_{nx, ny, nz} {
     // prefix_(x, y, z): the unknowns in [0, x) x [0, y) x [0, z).
     const std::int64_t px = nx + 1, py = ny + 1;
     prefix_.assign(static_cast<std::size_t>(px * py * (nz + 1)), 0);
@@ -94,7 +94,7 @@ class SliceDissection {
   }
 
   /// The cells of the unknowns (number >= 0), in elimination order.
-  Big<std::int64_t> order() {
+  HugePageVector<std::int64_t> order() {
     order_.clear();
     order_.reserve(number_.size());
     split({0, 0, 0}, {size_[0], size_[1], size_[2]});
@@ -211,10 +211,10 @@ class SliceDissection {
     }
   }
 
-  const Big<int>& number_;
+  const HugePageVector<int>& number_;
   const std::array<int, 3> size_;
-  Big<int> prefix_;
-  Big<std::int64_t> order_;
+  HugePageVector<int> prefix_;
+  HugePageVector<std::int64_t> order_;
   std::vector<std::int64_t> cells_;
   std::vector<int> start_, row_, permutation_;
   std::vector<int> local_;  ///< a leaf's own number of each of its cells, else -1
@@ -227,26 +227,26 @@ class SliceDissection {
 /// their ancestors are recomputed (left-looking). Off the diagonal an M-matrix's factorization only adds terms of one
 /// sign, and the triangular solves only add non-negative terms, so u stays accurate relative to its own size.
 struct HarmonicField::Solver {
-  Big<int> number;            ///< the unknown of each cell in the analysed pattern, or -1
-  Big<std::int64_t> cell_of;  ///< the cell of each unknown
-  Big<std::uint8_t> pinned;   ///< unknowns pinned (u = 0) since the analysis
+  HugePageVector<int> number;            ///< the unknown of each cell in the analysed pattern, or -1
+  HugePageVector<std::int64_t> cell_of;  ///< the cell of each unknown
+  HugePageVector<std::uint8_t> pinned;   ///< unknowns pinned (u = 0) since the analysis
   int pinned_count = 0;
   int unknowns = 0;
   bool analysed = false;
 
   // The matrix's upper triangle (LDL's input), in compressed columns with ascending rows. The partial
   // refactorization reads the lower triangle's columns from the grid (`lowerColumn` in solve()), so it is not stored.
-  Big<int> upper_start, upper_row;
-  Big<double> upper_value;
+  HugePageVector<int> upper_start, upper_row;
+  HugePageVector<double> upper_value;
   // L (unit diagonal, strictly lower, compressed columns with ascending rows), D and the elimination tree.
-  Big<int> l_start, l_row, parent, column_count, flag, pattern, visited;
-  Big<double> l_value, d, work;
-  Big<std::uint8_t> mark;  ///< scratch marks on columns, all clear between calls
+  HugePageVector<int> l_start, l_row, parent, column_count, flag, pattern, visited;
+  HugePageVector<double> l_value, d, work;
+  HugePageVector<std::uint8_t> mark;  ///< scratch marks on columns, all clear between calls
   int epoch = 0;
   // The solution in elimination order. After a solve it holds y = L^-1 b; x = L^-T D^-1 y is computed lazily, an
   // entry when first read (valueOf), since x's entry j needs only the entries on j's elimination-tree path up.
-  Big<double> solution;
-  Big<std::uint32_t> ready;  ///< ready[j] == generation: solution[j] holds x_j
+  HugePageVector<double> solution;
+  HugePageVector<std::uint32_t> ready;  ///< ready[j] == generation: solution[j] holds x_j
   std::uint32_t generation = 0;
   int computed = 0;          ///< entries ready in this generation
   std::vector<int> path;     ///< valueOf's scratch
@@ -437,11 +437,11 @@ int HarmonicField::markObstacles(const std::vector<Obstacle>& obstacles, double 
   return added;
 }
 
-bool HarmonicField::solveByMultigrid() {
+bool HarmonicField::computeMultigridField() {
   const std::int64_t n = grid_.cells();
   const int dim = grid_.dimension();
   // The unknowns: the free cells joined to the goal, the goal excepted, in ascending cell order.
-  Big<int> number;
+  HugePageVector<int> number;
   markJoinedToTheGoal(grid_, obstacle_, goal_cell_, number);
   detail::GridProblem problem;
   problem.size = {grid_.nx, grid_.ny, grid_.nz};
@@ -451,7 +451,7 @@ bool HarmonicField::solveByMultigrid() {
       problem.cell.push_back(k);
     }
   const int unknowns = static_cast<int>(problem.cell.size());
-  Big<double> b(unknowns, 0.0);
+  HugePageVector<double> b(unknowns, 0.0);
   detail::RowMatrix& a = problem.a;
   a.column.reserve(static_cast<std::size_t>(unknowns) * (2 * dim + 1));
   a.value.reserve(a.column.capacity());
@@ -487,7 +487,7 @@ bool HarmonicField::solveByMultigrid() {
     a.value[at_diagonal] = diagonal;
     a.start.push_back(static_cast<int>(a.column.size()));
   }
-  Big<double> x;
+  HugePageVector<double> x;
   detail::PeelingStats stats;
   const bool finished = detail::solveByPeeling(problem, b, x, kMaxPeels, &stats);
   last_peels_ = stats.peels;
@@ -508,8 +508,8 @@ bool HarmonicField::solveByMultigrid() {
 /// A multigrid solve; on success the direct solver's pattern no longer follows the map (a later direct solve
 /// analyses afresh). In Automatic mode, a field that needed many peels (a cluttered map, where the direct solve is
 /// cheap) or failed sends the later solves to the direct solver.
-bool HarmonicField::multigridSolve() {
-  const bool ok = solveByMultigrid();
+bool HarmonicField::trySolveByMultigrid() {
+  const bool ok = computeMultigridField();
   solver_ = std::make_unique<Solver>();
   discovered_.clear();
   if (choice_ == HarmonicSolver::Automatic && (!ok || last_peels_ > kPeelsWorthIt)) automatic_multigrid_ = false;
@@ -529,7 +529,7 @@ void HarmonicField::solve() {
     automatic_multigrid_ = true;
   }
   if ((choice_ == HarmonicSolver::Multigrid || (choice_ == HarmonicSolver::Automatic && automatic_multigrid_)) &&
-      multigridSolve())
+      trySolveByMultigrid())
     return;
   last_solver_ = HarmonicSolver::Direct;
   lazy_ = false;  // until the solve below finishes; reads see u_ (zeros, or a multigrid field) meanwhile
@@ -630,7 +630,7 @@ void HarmonicField::solve() {
         decided_ = true;
         if (unknowns >= kMultigrid2dFrom && s.l_start[unknowns] > kDenseFactor * static_cast<std::int64_t>(unknowns)) {
           automatic_multigrid_ = true;
-          if (!multigridSolve()) solve();  // failed: now the direct solve, analysed afresh
+          if (!trySolveByMultigrid()) solve();  // failed: now the direct solve, analysed afresh
           return;                           // either way `s` is gone
 
         }

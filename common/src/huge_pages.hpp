@@ -19,9 +19,10 @@
 
 namespace swirl::detail {
 
-/// Large blocks freed by one solve, kept for the next solve on the same thread. The project's VMs back memory new to
-/// a process at about 3 ms per MiB (page faults under the hypervisor, and the host takes freed pages back), so a
-/// multigrid re-solve that allocated its levels afresh spent 40 % of its time in page faults (docs/performance.md).
+/// Large blocks freed by one solve, kept for the next solve on the same thread. Memory new to a process costs a
+/// page fault per page on first touch, and under a hypervisor that can be about 3 ms per MiB (measured on 2-core
+/// VMs; the first line of swirl_bench_harmonic measures it on the machine at hand); there a multigrid re-solve that
+/// allocated its levels afresh spent 40 % of its time in page faults (docs/performance.md).
 /// Up to kHeld bytes are kept; a block is reused for a request of at least 3/4 of its size.
 class BlockCache {
  public:
@@ -84,7 +85,7 @@ class BlockCache {
 };
 
 /// An allocator whose large blocks (2 MiB and up) are 2 MiB aligned and, on Linux, advised as transparent huge
-/// pages (with 4 KiB pages a first touch costs about 3 ms per MiB on the project's VMs, with huge pages 0.06), and
+/// pages (with 4 KiB pages a first touch cost about 3 ms per MiB on 2-core VMs, with huge pages 0.06), and
 /// whose blocks of 64 KiB and up go back to the thread's BlockCache when freed. The advice is only a hint: without
 /// it the memory is ordinary.
 template <class T>
@@ -139,7 +140,8 @@ struct HugePageAllocator {
   bool operator!=(const HugePageAllocator<U>&) const noexcept { return false; }
 };
 
+/// A vector whose large blocks come from the thread's block cache, on huge pages from 2 MiB on.
 template <class T>
-using Big = std::vector<T, HugePageAllocator<T>>;
+using HugePageVector = std::vector<T, HugePageAllocator<T>>;
 
 }  // namespace swirl::detail

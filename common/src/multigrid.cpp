@@ -31,13 +31,13 @@ struct Level {
   int dim = 2;
   std::array<int, 3> size{1, 1, 1};                           ///< unpadded
   std::int64_t w = 0, l = 0, total = 0, first = 0, last = 0;  ///< padded strides, cells, the stencil's range
-  Big<std::int64_t> member;  ///< the unknowns' padded cells, ascending
-  Big<std::int64_t> parent;  ///< each unknown's aggregate: a padded cell of the next level
-  Big<double> d, inverse_d, cx, cy, cz, x, b, r;
+  HugePageVector<std::int64_t> member;  ///< the unknowns' padded cells, ascending
+  HugePageVector<std::int64_t> parent;  ///< each unknown's aggregate: a padded cell of the next level
+  HugePageVector<double> d, inverse_d, cx, cy, cz, x, b, r;
   /// Few unknowns in a large box (a later peel's far cells, spread over the grid): the stencils then run over the
   /// unknowns, split by colour, instead of over every cell.
   bool sparse = false;
-  Big<std::int64_t> red, black;
+  HugePageVector<std::int64_t> red, black;
   /// Every coupling of two unknowns is -1 (the finest level of a harmonic field's problem): the stencils then read
   /// no couplings, only x, which is 0 off the unknowns. They are memory-bound, and this halves what they read.
   bool unit = false;
@@ -51,7 +51,7 @@ struct Level {
       for (std::int64_t c = first; c < last; ++c) f(c);
     }
   }
-  void zero(Big<double>& v) const {
+  void zero(HugePageVector<double>& v) const {
     if (sparse) {
       for (const std::int64_t c : member) v[c] = 0.0;
     } else {
@@ -67,7 +67,7 @@ struct Level {
     total = dim == 3 ? l * (size[2] + 2) : l;
     first = dim == 3 ? l : w;
     last = total - first;
-    for (Big<double>* v : {&d, &inverse_d, &cx, &cy, &cz, &x, &b, &r}) v->assign(static_cast<std::size_t>(total), 0.0);
+    for (HugePageVector<double>* v : {&d, &inverse_d, &cx, &cy, &cz, &x, &b, &r}) v->assign(static_cast<std::size_t>(total), 0.0);
   }
   std::int64_t padded(int px, int py, int pz) const { return (dim == 3 ? (pz + 1) * l : 0) + (py + 1) * w + px + 1; }
 
@@ -86,7 +86,7 @@ struct Level {
   }
 
   /// out = a in, over every cell; `in` must be 0 off the unknowns.
-  void multiply(const Big<double>& in, Big<double>& out) const {
+  void multiply(const HugePageVector<double>& in, HugePageVector<double>& out) const {
     const double* const v = in.data();
     if (unit) {
       forEach([&](std::int64_t c) { out[c] = applied<true>(v, c); });
@@ -198,7 +198,7 @@ struct Level {
     coarse.shape(dim, s);
     const std::int64_t n = static_cast<std::int64_t>(member.size());
     parent.resize(static_cast<std::size_t>(n));
-    Big<std::uint8_t> used(static_cast<std::size_t>(coarse.total), 0);
+    HugePageVector<std::uint8_t> used(static_cast<std::size_t>(coarse.total), 0);
     for (std::int64_t k = 0; k < n; ++k) {
       const std::int64_t c = member[k];
       const int pz = dim == 3 ? static_cast<int>(c / l) - 1 : 0;
@@ -210,8 +210,8 @@ struct Level {
       if (used[c]) coarse.member.push_back(c);
     // Galerkin with piecewise-constant interpolation: a face joins two cells of one aggregate (its coupling adds
     // twice to the aggregate's diagonal) or of two neighbouring ones (it adds to their coarse face).
-    const Big<double>* const face[3] = {&cx, &cy, &cz};
-    Big<double>* const coarse_face[3] = {&coarse.cx, &coarse.cy, &coarse.cz};
+    const HugePageVector<double>* const face[3] = {&cx, &cy, &cz};
+    HugePageVector<double>* const coarse_face[3] = {&coarse.cx, &coarse.cy, &coarse.cz};
     for (std::int64_t k = 0; k < n; ++k) {
       const std::int64_t c = member[k], pc = parent[k];
       coarse.d[pc] += d[c];
@@ -245,7 +245,7 @@ struct Level {
   /// The matrix over the unknowns, in compressed rows (for the direct coarsest solve).
   RowMatrix rows() const {
     RowMatrix m;
-    Big<int> number(static_cast<std::size_t>(total), -1);
+    HugePageVector<int> number(static_cast<std::size_t>(total), -1);
     for (std::size_t k = 0; k < member.size(); ++k) number[member[k]] = static_cast<int>(k);
     for (const std::int64_t c : member) {
       const std::pair<std::int64_t, double> entries[7] = {
@@ -265,8 +265,8 @@ struct Level {
 /// LDL' of the coarsest level, in AMD order.
 struct DirectSolve {
   int n = 0;
-  Big<int> lp, parent, lnz, flag, li, pattern, perm, inverse;
-  Big<double> lx, d, y;
+  HugePageVector<int> lp, parent, lnz, flag, li, pattern, perm, inverse;
+  HugePageVector<double> lx, d, y;
 
   explicit DirectSolve(const RowMatrix& a) : n(a.rows()) {
     perm.resize(n);
@@ -290,7 +290,7 @@ struct DirectSolve {
       throw std::runtime_error("multigrid: the coarsest level is singular");
   }
 
-  void solve(const Big<double>& b, Big<double>& x) {
+  void solve(const HugePageVector<double>& b, HugePageVector<double>& x) {
     if (n == 0) return;
     ldl_perm(n, y.data(), const_cast<double*>(b.data()), perm.data());
     ldl_lsolve(n, y.data(), lp.data(), li.data(), lx.data());
@@ -358,18 +358,18 @@ class Multigrid {
   /// Conjugate gradients on a x = b from x (both over the problem's unknowns), preconditioned by one V-cycle. Runs
   /// to the rounding floor: until the residual falls below 1e-16 |b| or stops falling (less than a factor 3 in
   /// three iterations). Returns the iterations.
-  int solve(const Big<double>& b_in, Big<double>& x_in, int max_iterations) {
+  int solve(const HugePageVector<double>& b_in, HugePageVector<double>& x_in, int max_iterations) {
     Level& fine = levels_[0];
     const std::size_t total = static_cast<std::size_t>(fine.total);
-    Big<double> x(total, 0.0), r(total, 0.0), p(total, 0.0), q(total, 0.0);
-    Big<double>& b = fine.b;  // the V-cycle's input and output are the finest level's b and x
-    Big<double>& z = fine.x;
+    HugePageVector<double> x(total, 0.0), r(total, 0.0), p(total, 0.0), q(total, 0.0);
+    HugePageVector<double>& b = fine.b;  // the V-cycle's input and output are the finest level's b and x
+    HugePageVector<double>& z = fine.x;
     std::fill(b.begin(), b.end(), 0.0);
     for (int i = 0; i < unknowns_; ++i) {
       x[fine.member[i]] = x_in[i];
       b[fine.member[i]] = b_in[i];
     }
-    const auto dot = [&](const Big<double>& u, const Big<double>& v) {
+    const auto dot = [&](const HugePageVector<double>& u, const HugePageVector<double>& v) {
       double s = 0.0;
       fine.forEach([&](std::int64_t c) { s += u[c] * v[c]; });
       return s;
@@ -449,12 +449,12 @@ class Multigrid {
   int unknowns_;
   std::deque<Level> levels_;
   std::unique_ptr<DirectSolve> direct_;
-  Big<double> coarse_b_, coarse_x_;
+  HugePageVector<double> coarse_b_, coarse_x_;
 };
 
 }  // namespace
 
-bool solveByPeeling(const GridProblem& problem, const Big<double>& b, Big<double>& u, int max_peels,
+bool solveByPeeling(const GridProblem& problem, const HugePageVector<double>& b, HugePageVector<double>& u, int max_peels,
                     PeelingStats* stats) {
   const int n = problem.a.rows();
   u.assign(n, 0.0);
@@ -463,19 +463,19 @@ bool solveByPeeling(const GridProblem& problem, const Big<double>& b, Big<double
   st = PeelingStats{};
   GridProblem later;       // the problem of a peel after the first
   const GridProblem* part = &problem;
-  Big<double> later_data;  // its right-hand side
-  const Big<double>* data = &b;
-  Big<int> global(n);      // the part's unknowns' numbers in `problem`
+  HugePageVector<double> later_data;  // its right-hand side
+  const HugePageVector<double>* data = &b;
+  HugePageVector<int> global(n);      // the part's unknowns' numbers in `problem`
   for (int i = 0; i < n; ++i) global[i] = i;
-  Big<std::uint8_t> kept(n, 0);
+  HugePageVector<std::uint8_t> kept(n, 0);
   while (part->a.rows() > 0) {
     if (st.peels == max_peels) return false;
-    Big<double> x(part->a.rows(), 0.0);
+    HugePageVector<double> x(part->a.rows(), 0.0);
     // Solved for data scaled to a largest value of 1: conjugate gradients square their vectors' entries, which
     // underflow below 1e-154.
     const double scale = *std::max_element(data->begin(), data->end());
     if (!(scale > 0.0)) break;
-    Big<double> scaled(data->size());
+    HugePageVector<double> scaled(data->size());
     for (std::size_t i = 0; i < scaled.size(); ++i) scaled[i] = (*data)[i] / scale;
     if (part->a.rows() <= kDirectPeel) {
       // A small peel (often a few corners far apart, whose box would be most of the grid): LDL' directly.
@@ -495,10 +495,10 @@ bool solveByPeeling(const GridProblem& problem, const Big<double>& b, Big<double
       }
     // The rest, with the kept values as data: b_i = -sum of a_ij u_j over kept j. Only cells joined to that data
     // through the rest are unknowns of the next peel; the others have no source and stay 0.
-    Big<int> local_of(n, -1);
-    Big<double> next_data;
-    Big<int> next_global, queue;
-    Big<std::uint8_t> queued(n, 0);
+    HugePageVector<int> local_of(n, -1);
+    HugePageVector<double> next_data;
+    HugePageVector<int> next_global, queue;
+    HugePageVector<std::uint8_t> queued(n, 0);
     for (int i = 0; i < part->a.rows(); ++i) {
       const int g = global[i];
       if (kept[g]) continue;

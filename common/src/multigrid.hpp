@@ -13,8 +13,8 @@ namespace swirl::detail {
 
 /// A square sparse matrix in compressed rows with ascending columns.
 struct RowMatrix {
-  Big<int> start{0}, column;
-  Big<double> value;
+  HugePageVector<int> start{0}, column;
+  HugePageVector<double> value;
   int rows() const { return static_cast<int>(start.size()) - 1; }
 };
 
@@ -22,7 +22,7 @@ struct RowMatrix {
 /// cell[i] of the nx x ny x nz grid `size`, with cell[] ascending.
 struct GridProblem {
   std::array<int, 3> size{1, 1, 1};
-  Big<std::int64_t> cell;
+  HugePageVector<std::int64_t> cell;
   RowMatrix a;
 };
 
@@ -37,7 +37,7 @@ struct PeelingStats {
 ///     solves that smaller problem, and b >= 0 makes its error relative to the data's);
 ///  so each peel reaches eight more orders of magnitude. Cells no kept cell reaches get 0, as do cells below about
 /// 1e-290. Returns false after `max_peels` without finishing.
-bool solveByPeeling(const GridProblem& problem, const Big<double>& b, Big<double>& u, int max_peels,
+bool solveByPeeling(const GridProblem& problem, const HugePageVector<double>& b, HugePageVector<double>& u, int max_peels,
                     PeelingStats* stats);
 
 }  // namespace swirl::detail

@@ -11,17 +11,17 @@ namespace {
 TEST(BlockCache, AFreedBlockServesTheNextRequestOfAtLeastThreeQuartersOfItsSize) {
   const double* first;
   {
-    Big<double> a(1 << 20, 1.0);  // 8 MiB
+    HugePageVector<double> a(1 << 20, 1.0);  // 8 MiB
     first = a.data();
   }
   {
-    Big<double> b(900'000, 2.0);  // 86 % of it: the same block, no fresh memory
+    HugePageVector<double> b(900'000, 2.0);  // 86 % of it: the same block, no fresh memory
     EXPECT_EQ(b.data(), first);
     EXPECT_EQ(b.front(), 2.0);
   }
-  Big<double> small(300'000);  // 29 %: a block of its own
+  HugePageVector<double> small(300'000);  // 29 %: a block of its own
   EXPECT_NE(small.data(), first);
-  Big<double> again(1 << 20);  // the kept block is still there
+  HugePageVector<double> again(1 << 20);  // the kept block is still there
   EXPECT_EQ(again.data(), first);
 }
 

@@ -86,7 +86,6 @@ class HarmonicField {
   const GridSpec& grid() const { return grid_; }
   const Vec3& goal() const { return goal_; }
   int solves() const { return solves_; }
-  std::int64_t obstacleCells() const { return obstacle_count_; }
   /// Bytes held for the map, the matrix and its factor.
   std::size_t memoryBytes() const;
 
@@ -96,10 +95,13 @@ class HarmonicField {
 
  private:
   struct Solver;
-  bool solveByMultigrid();
+  /// The numerics alone: u_ by multigrid-preconditioned CG and peeling. False when the field has a trap.
+  bool computeMultigridField();
   /// u at cell k: from u_ after a multigrid solve; after a direct solve, back-substituted when first read.
   double valueAt(std::int64_t k) const;
-  bool multigridSolve();
+  /// computeMultigridField(), then the bookkeeping: on success its field is the current one; in Automatic mode a
+  /// failure, or too many peels, sends the later solves to the direct solver. False when it failed.
+  bool trySolveByMultigrid();
   GridSpec grid_;
   Vec3 goal_;
   ObstacleCondition condition_;
