@@ -178,7 +178,7 @@ class AgentHost {
     admission_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AdmissionPubSubType>());
     sensing_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::SensingSamplePubSubType>());
     command_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::CommandSamplePubSubType>());
-    announce_ = node_.writer(node_.topic(swirl::wire::kAnnounceTopic, announce_type_), node_.stateWriterQos(true, 1));
+    announce_ = node_.writer(node_.topic(swirl::wire::kAnnounceTopic, announce_type_), node_.stateWriterQos(swirl::wire::Durability::TransientLocal, 1));
     // The injected one-sided match: the first command writer is on a topic no world reads, so the world hears
     // nothing while this agent hears the world.
     command_ = node_.writer(node_.topic(fault_ == Fault::UnmatchedCommandWriter ? "swirl/fault/unmatched_commands"
@@ -188,7 +188,7 @@ class AgentHost {
     for (std::size_t k = 0; k < agents.size(); ++k) {
       auto a = std::make_unique<HostedAgent>(agents[k], queue_, k);
       a->admission = node_.reader(node_.topic(swirl::wire::admissionTopic(a->params.id), admission_type_),
-                                  node_.stateReaderQos(true, 1), &a->listener);
+                                  node_.stateReaderQos(swirl::wire::Durability::TransientLocal, 1), &a->listener);
       a->sensing = node_.reader(node_.topic(swirl::wire::sensingTopic(a->params.id), sensing_type_),
                                 node_.stepReaderQos(), &a->listener);
       if (a->params.purpose.kind == swirl::PurposeKind::Harmonic)
@@ -337,7 +337,7 @@ class AgentHost {
       swirl::Command c = swirl::computeCommand(a.params, in.position, in.sensing, a.planner.get(), dt_);
       if (a.planner) c.replans = a.planner->replans();
       if (fault_ == Fault::Hung && a.answers >= 20) continue;  // the injected hang: after 20 answers, no more
-      swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, in.step, c, false);
+      swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, in.step, c, swirl::wire::CommandKind::Move);
       command_->write(&out);
       ++a.answers;
     }
@@ -363,7 +363,7 @@ class AgentHost {
       if (a->exit_code < 0 && a->admitted) leaving.push_back(a.get());
     for (int round = 0; round < 5 && !leaving.empty(); ++round) {
       for (HostedAgent* a : leaving) {
-        swirl::msg::CommandSample out = swirl::wire::toMessage(a->params.id, a->incarnation, 0, swirl::Command{}, true);
+        swirl::msg::CommandSample out = swirl::wire::toMessage(a->params.id, a->incarnation, 0, swirl::Command{}, swirl::wire::CommandKind::Leave);
         command_->write(&out);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
       while (r->take_next_sample(&in, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
         if (in.agent_id() < 0) return 0;  // the ping is done
-        swirl::msg::CommandSample out = swirl::wire::toMessage(in.agent_id(), 0, in.step(), swirl::Command{}, false);
+        swirl::msg::CommandSample out = swirl::wire::toMessage(in.agent_id(), 0, in.step(), swirl::Command{}, swirl::wire::CommandKind::Move);
         w->write(&out);
       }
       wakeup.waitFor(seen, Clock::now() + std::chrono::milliseconds(100));

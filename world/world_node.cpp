@@ -106,16 +106,16 @@ class World {
     command_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::CommandSamplePubSubType>());
     state_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::WorldStatePubSubType>());
     announce_reader_ = node_.reader(node_.topic(wire::kAnnounceTopic, announce_type_),
-                                    node_.stateReaderQos(true, 1), &announce_listener_);
+                                    node_.stateReaderQos(swirl::wire::Durability::TransientLocal, 1), &announce_listener_);
     command_reader_ = node_.reader(node_.topic(wire::kCommandTopic, command_type_), node_.commandReaderQos(),
                                    &command_listener_);
-    state_writer_ = node_.writer(node_.topic(wire::kWorldStateTopic, state_type_), node_.stateWriterQos(false, 1));
+    state_writer_ = node_.writer(node_.topic(wire::kWorldStateTopic, state_type_), node_.stateWriterQos(swirl::wire::Durability::Volatile, 1));
     if (o.ros2) {  // ROS 2's default publisher QoS: reliable, volatile, keep last 10
       poses_type_ = wire::dds::TypeSupport(new wire::ros2::PoseArrayType());
       markers_type_ = wire::dds::TypeSupport(new wire::ros2::MarkerArrayType());
-      poses_writer_ = node_.writer(node_.topic(wire::ros2::kPosesTopic, poses_type_), node_.stateWriterQos(false, 10));
+      poses_writer_ = node_.writer(node_.topic(wire::ros2::kPosesTopic, poses_type_), node_.stateWriterQos(swirl::wire::Durability::Volatile, 10));
       markers_writer_ =
-          node_.writer(node_.topic(wire::ros2::kMarkersTopic, markers_type_), node_.stateWriterQos(false, 10));
+          node_.writer(node_.topic(wire::ros2::kMarkersTopic, markers_type_), node_.stateWriterQos(swirl::wire::Durability::Volatile, 10));
     }
     if (o.http_port > 0) live_ = std::make_unique<LiveView>(o.http_bind, o.http_port, sceneJson());
   }
@@ -338,7 +338,7 @@ class World {
     return writers[id] = node_.writer(node_.topic(topic, type), qos);
   }
   DataWriter* admissionWriter(int id) {
-    return writerOf(admission_writers_, id, wire::admissionTopic(id), admission_type_, node_.stateWriterQos(true, 1));
+    return writerOf(admission_writers_, id, wire::admissionTopic(id), admission_type_, node_.stateWriterQos(swirl::wire::Durability::TransientLocal, 1));
   }
   DataWriter* sensingWriter(int id) {
     return writerOf(sensing_writers_, id, wire::sensingTopic(id), sensing_type_, node_.stepWriterQos());

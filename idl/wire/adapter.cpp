@@ -168,7 +168,8 @@ SensingIn fromMessage(const msg::SensingSample& m, const Limits& limits) {
   return s;
 }
 
-msg::CommandSample toMessage(int id, std::uint64_t incarnation, std::uint64_t step, const Command& c, bool leaving) {
+msg::CommandSample toMessage(int id, std::uint64_t incarnation, std::uint64_t step, const Command& c, CommandKind kind) {
+  const bool leaving = kind == CommandKind::Leave;
   msg::CommandSample m;
   m.agent_id(id);
   m.incarnation(incarnation);

@@ -63,8 +63,11 @@ Announced fromMessage(const msg::Announcement& sample, const Limits& limits = {}
 msg::SensingSample toMessage(int id, std::uint64_t step, double time, const Vec3& position, const Sensing& sensing);
 SensingIn fromMessage(const msg::SensingSample& sample, const Limits& limits = {});
 
+/// What a CommandSample says: a velocity to apply, or that the agent leaves the run (its `leaving` flag).
+enum class CommandKind { Move, Leave };
+
 msg::CommandSample toMessage(int id, std::uint64_t incarnation, std::uint64_t step, const Command& command,
-                             bool leaving);
+                             CommandKind kind);
 CommandIn fromMessage(const msg::CommandSample& sample, const Limits& limits = {});
 
 // ---- The ROS 2 mirror (world --ros2, docs/ros2.md): outgoing only, never read back. ----

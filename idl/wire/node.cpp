@@ -218,7 +218,8 @@ void limits(Qos& qos, int depth) {
 
 }  // namespace
 
-dds::DataWriterQos Node::stateWriterQos(bool transient_local, int depth) const {
+dds::DataWriterQos Node::stateWriterQos(Durability durability, int depth) const {
+  const bool transient_local = durability == Durability::TransientLocal;
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
   q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   q.durability().kind = transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
@@ -229,7 +230,8 @@ dds::DataWriterQos Node::stateWriterQos(bool transient_local, int depth) const {
   return q;
 }
 
-dds::DataReaderQos Node::stateReaderQos(bool transient_local, int depth) const {
+dds::DataReaderQos Node::stateReaderQos(Durability durability, int depth) const {
+  const bool transient_local = durability == Durability::TransientLocal;
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
   q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   q.durability().kind = transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
@@ -239,13 +241,13 @@ dds::DataReaderQos Node::stateReaderQos(bool transient_local, int depth) const {
 }
 
 dds::DataWriterQos Node::stepWriterQos() const {
-  dds::DataWriterQos q = stateWriterQos(false, 1);
+  dds::DataWriterQos q = stateWriterQos(Durability::Volatile, 1);
   q.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
   return q;
 }
 
 dds::DataReaderQos Node::stepReaderQos() const {
-  dds::DataReaderQos q = stateReaderQos(false, 1);
+  dds::DataReaderQos q = stateReaderQos(Durability::Volatile, 1);
   q.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
   return q;
 }
@@ -260,7 +262,7 @@ dds::DataWriterQos Node::commandWriterQos() const {
 
 dds::DataReaderQos Node::commandReaderQos() const {
   // Several samples per agent id: a burst from another writer of the same key must not overwrite the agent's own.
-  dds::DataReaderQos q = stateReaderQos(false, 16);
+  dds::DataReaderQos q = stateReaderQos(Durability::Volatile, 16);
   q.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
   q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
   q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(options_.liveliness_lease);

@@ -123,6 +123,9 @@ class WriterPartitions : public dds::DomainParticipantListener {
   std::map<std::string, std::vector<std::string>> partitions_;  ///< by the writer's 16 GUID bytes
 };
 
+/// Whether a late-joining reader gets the samples written before it came (DDS durability).
+enum class Durability { Volatile, TransientLocal };
+
 class Node {
  public:
   explicit Node(const NodeOptions& options);
@@ -141,8 +144,8 @@ class Node {
   void destroy(dds::DataReader* reader);
 
   /// QoS of each kind of endpoint (docs/interface.md).
-  dds::DataWriterQos stateWriterQos(bool transient_local, int depth) const;
-  dds::DataReaderQos stateReaderQos(bool transient_local, int depth) const;
+  dds::DataWriterQos stateWriterQos(Durability durability, int depth) const;
+  dds::DataReaderQos stateReaderQos(Durability durability, int depth) const;
   /// Per-step traffic (sensing and commands) is best-effort: the world re-sends a step's sensing to an agent that
   /// has not answered, so a lost sample costs one re-send instead of reliable delivery's CPU on every sample.
   dds::DataWriterQos stepWriterQos() const;

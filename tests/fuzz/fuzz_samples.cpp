@@ -100,7 +100,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   swirl::Command c;
   c.u = c.ug = swirl::Vec3(0.5, 0, 0);
   writeSeed<swirl::msg::CommandSamplePubSubType>(std::string(dir) + "/command", 2,
-                                                 swirl::wire::toMessage(3, 42, 7, c, false));
+                                                 swirl::wire::toMessage(3, 42, 7, c, swirl::wire::CommandKind::Move));
   std::exit(0);
 }
 

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   dds::TypeSupport state_type(new swirl::msg::WorldStatePubSubType());
   dds::DataReader* states = nullptr;
   try {
-    states = node.reader(node.topic(swirl::wire::kWorldStateTopic, state_type), node.stateReaderQos(false, 1), &listener);
+    states = node.reader(node.topic(swirl::wire::kWorldStateTopic, state_type), node.stateReaderQos(swirl::wire::Durability::Volatile, 1), &listener);
   } catch (const std::exception& e) {  // a secure identity without the right to read it
     std::printf("swirl_rogue: may not read the world state: %s\n", e.what());
   }
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   if (announce_as != 0) {  // an announcement as another agent would write it, repeated as agents repeat theirs
     dds::TypeSupport announce_type(new swirl::msg::AnnouncementPubSubType());
     dds::DataWriter* announcer =
-        node.writer(node.topic(swirl::wire::kAnnounceTopic, announce_type), node.stateWriterQos(true, 1));
+        node.writer(node.topic(swirl::wire::kAnnounceTopic, announce_type), node.stateWriterQos(swirl::wire::Durability::TransientLocal, 1));
     swirl::AgentParams p;
     p.id = announce_as;
     p.start = swirl::Vec3(start[0], start[1], 0.0);
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   if (forge) {  // the victim's announcement, as every participant of a plain domain can read it
     dds::TypeSupport announce_type(new swirl::msg::AnnouncementPubSubType());
     dds::DataReader* announcements =
-        node.reader(node.topic(swirl::wire::kAnnounceTopic, announce_type), node.stateReaderQos(true, 1), nullptr);
+        node.reader(node.topic(swirl::wire::kAnnounceTopic, announce_type), node.stateReaderQos(swirl::wire::Durability::TransientLocal, 1), nullptr);
     bool found = false;
     for (const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
          !found && std::chrono::steady_clock::now() < give_up;) {
@@ -130,20 +130,20 @@ int main(int argc, char** argv) {
     for (const swirl::Vec3& u : {swirl::Vec3(nan, 0, 0), swirl::Vec3(0, inf, 0), swirl::Vec3(1e9, 0, 0)}) {
       swirl::Command c;
       c.u = u;
-      swirl::msg::CommandSample m = swirl::wire::toMessage(victim, incarnation, step, c, false);
+      swirl::msg::CommandSample m = swirl::wire::toMessage(victim, incarnation, step, c, swirl::wire::CommandKind::Move);
       send(m);
     }
     swirl::Command push;
     push.u = swirl::Vec3(5, 5, 0);
-    swirl::msg::CommandSample stranger = swirl::wire::toMessage(unknown, 0, step, push, false);
+    swirl::msg::CommandSample stranger = swirl::wire::toMessage(unknown, 0, step, push, swirl::wire::CommandKind::Move);
     send(stranger);
-    swirl::msg::CommandSample impostor = swirl::wire::toMessage(victim, incarnation, step, push, false);
+    swirl::msg::CommandSample impostor = swirl::wire::toMessage(victim, incarnation, step, push, swirl::wire::CommandKind::Move);
     send(impostor);
-    swirl::msg::CommandSample leave = swirl::wire::toMessage(victim, incarnation, step, push, true);
+    swirl::msg::CommandSample leave = swirl::wire::toMessage(victim, incarnation, step, push, swirl::wire::CommandKind::Leave);
     send(leave);  // a forged "leaving" for the victim
-    swirl::msg::CommandSample negative = swirl::wire::toMessage(-5, 0, step, push, false);
+    swirl::msg::CommandSample negative = swirl::wire::toMessage(-5, 0, step, push, swirl::wire::CommandKind::Move);
     send(negative);  // an id no agent can have
-    swirl::msg::CommandSample backwards = swirl::wire::toMessage(victim, incarnation, ~std::uint64_t{0} - step, push, false);
+    swirl::msg::CommandSample backwards = swirl::wire::toMessage(victim, incarnation, ~std::uint64_t{0} - step, push, swirl::wire::CommandKind::Move);
     send(backwards);  // steps running backwards from the largest
     ++step;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

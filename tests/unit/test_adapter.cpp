@@ -25,7 +25,7 @@ TEST(Adapter, CommandRoundTripIsExact) {
   c.u = Vec3(0.1, -2.0 / 3.0, 1e-300);
   c.ug = Vec3(1, 2, 3);
   c.uct = Vec3(-1e-17, 0, 5);
-  const CommandIn in = fromMessage(toMessage(4, 99, 12, c, false));
+  const CommandIn in = fromMessage(toMessage(4, 99, 12, c, swirl::wire::CommandKind::Move));
   EXPECT_EQ(in.id, 4);
   EXPECT_EQ(in.incarnation, 99u);
   EXPECT_EQ(in.step, 12u);
@@ -63,15 +63,15 @@ TEST(Adapter, AnnouncementCarriesTheFinishKind) {
 TEST(Adapter, RefusesNonFiniteAndAbsurdCommands) {
   Command c;
   c.u = Vec3(kNan, 0, 0);
-  EXPECT_EQ(refusal([&] { fromMessage(toMessage(1, 0, 0, c, false)); }), "CommandSample.u.x: not finite (got nan)");
+  EXPECT_EQ(refusal([&] { fromMessage(toMessage(1, 0, 0, c, swirl::wire::CommandKind::Move)); }), "CommandSample.u.x: not finite (got nan)");
   c.u = Vec3(0, -kInf, 0);
-  EXPECT_EQ(refusal([&] { fromMessage(toMessage(1, 0, 0, c, false)); }), "CommandSample.u.y: not finite (got -inf)");
+  EXPECT_EQ(refusal([&] { fromMessage(toMessage(1, 0, 0, c, swirl::wire::CommandKind::Move)); }), "CommandSample.u.y: not finite (got -inf)");
   c.u = Vec3(0, 0, 1e9);
-  EXPECT_EQ(refusal([&] { fromMessage(toMessage(1, 0, 0, c, false)); }), "CommandSample.u.z: beyond 1000 (got 1000000000)");
+  EXPECT_EQ(refusal([&] { fromMessage(toMessage(1, 0, 0, c, swirl::wire::CommandKind::Move)); }), "CommandSample.u.z: beyond 1000 (got 1000000000)");
   c.u = Vec3::Zero();
   c.uo = Vec3(kNan, 0, 0);
-  EXPECT_NE(refusal([&] { fromMessage(toMessage(1, 0, 0, c, false)); }), "");
-  EXPECT_NE(refusal([&] { fromMessage(toMessage(-3, 0, 0, Command{}, false)); }), "");
+  EXPECT_NE(refusal([&] { fromMessage(toMessage(1, 0, 0, c, swirl::wire::CommandKind::Move)); }), "");
+  EXPECT_NE(refusal([&] { fromMessage(toMessage(-3, 0, 0, Command{}, swirl::wire::CommandKind::Move)); }), "");
 }
 
 TEST(Adapter, RefusesBrokenSensingAndAnnouncements) {
