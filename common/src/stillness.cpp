@@ -71,7 +71,7 @@ int StillnessMemory::chooseSide(std::size_t k, const Vec3& x, double time, const
   if (ways.open[0] != ways.open[1]) return ways.open[0] ? 1 : -1;
   if (next_[k].sense != 0) return next_[k].sense;  // nothing new seen: the choice stands
   // Both open (or both closed), the first time: the common sense. A jam of living agents looks still too, and there
-  // the common sense is what lets two flows pass each other.
+  // the common sense keeps the crowd's circulation whole (docs/design.md).
   return 1;
 }
 
