@@ -239,6 +239,14 @@ class World {
         wire::Announced a = wire::fromMessage(sample);
         const auto key = std::make_pair(a.params.id, a.incarnation);
         if (seen_.count(key)) continue;  // an agent repeats its announcement until it is answered
+        if (!partitionKnown(info.publication_handle)) {  // discovery has not told yet: take a repeat
+          const auto [since, first] = unreported_.emplace(key, Clock::now());
+          if (!first && Clock::now() - since->second > std::chrono::seconds(5) && warned_unreported_.insert(key).second)
+            world_.note(a.params.id, "announce_waiting",
+                        "its announcements come from a writer whose partition discovery has not reported for 5 s; "
+                        "it is admitted once it does");
+          continue;
+        }
         seen_.insert(key);
         if (const std::string why = wrongPartition(a.params.id, info.publication_handle); !why.empty()) {
           world_.note(a.params.id, "announce_rejected", why);
@@ -257,6 +265,12 @@ class World {
   /// In secure mode, why a sample for `id` from this writer is not the agent's own: access control lets only
   /// agent k's identity publish in partition agent_k, so an id is taken only from its own partition. Empty when
   /// it is (and always in plain mode, which has no partitions).
+  /// Whether discovery has reported this writer's partitions yet (always true in plain mode, which needs none).
+  /// A sample can come in before the report does; the agent repeats its announcement, so the world waits for it.
+  bool partitionKnown(const wire::dds::InstanceHandle_t& writer) const {
+    return options_.secure.empty() || node_.writerPartitions().of(writer).has_value();
+  }
+
   std::string wrongPartition(int id, const wire::dds::InstanceHandle_t& writer) const {
     if (options_.secure.empty()) return "";
     const std::string own = "agent_" + std::to_string(id);
@@ -840,6 +854,9 @@ class World {
   WorldModel world_;
   RunRecorder recorder_;
   std::set<std::pair<int, std::uint64_t>> gone_;  ///< (id, incarnation) of the agents that left
+  /// Secure mode: announcements whose writer's partition is not reported yet, since when; and those warned of.
+  std::map<std::pair<int, std::uint64_t>, Clock::time_point> unreported_;
+  std::set<std::pair<int, std::uint64_t>> warned_unreported_;
   std::vector<int> expected_;
 
   // The listeners outlive the node, whose destructor deletes the readers that call them.
