@@ -517,7 +517,6 @@ def test_world_killed(args, work):
         if world is None:
             return
         wait_for(lambda: os.path.exists(os.path.join(out, "summary.json")), 10, "a first summary")
-        time.sleep(1.5)  # past the first rewrite, so that the age below is the rewrite period's, not the start's
         killed_at = time.time()
         os.killpg(world.pid, signal.SIGKILL)
         world.wait()
