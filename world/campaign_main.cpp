@@ -119,7 +119,9 @@ int main(int argc, char** argv) {
     if (export_index >= 0) {
       const swirl::CampaignScene scene = swirl::drawScene(seed, export_index, max_agents);
       const std::string path = out_dir + "/scene-" + std::to_string(export_index) + ".yaml";
-      std::ofstream(path) << swirl::generateScenario(scene.generator);
+      std::ofstream file(path);
+      file << swirl::generateScenario(scene.generator);
+      if (!file.flush()) throw std::runtime_error(path + ": cannot be written");
       std::string command = "swirl_sim " + path + " --out " + out_dir + "/run-" + std::to_string(export_index);
       for (const auto& [kind, text] : scene.faults) command += " " + std::string(swirl::flagOf(kind)) + " " + text;
       std::printf("%s\n", command.c_str());

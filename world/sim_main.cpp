@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   app.add_option("--freeze", freezes, "agent ID holds still from T for SECONDS, then carries on (ID@T:SECONDS)");
   app.add_option("--add", adds, "a new agent joins at T: ID:X,Y:GX,GY@T or '{id: 9, start: [..], goal: [..]}@T'");
   app.add_option("--leave", leaves, "agent ID leaves the run at T; its body goes (ID@T)");
-  app.add_flag("--no-trajectories", no_trajectories, "write no trajectories.csv rows (events and summary stay exact); overrides run.record.trajectories");
+  app.add_flag("--no-trajectories", no_trajectories,
+               "write no trajectories.csv rows (events and summary stay exact); overrides run.record.trajectories");
   app.add_option("--record-every", record_every, "write trajectories.csv rows every K steps; overrides run.record.every")
       ->check(CLI::Range(1L, 1000000000L));
   app.add_option("--threads,-j", threads,

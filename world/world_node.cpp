@@ -106,16 +106,20 @@ class World {
     command_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::CommandSamplePubSubType>());
     state_type_ = wire::dds::TypeSupport(new wire::Guarded<msg::WorldStatePubSubType>());
     announce_reader_ = node_.reader(node_.topic(wire::kAnnounceTopic, announce_type_),
-                                    node_.stateReaderQos(swirl::wire::Durability::TransientLocal, 1), &announce_listener_);
+                                    node_.stateReaderQos(wire::Durability::TransientLocal, 1),
+                                    &announce_listener_);
     command_reader_ = node_.reader(node_.topic(wire::kCommandTopic, command_type_), node_.commandReaderQos(),
                                    &command_listener_);
-    state_writer_ = node_.writer(node_.topic(wire::kWorldStateTopic, state_type_), node_.stateWriterQos(swirl::wire::Durability::Volatile, 1));
+    state_writer_ = node_.writer(node_.topic(wire::kWorldStateTopic, state_type_),
+                                 node_.stateWriterQos(wire::Durability::Volatile, 1));
     if (o.ros2) {  // ROS 2's default publisher QoS: reliable, volatile, keep last 10
       poses_type_ = wire::dds::TypeSupport(new wire::ros2::PoseArrayType());
       markers_type_ = wire::dds::TypeSupport(new wire::ros2::MarkerArrayType());
-      poses_writer_ = node_.writer(node_.topic(wire::ros2::kPosesTopic, poses_type_), node_.stateWriterQos(swirl::wire::Durability::Volatile, 10));
+      poses_writer_ = node_.writer(node_.topic(wire::ros2::kPosesTopic, poses_type_),
+                                   node_.stateWriterQos(wire::Durability::Volatile, 10));
       markers_writer_ =
-          node_.writer(node_.topic(wire::ros2::kMarkersTopic, markers_type_), node_.stateWriterQos(swirl::wire::Durability::Volatile, 10));
+          node_.writer(node_.topic(wire::ros2::kMarkersTopic, markers_type_),
+                       node_.stateWriterQos(wire::Durability::Volatile, 10));
     }
     if (o.http_port > 0) live_ = std::make_unique<LiveView>(o.http_bind, o.http_port, sceneJson());
   }
@@ -239,7 +243,8 @@ class World {
         wire::Announced a = wire::fromMessage(sample);
         const auto key = std::make_pair(a.params.id, a.incarnation);
         if (seen_.count(key)) continue;  // an agent repeats its announcement until it is answered
-        if (!partitionKnown(info.publication_handle)) {  // discovery has not told yet: take a repeat
+        const auto partitions = writerPartitions(info.publication_handle);
+        if (!partitions) {  // discovery has not told yet: take a repeat
           const auto [since, first] = unreported_.emplace(key, Clock::now());
           if (!first && Clock::now() - since->second > std::chrono::seconds(5) && warned_unreported_.insert(key).second)
             world_.note(a.params.id, "announce_waiting",
@@ -248,7 +253,7 @@ class World {
           continue;
         }
         seen_.insert(key);
-        if (const std::string why = wrongPartition(a.params.id, info.publication_handle); !why.empty()) {
+        if (const std::string why = wrongPartition(a.params.id, *partitions); !why.empty()) {
           world_.note(a.params.id, "announce_rejected", why);
           continue;
         }
@@ -262,21 +267,22 @@ class World {
     return taken;
   }
 
-  /// In secure mode, why a sample for `id` from this writer is not the agent's own: access control lets only
-  /// agent k's identity publish in partition agent_k, so an id is taken only from its own partition. Empty when
-  /// it is (and always in plain mode, which has no partitions).
-  /// Whether discovery has reported this writer's partitions yet (always true in plain mode, which needs none).
-  /// A sample can come in before the report does; the agent repeats its announcement, so the world waits for it.
-  bool partitionKnown(const wire::dds::InstanceHandle_t& writer) const {
-    return options_.secure.empty() || node_.writerPartitions().of(writer).has_value();
+  /// The partitions of this writer's publisher, or nullopt while discovery has not reported them. Plain mode has
+  /// no partitions and needs none: an empty list. A sample can come in before the report does; the agent repeats
+  /// its announcement, so the world waits for the report.
+  std::optional<std::vector<std::string>> writerPartitions(const wire::dds::InstanceHandle_t& writer) const {
+    if (options_.secure.empty()) return std::vector<std::string>{};
+    return node_.writerPartitions().of(writer);
   }
 
-  std::string wrongPartition(int id, const wire::dds::InstanceHandle_t& writer) const {
+  /// In secure mode, why an announcement for `id` from a writer in these partitions is not the agent's own: access
+  /// control lets only agent k's identity publish in partition agent_k, so an id is taken only from its own
+  /// partition. Empty when it is (and always in plain mode).
+  std::string wrongPartition(int id, const std::vector<std::string>& partitions) const {
     if (options_.secure.empty()) return "";
     const std::string own = "agent_" + std::to_string(id);
-    const auto partitions = node_.writerPartitions().of(writer);
-    if (partitions && std::find(partitions->begin(), partitions->end(), own) != partitions->end()) return "";
-    std::string from = partitions && !partitions->empty() ? "partition " + partitions->front() : "no known partition";
+    if (std::find(partitions.begin(), partitions.end(), own) != partitions.end()) return "";
+    const std::string from = partitions.empty() ? "no partition" : "partition " + partitions.front();
     return "announced as agent " + std::to_string(id) + " from " + from + "; in secure mode an identity speaks only "
            "for its own id (partition " + own + ")";
   }
@@ -352,7 +358,8 @@ class World {
     return writers[id] = node_.writer(node_.topic(topic, type), qos);
   }
   DataWriter* admissionWriter(int id) {
-    return writerOf(admission_writers_, id, wire::admissionTopic(id), admission_type_, node_.stateWriterQos(swirl::wire::Durability::TransientLocal, 1));
+    return writerOf(admission_writers_, id, wire::admissionTopic(id), admission_type_,
+                    node_.stateWriterQos(wire::Durability::TransientLocal, 1));
   }
   DataWriter* sensingWriter(int id) {
     return writerOf(sensing_writers_, id, wire::sensingTopic(id), sensing_type_, node_.stepWriterQos());

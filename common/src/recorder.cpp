@@ -69,7 +69,8 @@ void RunRecorder::copyScenario(const std::string& path) {
 void RunRecorder::onStep(const WorldModel& world, const std::vector<Command>& commands_by_slot) {
   const auto& agents = world.agents();
   for (std::size_t s = 0; s < agents.size() && s < commands_by_slot.size(); ++s)  // kept whatever is recorded
-    if (agents[s].present() && agents[s].moving() && commands_by_slot[s].replans > 0) replans_[agents[s].params.id] = commands_by_slot[s].replans;
+    if (agents[s].present() && agents[s].moving() && commands_by_slot[s].replans > 0)
+      replans_[agents[s].params.id] = commands_by_slot[s].replans;
   if (!record_.trajectories || world.stepIndex() % record_.every != 0) return;
   for (std::size_t s = 0; s < agents.size(); ++s) {
     const AgentRecord& a = agents[s];
@@ -197,7 +198,9 @@ RecordedRun prepareResume(const std::string& directory) {
     ++steps.back().second.rows;
     at = end + 1;
   }
-  if (steps.empty()) throw std::runtime_error(path + ": no step was recorded (nothing is, with run.record.trajectories: false); start the run again");
+  if (steps.empty())
+    throw std::runtime_error(path + ": no step was recorded (nothing is, with run.record.trajectories: false); start "
+                             "the run again");
   // The last step may have been cut between its rows: then resume at the one before.
   std::size_t last = steps.size() - 1;
   if (last > 0 && steps[last].second.rows < steps[last - 1].second.rows) --last;
