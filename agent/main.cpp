@@ -10,6 +10,7 @@
 #include "wire/node.hpp"
 #include "wire/type_support.hpp"
 
+#include "swirl/agent_flags.hpp"
 #include "swirl/controller.hpp"
 #include "swirl/planner.hpp"
 #include "swirl/scenario.hpp"
@@ -31,7 +32,6 @@
 #include <mutex>
 #include <optional>
 #include <random>
-#include <sstream>
 #include <thread>
 
 namespace {
@@ -49,28 +49,6 @@ void onSignal(int) { g_stop = true; }
 using Clock = std::chrono::steady_clock;
 using swirl::Vec3;
 namespace dds = swirl::wire::dds;
-
-/// "x,y" or "x,y,z" into a vector of the scenario's dimension; throws CLI::ValidationError naming the flag.
-Vec3 parseVector(const std::string& flag, const std::string& text, int dimension) {
-  std::stringstream in(text);
-  std::string part;
-  std::vector<double> v;
-  while (std::getline(in, part, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw CLI::ValidationError(flag, "'" + text + "' is not a list of numbers");
-    }
-    if (!std::isfinite(v.back())) throw CLI::ValidationError(flag, "'" + text + "' has a non-finite number");
-  }
-  if (static_cast<int>(v.size()) != dimension)
-    throw CLI::ValidationError(flag, "'" + text + "' needs " + std::to_string(dimension) + " numbers");
-  Vec3 out = Vec3::Zero();
-  for (int i = 0; i < dimension; ++i) out[i] = v[i];
-  return out;
-}
 
 /// Wakes the main loop with the index of each hosted agent that has something to read. Listeners only push;
 /// no controller code runs on a DDS thread.
@@ -120,8 +98,8 @@ struct HostedAgent {
   swirl::AgentParams params;
   std::uint64_t incarnation;
   ReadyListener listener;  // outlives the readers: the node is destroyed first (see AgentHost)
-  dds::DataReader* admission = nullptr;
-  dds::DataReader* sensing = nullptr;
+  dds::DataReader* admission_reader = nullptr;
+  dds::DataReader* sensing_reader = nullptr;
   std::unique_ptr<swirl::HarmonicPlanner> planner;
   swirl::StillnessMemory memory;  ///< which neighbours hold still, from this agent's own samples
   bool admitted = false;
@@ -136,35 +114,6 @@ struct HostedAgent {
 /// Faults a test can inject (--fault): a stand-in for a one-sided match, and a controller that hangs after its
 /// first 20 answers.
 enum class Fault { None, UnmatchedCommandWriter, Hung };
-
-/// "0-999", "3", "0-9,20,30-39" into ids; throws CLI::ValidationError naming --ids.
-std::vector<int> parseIds(const std::string& text) {
-  std::vector<int> ids;
-  std::stringstream in(text);
-  std::string part;
-  const auto number = [&](const std::string& t) {
-    std::size_t used = 0;
-    int v = -1;
-    try {
-      v = std::stoi(t, &used);
-    } catch (const std::exception&) {
-    }
-    if (used != t.size() || v < 0) throw CLI::ValidationError("--ids", "'" + text + "': '" + t + "' is not an id >= 0");
-    return v;
-  };
-  while (std::getline(in, part, ',')) {
-    const auto dash = part.find('-', 1);
-    const int a = number(part.substr(0, dash)), b = dash == std::string::npos ? a : number(part.substr(dash + 1));
-    if (b < a) throw CLI::ValidationError("--ids", "'" + text + "': the range '" + part + "' is backwards");
-    if (static_cast<long>(ids.size()) + (b - a) > 100000) throw CLI::ValidationError("--ids", "more than 100,000 ids");
-    for (int k = a; k <= b; ++k) ids.push_back(k);
-  }
-  std::sort(ids.begin(), ids.end());
-  if (ids.empty()) throw CLI::ValidationError("--ids", "'" + text + "' names no id");
-  if (std::adjacent_find(ids.begin(), ids.end()) != ids.end())
-    throw CLI::ValidationError("--ids", "'" + text + "' names an id twice");
-  return ids;
-}
 
 /// The agents of one process (one, or many with --ids) on one DDS participant. Each reads only its own admission
 /// and sensing topics and runs its own controller; they share the participant, the announcement writer and the
@@ -187,9 +136,9 @@ class AgentHost {
                             node_.commandWriterQos());
     for (std::size_t k = 0; k < agents.size(); ++k) {
       auto a = std::make_unique<HostedAgent>(agents[k], queue_, k);
-      a->admission = node_.reader(node_.topic(swirl::wire::admissionTopic(a->params.id), admission_type_),
+      a->admission_reader = node_.reader(node_.topic(swirl::wire::admissionTopic(a->params.id), admission_type_),
                                   node_.stateReaderQos(swirl::wire::Durability::TransientLocal, 1), &a->listener);
-      a->sensing = node_.reader(node_.topic(swirl::wire::sensingTopic(a->params.id), sensing_type_),
+      a->sensing_reader = node_.reader(node_.topic(swirl::wire::sensingTopic(a->params.id), sensing_type_),
                                 node_.stepReaderQos(), &a->listener);
       if (a->params.purpose.kind == swirl::PurposeKind::Harmonic)
         a->planner = std::make_unique<swirl::HarmonicPlanner>(a->params, scenario.workspace_min,
@@ -247,7 +196,7 @@ class AgentHost {
   bool sweep(HostedAgent& a) {
     const Clock::time_point now = Clock::now();
     dds::SubscriptionMatchedStatus matched;
-    a.sensing->get_subscription_matched_status(matched);
+    a.sensing_reader->get_subscription_matched_status(matched);
     const bool remade = a.admitted && a.sensing_writers_seen > 0 && matched.total_count > a.sensing_writers_seen;
     a.sensing_writers_seen = matched.total_count;
     if (!a.admitted && now >= a.next_announce) {
@@ -280,7 +229,7 @@ class AgentHost {
   void readAdmission(HostedAgent& a) {
     swirl::msg::Admission m;
     dds::SampleInfo info;
-    while (a.exit_code < 0 && a.admission->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    while (a.exit_code < 0 && a.admission_reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || m.incarnation() != a.incarnation) continue;  // for another process with my id
       const std::string reason = m.reason().to_string();
       if (m.state() == swirl::msg::REJECTED) {
@@ -291,7 +240,8 @@ class AgentHost {
         a.last_sensing = Clock::now();
         say(a, "admitted");
       } else if (m.state() == swirl::msg::RUN_FINISHED) {
-        if (reason == "arrived" || reason == "left") {
+        if (const auto status = swirl::statusNamed(reason);
+            status == swirl::AgentStatus::Arrived || status == swirl::AgentStatus::Left) {
           say(a, "the run finished: " + reason);
           a.exit_code = kSuccess;
         } else {
@@ -307,7 +257,7 @@ class AgentHost {
   void readSensing(HostedAgent& a) {
     swirl::msg::SensingSample m;
     dds::SampleInfo info;
-    while (a.sensing->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    while (a.sensing_reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       if (!a.admitted) {
         a.admitted = true;
@@ -400,127 +350,98 @@ class AgentHost {
   std::vector<dds::DataWriter*> retired_;  ///< command writers replaced by remakeCommandWriter()
 };
 
+/// The command line: the flags that describe agents go into `flags`, the rest into `run`.
+struct RunFlags {
+  std::string scenario_path, discovery_server, secure, fault;
+  int domain = 0;
+  int dimension = 2;
+  double lease = 1.0;
+  bool quiet = false;
+};
+
+void addFlags(CLI::App& app, swirl::AgentFlags& f, RunFlags& run) {
+  app.add_option("--scenario,-s", run.scenario_path, "scenario file: this agent's parameters, or the defaults")
+      ->check(CLI::ExistingFile);
+  app.add_option("--id", f.id, "agent id (required unless --spec or --ids gives it)")->check(swirl::cli::nonNegative());
+  app.add_option("--ids", f.ids,
+                 "host mode: run these agents of the scenario in this one process, e.g. 0-999 or 0-9,20 (each has "
+                 "its own controller and reads only its own sensing)");
+  app.add_option("--spec", f.spec, "this agent as a YAML mapping of scenario agent keys, over the scenario's defaults");
+  app.add_option("--domain,-d", run.domain, "DDS domain id")->check(CLI::Range(0, 232))->envname("SWIRL_DOMAIN");
+  app.add_option("--discovery-server", run.discovery_server,
+                 "discover through the Fast DDS Discovery Server at IP:PORT[;IP:PORT...] (docs/deployment.md)")
+      ->check(swirl::cli::fromCheck(swirl::wire::checkDiscoveryServer, "IP:PORT"));
+  app.add_option("--liveliness", run.lease,
+                 "the lease [s] of this participant (announced every quarter lease) and of its command writer's "
+                 "liveliness; the world must use the same value")
+      ->check(CLI::Range(0.05, 60.0));
+  app.add_option("--dimension", run.dimension, "2 or 3, without a scenario")->check(CLI::IsMember({2, 3}));
+  app.add_option("--start", f.start, "start, x,y[,z] [m] (required unless the scenario lists the id)");
+  app.add_option("--goal", f.goal, "goal, x,y[,z] [m] (required unless the scenario lists the id)");
+  app.add_option("--radius", f.radius, "rho [m]")->check(swirl::cli::positive());
+  app.add_option("--delta", f.delta, "interaction shell width [m]")->check(swirl::cli::positive());
+  app.add_option("--sensing-range", f.sensing_range, "ring width [m]")->check(swirl::cli::positive());
+  app.add_option("--profile", f.profile, "weight profile")->check(CLI::IsMember({"linear", "sinusoidal", "exponential"}));
+  app.add_option("--kg", f.kg, "attractor gain [1/s]")->check(swirl::cli::positive());
+  app.add_option("--prf-max-speed", f.prf_max_speed, "attractor saturation [m/s]")->check(swirl::cli::positive());
+  app.add_option("--velocity", f.velocity, "a constant purpose field instead of the attractor, x,y[,z] [m/s]");
+  app.add_option("--kr", f.kr, "radial CRF gain")->check(swirl::cli::nonNegative());
+  app.add_option("--kt", f.kt, "tangential CRF gain")->check(swirl::cli::nonNegative());
+  app.add_option("--max-speed", f.max_speed, "speed limit on u [m/s]")->check(swirl::cli::positive());
+  app.add_flag("--non-cooperative", f.non_cooperative, "ignore the CRF (a malfunctioning agent)");
+  app.add_flag("--no-circulation", f.no_circulation, "no tangential CRF");
+  app.add_flag("--quiet,-q", run.quiet, "print nothing but errors");
+  app.add_option("--fault", run.fault, "inject a fault: a first command writer no world hears, or a hang after 20 answers")
+      ->check(CLI::IsMember({"unmatched-command-writer", "hung"}))
+      ->group("Testing");
+  app.add_option("--secure", run.secure, "DDS Security with the files of scripts/make-security in this folder")
+      ->check(CLI::ExistingDirectory);
+}
+
+swirl::wire::NodeOptions nodeOptions(const RunFlags& run, const std::vector<swirl::AgentParams>& agents,
+                                     const std::string& ids) {
+  const int first = agents.front().id;
+  swirl::wire::NodeOptions node;
+  node.domain = run.domain;
+  node.name = agents.size() == 1 ? "swirl_agent_" + std::to_string(first) : "swirl_agents_" + ids;
+  node.liveliness_lease = run.lease;
+  node.discovery_server = run.discovery_server;
+  if (!run.secure.empty()) {  // my identity, and my own partition for what I write (docs/security.md)
+    node.security_dir = run.secure;
+    node.identity = swirl::wire::agentIdentity(first);
+    node.publish_partition = swirl::wire::agentIdentity(first);
+  }
+  return node;
+}
+
+Fault faultNamed(const std::string& name) {
+  if (name == "hung") return Fault::Hung;
+  if (name == "unmatched-command-writer") return Fault::UnmatchedCommandWriter;
+  return Fault::None;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"swirl_agent: agents of a distributed swirl run: one per process, or many with --ids"};
-  std::string scenario_path, start, goal, profile, velocity, spec, ids_text, discovery_server;
-  int id = -1, domain = 0, dimension = 2;
-  double lease = 1.0;
-  std::optional<double> radius, delta, sensing_range, kg, prf_max_speed, kr, kt, max_speed;
-  bool non_cooperative = false, no_circulation = false, quiet = false;
-  app.add_option("--scenario,-s", scenario_path, "scenario file: this agent's parameters, or the defaults")
-      ->check(CLI::ExistingFile);
-  app.add_option("--id", id, "agent id (required unless --spec or --ids gives it)")->check(swirl::cli::nonNegative());
-  app.add_option("--ids", ids_text,
-                 "host mode: run these agents of the scenario in this one process, e.g. 0-999 or 0-9,20 (each has "
-                 "its own controller and reads only its own sensing)");
-  app.add_option("--spec", spec, "this agent as a YAML mapping of scenario agent keys, over the scenario's defaults");
-  app.add_option("--domain,-d", domain, "DDS domain id")->check(CLI::Range(0, 232))->envname("SWIRL_DOMAIN");
-  app.add_option("--discovery-server", discovery_server,
-                 "discover through the Fast DDS Discovery Server at IP:PORT[;IP:PORT...] (docs/deployment.md)")
-      ->check(swirl::cli::fromCheck(swirl::wire::checkDiscoveryServer, "IP:PORT"));
-  app.add_option("--liveliness", lease, "the lease [s] of this participant (announced every quarter lease) and of its command writer's liveliness; the world must use the same value")->check(CLI::Range(0.05, 60.0));
-  app.add_option("--dimension", dimension, "2 or 3, without a scenario")->check(CLI::IsMember({2, 3}));
-  app.add_option("--start", start, "start, x,y[,z] [m] (required unless the scenario lists the id)");
-  app.add_option("--goal", goal, "goal, x,y[,z] [m] (required unless the scenario lists the id)");
-  app.add_option("--radius", radius, "rho [m]")->check(swirl::cli::positive());
-  app.add_option("--delta", delta, "interaction shell width [m]")->check(swirl::cli::positive());
-  app.add_option("--sensing-range", sensing_range, "ring width [m]")->check(swirl::cli::positive());
-  app.add_option("--profile", profile, "weight profile")->check(CLI::IsMember({"linear", "sinusoidal", "exponential"}));
-  app.add_option("--kg", kg, "attractor gain [1/s]")->check(swirl::cli::positive());
-  app.add_option("--prf-max-speed", prf_max_speed, "attractor saturation [m/s]")->check(swirl::cli::positive());
-  app.add_option("--velocity", velocity, "a constant purpose field instead of the attractor, x,y[,z] [m/s]");
-  app.add_option("--kr", kr, "radial CRF gain")->check(swirl::cli::nonNegative());
-  app.add_option("--kt", kt, "tangential CRF gain")->check(swirl::cli::nonNegative());
-  app.add_option("--max-speed", max_speed, "speed limit on u [m/s]")->check(swirl::cli::positive());
-  app.add_flag("--non-cooperative", non_cooperative, "ignore the CRF (a malfunctioning agent)");
-  app.add_flag("--no-circulation", no_circulation, "no tangential CRF");
-  app.add_flag("--quiet,-q", quiet, "print nothing but errors");
-  std::string fault_name;
-  app.add_option("--fault", fault_name, "inject a fault: a first command writer no world hears, or a hang after 20 answers")
-      ->check(CLI::IsMember({"unmatched-command-writer", "hung"}))
-      ->group("Testing");
-  std::string secure;
-  app.add_option("--secure", secure, "DDS Security with the files of scripts/make-security in this folder")
-      ->check(CLI::ExistingDirectory);
-
+  swirl::AgentFlags flags;
+  RunFlags run;
+  addFlags(app, flags, run);
   std::vector<swirl::AgentParams> agents;
   swirl::Scenario scenario;  // without --scenario: the default workspace, no obstacles
   try {
     app.parse(argc, argv);
-    if (!scenario_path.empty()) {
-      scenario = swirl::loadScenario(scenario_path);
-      dimension = scenario.dimension;
-    }
-    const auto listed = [&](int wanted) -> const swirl::AgentParams* {
-      for (const auto& a : scenario.agents)
-        if (a.id == wanted) return &a;
-      return nullptr;
-    };
-    if (!ids_text.empty()) {
-      for (const char* other : {"--id", "--spec", "--start", "--goal", "--secure"})
-        if (app.count(other))
-          throw CLI::ValidationError("--ids", std::string("hosts the scenario's own agents; ") + other +
-                                                  " is for one agent per process");
-      if (scenario_path.empty()) throw CLI::ValidationError("--ids", "needs --scenario, which lists the agents");
-      for (int k : parseIds(ids_text)) {
-        const swirl::AgentParams* a = listed(k);
-        if (!a)
-          throw CLI::ValidationError("--ids", "agent " + std::to_string(k) + " is not in the scenario " + scenario_path);
-        agents.push_back(*a);
-      }
-    } else {
-      swirl::AgentParams p;
-      bool found = false;
-      if (const swirl::AgentParams* a = listed(id); a && !scenario_path.empty()) {
-        p = *a;
-        found = true;
-      }
-      if (!spec.empty()) {
-        p = swirl::parseAgentSpec(scenario, spec, "--spec");
-        if (id >= 0 && id != p.id) throw CLI::ValidationError("--id", "differs from the id in --spec");
-        id = p.id;
-        found = true;
-      }
-      if (id < 0) throw CLI::ValidationError("--id", "is required");
-      if (!found && (start.empty() || goal.empty()))
-        throw CLI::ValidationError("--start/--goal", "agent " + std::to_string(id) +
-                                                         " is not in the scenario: give --start and --goal");
-      if (!found) p = swirl::agentFromDefaults(scenario, id, Vec3::Zero(), Vec3::Zero());
-      if (!start.empty()) p.start = parseVector("--start", start, dimension);
-      if (!goal.empty()) p.goal = parseVector("--goal", goal, dimension);
-      agents.push_back(p);
-    }
-    Vec3 constant = Vec3::Zero();
-    if (!velocity.empty()) {
-      constant = parseVector("--velocity", velocity, dimension);
-      if (constant.norm() == 0.0) throw CLI::ValidationError("--velocity", "must not be zero");
-    }
-    for (swirl::AgentParams& p : agents) {  // the overrides apply to every hosted agent
-      if (radius) p.radius = *radius;
-      if (delta) p.weight.delta = *delta;
-      if (!profile.empty())
-        p.weight.profile = profile == "linear"       ? swirl::WeightProfile::Linear
-                           : profile == "sinusoidal" ? swirl::WeightProfile::Sinusoidal
-                                                     : swirl::WeightProfile::Exponential;
-      if (kg) p.purpose.kg = *kg;
-      if (prf_max_speed) p.purpose.max_speed = *prf_max_speed;
-      if (!velocity.empty()) {
-        p.purpose.kind = swirl::PurposeKind::Constant;
-        p.purpose.velocity = constant;
-      }
-      if (kr) p.crf.kr = *kr;
-      if (kt) p.crf.kt = *kt;
-      if (max_speed) p.max_speed = *max_speed;
-      if (non_cooperative) p.cooperative = false;
-      if (no_circulation) p.circulation = false;
-      if (delta) p.sensing_range = *delta;  // the ring follows delta unless given
-      if (sensing_range) p.sensing_range = *sensing_range;
-      swirl::completeAgent(p, true, false);
-    }
+    if (!run.scenario_path.empty()) scenario = swirl::loadScenario(run.scenario_path);
+    else scenario.dimension = run.dimension;
+    flags.has_scenario = !run.scenario_path.empty();
+    for (const char* other : {"--id", "--spec", "--start", "--goal", "--secure"})
+      if (app.count(other)) flags.one_agent_flags.push_back(other);
+    agents = swirl::agentsFromFlags(flags, scenario);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kSuccess : kBadInput;
+  } catch (const swirl::FlagError& e) {
+    std::cerr << "error: " << e.flag() << ": " << e.what() << "\n";
+    return kBadInput;
   } catch (const swirl::ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;
@@ -528,30 +449,16 @@ int main(int argc, char** argv) {
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  const int first = agents.front().id;
-  swirl::wire::NodeOptions node;
-  node.domain = domain;
-  node.name = agents.size() == 1 ? "swirl_agent_" + std::to_string(first) : "swirl_agents_" + ids_text;
-  node.liveliness_lease = lease;
-  node.discovery_server = discovery_server;
-  if (!secure.empty()) {  // my identity, and my own partition for what I write (docs/security.md)
-    node.security_dir = secure;
-    node.identity = swirl::wire::agentIdentity(first);
-    node.publish_partition = swirl::wire::agentIdentity(first);
-  }
   try {
-    const Fault fault = fault_name == "hung"                       ? Fault::Hung
-                        : fault_name == "unmatched-command-writer" ? Fault::UnmatchedCommandWriter
-                                                                   : Fault::None;
-    AgentHost host(agents, scenario, node, quiet, fault);
+    AgentHost host(agents, scenario, nodeOptions(run, agents, flags.ids), run.quiet, faultNamed(run.fault));
     const int code = host.run();
     // Leave without tearing the participant down (see world/world_main.cpp): the world already knows, from our
     // leave or from the end of the run, and notices the rest through our lease.
     std::fflush(nullptr);
     std::_Exit(code);
   } catch (const std::exception& e) {
-    std::cerr << "swirl_agent " << (agents.size() == 1 ? std::to_string(first) : ids_text) << ": error: " << e.what()
-              << "\n";
+    std::cerr << "swirl_agent " << (agents.size() == 1 ? std::to_string(agents.front().id) : flags.ids)
+              << ": error: " << e.what() << "\n";
     return kFailure;
   }
 }

@@ -133,7 +133,7 @@ void worldStep(benchmark::State& state, const std::string& kind, Engine engine, 
         w->scenario, engine == kFcl ? static_cast<swirl::ProximityEngine*>(w->fcl.get())
                      : engine == kNaive ? static_cast<swirl::ProximityEngine*>(w->naive.get())
                                         : nullptr);
-    for (const auto& a : w->scenario.agents) w->world->addAgent(a, nullptr, false);
+    for (const auto& a : w->scenario.agents) w->world->addAgent(a, nullptr, swirl::Admissions::Batched);
     w->world->updateAdmissions();
     worlds.push_back(std::move(w));
   }

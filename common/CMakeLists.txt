@@ -13,11 +13,14 @@ add_library(swirl_core
   src/stillness.cpp
   src/campaign.cpp
   src/scenario.cpp
+  src/scenario_checks.cpp
+  src/agent_flags.cpp
   src/sensing.cpp
   src/world_model.cpp
   src/simulator.cpp
   src/harmonic.cpp
   src/multigrid.cpp
+  src/grid_laplacian.cpp
   src/planner.cpp
   src/validation.cpp
   src/generators.cpp

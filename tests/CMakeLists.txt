@@ -10,6 +10,7 @@ add_executable(swirl_unit_tests
   unit/test_stillness.cpp
   unit/test_sensing.cpp
   unit/test_scenario.cpp
+  unit/test_agent_flags.cpp
   unit/test_world_model.cpp
   unit/test_simulator.cpp
   unit/test_harmonic.cpp

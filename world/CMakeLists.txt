@@ -35,7 +35,8 @@ find_path(HTTPLIB_INCLUDE_DIR httplib.h REQUIRED)
 find_library(HTTPLIB_LIBRARY cpp-httplib REQUIRED)
 
 # swirl_world: the world process over Fast DDS.
-add_executable(swirl_world world_main.cpp world_node.cpp live_view.cpp)
+add_executable(swirl_world world_main.cpp world_node.cpp admission.cpp agent_links.cpp command_inbox.cpp liveness.cpp
+  observers.cpp resume.cpp live_view.cpp)
 target_include_directories(swirl_world PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${HTTPLIB_INCLUDE_DIR})
 target_link_libraries(swirl_world PRIVATE swirl_proximity swirl_wire swirl_run swirl_cli nlohmann_json::nlohmann_json
   ${HTTPLIB_LIBRARY} Threads::Threads swirl_warnings)

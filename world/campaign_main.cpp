@@ -88,25 +88,106 @@ void writeCsv(const std::string& path, const std::vector<swirl::SceneOutcome>& o
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"swirl_campaign: run many seeded scenes in-process and judge swirl's promises on them"};
+/// What the command line asks for.
+struct CampaignFlags {
   int scenes = 200, threads = 2, max_agents = 1000, first = 0;
   unsigned seed = 1;
   std::string out_dir;
   bool quiet = false;
   int export_index = -1;
-  app.add_option("--scenes,-k", scenes, "how many scenes")->check(CLI::Range(1, 10000000));
-  app.add_option("--seed,-s", seed, "the campaign's seed: the same seed gives the same scenes");
-  app.add_option("--first", first, "the index of the first scene (to run a campaign in parts)")
+};
+
+/// Writes scene `index` as DIR/scene-INDEX.yaml and prints the swirl_sim command that runs it with its faults.
+void exportScene(const CampaignFlags& f) {
+  const swirl::CampaignScene scene = swirl::drawScene(f.seed, f.export_index, f.max_agents);
+  const std::string path = f.out_dir + "/scene-" + std::to_string(f.export_index) + ".yaml";
+  std::ofstream file(path);
+  file << swirl::generateScenario(scene.generator);
+  if (!file.flush()) throw std::runtime_error(path + ": cannot be written");
+  std::string command = "swirl_sim " + path + " --out " + f.out_dir + "/run-" + std::to_string(f.export_index);
+  for (const auto& [kind, text] : scene.faults) command += " " + std::string(swirl::flagOf(kind)) + " " + text;
+  std::printf("%s\n", command.c_str());
+}
+
+/// Runs the scenes on f.threads workers, one scene each at a time; the outcomes are in scene order, whatever the
+/// threads. On a terminal, a progress bar.
+std::vector<swirl::SceneOutcome> runScenes(const CampaignFlags& f) {
+  std::vector<swirl::SceneOutcome> outcomes(static_cast<std::size_t>(f.scenes));
+  std::atomic<int> next{0}, done{0};
+  std::mutex shown;
+  const bool bar = !f.quiet && isatty(STDERR_FILENO);
+  const auto worker = [&] {
+    for (int k; (k = next++) < f.scenes;) {
+      const auto began = std::chrono::steady_clock::now();
+      swirl::SceneOutcome o = swirl::runScene(swirl::drawScene(f.seed, f.first + k, f.max_agents));
+      o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+      outcomes[static_cast<std::size_t>(k)] = std::move(o);
+      const int finished = ++done;
+      if (bar) {
+        const std::lock_guard<std::mutex> lock(shown);
+        const int width = 40, filled = finished * width / f.scenes;
+        std::fprintf(stderr, "\rswirl_campaign: [%s%s] %d/%d scenes", std::string(filled, '#').c_str(),
+                     std::string(width - filled, '.').c_str(), finished, f.scenes);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < f.threads; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  if (bar) std::fprintf(stderr, "\n");
+  return outcomes;
+}
+
+nlohmann::json summaryOf(const CampaignFlags& f, const Totals& totals, nlohmann::json rows) {
+  return {{"seed", f.seed},
+          {"first", f.first},
+          {"max_agents", f.max_agents},
+          {"scenes", totals.scenes},
+          {"scene_errors", totals.errors},
+          {"agent_overlap_pair_steps", totals.agent_overlaps},
+          {"obstacle_overlap_agent_steps", totals.obstacle_overlaps},
+          {"survivors", totals.survivors},
+          {"survivors_arrived", totals.arrived},
+          {"survivors_blocked", totals.blocked},
+          {"survivors_unfinished", totals.unfinished},
+          {"survivor_arrival_rate_where_a_way_exists", totals.arrivalRate()},
+          {"deadlock_verdicts", totals.verdicts},
+          {"false_deadlock_verdicts", totals.false_verdicts},
+          {"longest_stall_s", totals.longest_stall},
+          {"scene_seconds", totals.seconds},
+          {"rows", std::move(rows)}};
+}
+
+void printTotals(const CampaignFlags& f, const Totals& totals) {
+  std::printf("swirl_campaign: %d scenes (seed %u, N up to %d), %.0f scene-seconds\n", totals.scenes, f.seed,
+              f.max_agents, totals.seconds);
+  std::printf("  overlaps            %ld agent pair-steps, %ld obstacle agent-steps\n", totals.agent_overlaps,
+              totals.obstacle_overlaps);
+  std::printf("  survivors           %ld: %ld arrived, %ld blocked (no way exists), %ld unfinished\n",
+              totals.survivors, totals.arrived, totals.blocked, totals.unfinished);
+  std::printf("  arrival rate        %.2f %% of the survivors for whom a way exists\n", 100.0 * totals.arrivalRate());
+  std::printf("  deadlock verdicts   %ld, false %ld (freed when run on with a tenfold window)\n", totals.verdicts,
+              totals.false_verdicts);
+  std::printf("  longest stall       %.1f s before an arrival\n", totals.longest_stall);
+  if (totals.errors) std::printf("  scene errors        %d (see campaign.csv)\n", totals.errors);
+  std::printf("wrote %s/campaign.json and campaign.csv\n", f.out_dir.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swirl_campaign: run many seeded scenes in-process and judge swirl's promises on them"};
+  CampaignFlags f;
+  app.add_option("--scenes,-k", f.scenes, "how many scenes")->check(CLI::Range(1, 10000000));
+  app.add_option("--seed,-s", f.seed, "the campaign's seed: the same seed gives the same scenes");
+  app.add_option("--first", f.first, "the index of the first scene (to run a campaign in parts)")
       ->check(CLI::Range(0, 1000000000));
-  app.add_option("--max-agents", max_agents, "the largest N drawn (default 1,000)")->check(CLI::Range(4, 100000));
-  app.add_option("--threads,-j", threads, "worker threads, one scene each at a time (default 2)")
+  app.add_option("--max-agents", f.max_agents, "the largest N drawn (default 1,000)")->check(CLI::Range(4, 100000));
+  app.add_option("--threads,-j", f.threads, "worker threads, one scene each at a time (default 2)")
       ->check(CLI::Range(1, 256));
-  app.add_option("--out,-o", out_dir, "directory for campaign.json and campaign.csv")->required();
-  app.add_flag("--quiet,-q", quiet, "print nothing but errors");
-  app.add_option("--export", export_index,
+  app.add_option("--out,-o", f.out_dir, "directory for campaign.json and campaign.csv")->required();
+  app.add_flag("--quiet,-q", f.quiet, "print nothing but errors");
+  app.add_option("--export", f.export_index,
                  "write scene INDEX of the campaign as DIR/scene-INDEX.yaml, print the swirl_sim command that runs it "
                  "with its faults, and run nothing")
       ->check(CLI::Range(0, 1000000000));
@@ -114,84 +195,22 @@ int main(int argc, char** argv) {
 
   return swirl::cli::exitStatusOf([&] {
     std::error_code ec;
-    std::filesystem::create_directories(out_dir, ec);
-    if (ec) throw std::runtime_error(out_dir + ": cannot be created: " + ec.message());
-    if (export_index >= 0) {
-      const swirl::CampaignScene scene = swirl::drawScene(seed, export_index, max_agents);
-      const std::string path = out_dir + "/scene-" + std::to_string(export_index) + ".yaml";
-      std::ofstream file(path);
-      file << swirl::generateScenario(scene.generator);
-      if (!file.flush()) throw std::runtime_error(path + ": cannot be written");
-      std::string command = "swirl_sim " + path + " --out " + out_dir + "/run-" + std::to_string(export_index);
-      for (const auto& [kind, text] : scene.faults) command += " " + std::string(swirl::flagOf(kind)) + " " + text;
-      std::printf("%s\n", command.c_str());
+    std::filesystem::create_directories(f.out_dir, ec);
+    if (ec) throw std::runtime_error(f.out_dir + ": cannot be created: " + ec.message());
+    if (f.export_index >= 0) {
+      exportScene(f);
       return 0;
     }
-    std::vector<swirl::SceneOutcome> outcomes(static_cast<std::size_t>(scenes));
-    std::atomic<int> next{0}, done{0};
-    std::mutex shown;
-    const bool bar = !quiet && isatty(STDERR_FILENO);
-    const auto worker = [&] {
-      for (int k; (k = next++) < scenes;) {
-        const auto began = std::chrono::steady_clock::now();
-        swirl::SceneOutcome o = swirl::runScene(swirl::drawScene(seed, first + k, max_agents));
-        o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-        outcomes[static_cast<std::size_t>(k)] = std::move(o);
-        const int finished = ++done;
-        if (bar) {
-          const std::lock_guard<std::mutex> lock(shown);
-          const int width = 40, filled = finished * width / scenes;
-          std::fprintf(stderr, "\rswirl_campaign: [%s%s] %d/%d scenes", std::string(filled, '#').c_str(),
-                       std::string(width - filled, '.').c_str(), finished, scenes);
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-    if (bar) std::fprintf(stderr, "\n");
-
+    const std::vector<swirl::SceneOutcome> outcomes = runScenes(f);
     Totals totals;
     nlohmann::json rows = nlohmann::json::array();
     for (const swirl::SceneOutcome& o : outcomes) {
       totals.add(o);
       rows.push_back(rowOf(o));
     }
-    const nlohmann::json summary = {
-        {"seed", seed},
-        {"first", first},
-        {"max_agents", max_agents},
-        {"scenes", totals.scenes},
-        {"scene_errors", totals.errors},
-        {"agent_overlap_pair_steps", totals.agent_overlaps},
-        {"obstacle_overlap_agent_steps", totals.obstacle_overlaps},
-        {"survivors", totals.survivors},
-        {"survivors_arrived", totals.arrived},
-        {"survivors_blocked", totals.blocked},
-        {"survivors_unfinished", totals.unfinished},
-        {"survivor_arrival_rate_where_a_way_exists", totals.arrivalRate()},
-        {"deadlock_verdicts", totals.verdicts},
-        {"false_deadlock_verdicts", totals.false_verdicts},
-        {"longest_stall_s", totals.longest_stall},
-        {"scene_seconds", totals.seconds},
-        {"rows", rows}};
-    std::ofstream(out_dir + "/campaign.json") << summary.dump(1) << "\n";
-    writeCsv(out_dir + "/campaign.csv", outcomes);
-    if (!quiet) {
-      std::printf("swirl_campaign: %d scenes (seed %u, N up to %d), %.0f scene-seconds\n", totals.scenes, seed,
-                  max_agents, totals.seconds);
-      std::printf("  overlaps            %ld agent pair-steps, %ld obstacle agent-steps\n", totals.agent_overlaps,
-                  totals.obstacle_overlaps);
-      std::printf("  survivors           %ld: %ld arrived, %ld blocked (no way exists), %ld unfinished\n",
-                  totals.survivors, totals.arrived, totals.blocked, totals.unfinished);
-      std::printf("  arrival rate        %.2f %% of the survivors for whom a way exists\n",
-                  100.0 * totals.arrivalRate());
-      std::printf("  deadlock verdicts   %ld, false %ld (freed when run on with a tenfold window)\n",
-                  totals.verdicts, totals.false_verdicts);
-      std::printf("  longest stall       %.1f s before an arrival\n", totals.longest_stall);
-      if (totals.errors) std::printf("  scene errors        %d (see campaign.csv)\n", totals.errors);
-      std::printf("wrote %s/campaign.json and campaign.csv\n", out_dir.c_str());
-    }
+    std::ofstream(f.out_dir + "/campaign.json") << summaryOf(f, totals, std::move(rows)).dump(1) << "\n";
+    writeCsv(f.out_dir + "/campaign.csv", outcomes);
+    if (!f.quiet) printTotals(f, totals);
     return totals.held() ? 0 : 3;
   });
 }

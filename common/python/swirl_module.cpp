@@ -234,7 +234,7 @@ PYBIND11_MODULE(swirl, m) {
         return py::array_t<double>(r.max_curvatures.size(), r.max_curvatures.data()); })
       .def_property_readonly("events", [](const RunResult& r) {
         py::list out;
-        for (const Event& e : r.events) out.append(py::make_tuple(e.time, e.id, e.kind, e.detail));
+        for (const Event& e : r.events) out.append(py::make_tuple(e.time, e.id, toString(e.kind), e.detail));
         return out;
       }, "(time, id, kind, detail) tuples")
       .def_readonly("min_separation", &RunResult::min_separation, "min over pairs and steps of the surface gap [m]")

@@ -28,8 +28,8 @@ class StallWatch : public StepObserver {
   }
   void onEvents(const std::vector<Event>& events) override {
     for (const Event& e : events) {
-      if (e.kind == "deadlock") reason_[e.id] = e.detail;
-      if (e.kind == "unstall" && e.detail.find("did not hold") != std::string::npos) disproved_.insert(e.id);
+      if (e.kind == EventKind::Deadlock) reason_[e.id] = e.detail;
+      if (e.kind == EventKind::Unstall && e.detail.find("did not hold") != std::string::npos) disproved_.insert(e.id);
     }
   }
   bool disproved(int id) const { return disproved_.count(id) > 0; }

@@ -1,9 +1,10 @@
 #include "swirl/harmonic.hpp"
 
+#include "grid_laplacian.hpp"
 #include "huge_pages.hpp"
 #include "multigrid.hpp"
+#include "slice_dissection.hpp"
 
-#include <suitesparse/amd.h>
 extern "C" {
 #include <suitesparse/ldl.h>  // a C header without extern "C" of its own
 }
@@ -15,6 +16,7 @@ extern "C" {
 
 namespace swirl {
 
+using detail::forEachFace;
 using detail::HugePageVector;
 
 namespace {
@@ -28,33 +30,31 @@ constexpr std::int64_t kDenseFactor = 25;
 constexpr int kMaxPeels = 64;
 constexpr int kPeelsWorthIt = 4;
 
-/// visit(m) for the 2 * dim faces of cell k, in ascending order (-z, -y, -x, +x, +y, +z): m is the cell across the
-/// face, or -1 where the face is on the grid's outer boundary.
-template <class Visit>
-void forEachFace(const GridSpec& g, std::int64_t k, Visit&& visit) {
-  const int dim = g.dimension();
-  const std::int64_t step[3] = {1, g.nx, static_cast<std::int64_t>(g.nx) * g.ny};
-  const int size[3] = {g.nx, g.ny, g.nz};
-  const int at[3] = {static_cast<int>(k % g.nx), static_cast<int>((k / g.nx) % g.ny), static_cast<int>(k / step[2])};
-  for (int a = dim - 1; a >= 0; --a) visit(at[a] > 0 ? k - step[a] : std::int64_t{-1});
-  for (int a = 0; a < dim; ++a) visit(at[a] + 1 < size[a] ? k + step[a] : std::int64_t{-1});
+/// The gradient of the trilinear interpolant of the 2 x 2 x 2 corner values at the local coordinates t in [0, 1]^3:
+/// along each axis, the differences of the four corner pairs that differ along it, weighted by the other two
+/// coordinates.
+Vec3 trilinearGradient(const double (&corner)[2][2][2], const double (&t)[3]) {
+  Vec3 g = Vec3::Zero();
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        int lo[3], hi[3];
+        const int other[2] = {i, j};
+        double w = 1.0;
+        for (int b = 0, o = 0; b < 3; ++b) {
+          if (b == a) {
+            lo[b] = 0;
+            hi[b] = 1;
+          } else {
+            w *= other[o] ? t[b] : 1.0 - t[b];
+            lo[b] = hi[b] = other[o++];
+          }
+        }
+        g[a] += w * (corner[hi[0]][hi[1]][hi[2]] - corner[lo[0]][lo[1]][lo[2]]);
+      }
+  return g;
 }
 
-/// number[c] = 0 for the free cells a path of free cells joins to the goal (the goal excepted), else -1.
-void markJoinedToTheGoal(const GridSpec& g, const std::vector<std::uint8_t>& obstacle, std::int64_t goal,
-                         HugePageVector<int>& number) {
-  number.assign(static_cast<std::size_t>(g.cells()), -1);
-  HugePageVector<std::int64_t> queue{goal};
-  number[goal] = 0;
-  for (std::size_t head = 0; head < queue.size(); ++head)
-    forEachFace(g, queue[head], [&](std::int64_t m) {
-      if (m >= 0 && !obstacle[m] && number[m] < 0) {
-        number[m] = 0;
-        queue.push_back(m);
-      }
-    });
-  number[goal] = -1;
-}
 }  // namespace
 
 
@@ -70,157 +70,6 @@ GridSpec GridSpec::over(const Vec3& min, const Vec3& max, double cell, int dimen
   return g;
 }
 
-/// The free cells' elimination order: nested dissection by grid slices. A box of unknowns is split by the row,
-/// column or (in 3-D) plane with the fewest unknowns among those that leave at least a fifth on each side, so a
-/// wall with a door is a separator of a few cells; the two halves come first and the slice last. With the 5-point
-/// (7-point) stencil a whole slice separates its two sides. Small boxes are ordered by AMD. A table of prefix counts
-/// gives any box's unknowns in O(1), so choosing a split costs the box's extent, not its volume, and a leaf that is a
-/// full box (open space) reuses the order of an earlier full box of the same size (AMD is deterministic).
-class SliceDissection {
- public:
-  SliceDissection(const HugePageVector<int>& number, int nx, int ny, int nz) : number_(number), size_{nx, ny, nz} {
-    // prefix_(x, y, z): the unknowns in [0, x) x [0, y) x [0, z).
-    const std::int64_t px = nx + 1, py = ny + 1;
-    prefix_.assign(static_cast<std::size_t>(px * py * (nz + 1)), 0);
-    for (int z = 0; z < nz; ++z)
-      for (int y = 0; y < ny; ++y) {
-        int row = 0;
-        for (int x = 0; x < nx; ++x) {
-          row += number_[index(x, y, z)] >= 0;
-          const std::int64_t at = ((z + 1) * py + (y + 1)) * px + (x + 1);
-          prefix_[at] = row + prefix_[at - px] + prefix_[at - px * py] - prefix_[at - px - px * py];
-        }
-      }
-  }
-
-  /// The cells of the unknowns (number >= 0), in elimination order.
-  HugePageVector<std::int64_t> order() {
-    order_.clear();
-    order_.reserve(number_.size());
-    split({0, 0, 0}, {size_[0], size_[1], size_[2]});
-    return std::move(order_);
-  }
-
- private:
-  using Box = std::array<int, 3>;
-  /// Boxes with at most this many unknowns (about a room of the bench's rooms map) are ordered by AMD: on small
-  /// pieces minimum degree finds less fill than dissection (512^2 rooms: 3.0 against 4.1 million nonzeros in L).
-  static constexpr int kLeaf = 1000;
-
-  std::int64_t index(int x, int y, int z) const { return (static_cast<std::int64_t>(z) * size_[1] + y) * size_[0] + x; }
-
-  /// The unknowns in [lo, hi).
-  int count(const Box& lo, const Box& hi) const {
-    const std::int64_t px = size_[0] + 1, py = size_[1] + 1;
-    const auto p = [&](int x, int y, int z) { return prefix_[(static_cast<std::int64_t>(z) * py + y) * px + x]; };
-    return p(hi[0], hi[1], hi[2]) - p(lo[0], hi[1], hi[2]) - p(hi[0], lo[1], hi[2]) - p(hi[0], hi[1], lo[2]) +
-           p(lo[0], lo[1], hi[2]) + p(lo[0], hi[1], lo[2]) + p(hi[0], lo[1], lo[2]) - p(lo[0], lo[1], lo[2]);
-  }
-
-  template <class Visit>
-  void forEach(const Box& lo, const Box& hi, Visit&& visit) const {
-    for (int z = lo[2]; z < hi[2]; ++z)
-      for (int y = lo[1]; y < hi[1]; ++y)
-        for (int x = lo[0]; x < hi[0]; ++x)
-          if (number_[index(x, y, z)] >= 0) visit(x, y, z);
-  }
-
-  void split(const Box& lo, const Box& hi) {
-    const int total = count(lo, hi);
-    if (total == 0) return;
-    if (total > kLeaf) {
-      int best_axis = -1, best_slice = 0, best_cost = 0, best_off = 0;
-      for (int a = 0; a < 3; ++a) {
-        const int extent = hi[a] - lo[a];
-        Box slice_lo = lo, slice_hi = hi;
-        int before = 0;
-        for (int s = 0; s < extent; ++s) {
-          slice_lo[a] = lo[a] + s;
-          slice_hi[a] = lo[a] + s + 1;
-          const int here = count(slice_lo, slice_hi), after = total - before - here;
-          // Balanced: at least a fifth of the unknowns on each side; then the fewest in the slice, then the middle.
-          if (5 * before >= total && 5 * after >= total) {
-            const int off = std::abs(2 * s - extent);
-            if (best_axis < 0 || here < best_cost || (here == best_cost && off < best_off)) {
-              best_axis = a;
-              best_slice = lo[a] + s;
-              best_cost = here;
-              best_off = off;
-            }
-          }
-          before += here;
-        }
-      }
-      if (best_axis >= 0) {
-        Box left_hi = hi, right_lo = lo, slice_lo = lo, slice_hi = hi;
-        left_hi[best_axis] = best_slice;
-        right_lo[best_axis] = best_slice + 1;
-        slice_lo[best_axis] = best_slice;
-        slice_hi[best_axis] = best_slice + 1;
-        split(lo, left_hi);
-        split(right_lo, hi);
-        forEach(slice_lo, slice_hi, [&](int x, int y, int z) { order_.push_back(index(x, y, z)); });
-        return;
-      }
-    }
-    leaf(lo, hi, total);
-  }
-
-  /// A small box of `unknowns` unknowns: AMD on its cells' graph.
-  void leaf(const Box& lo, const Box& hi, int unknowns) {
-    cells_.clear();
-    forEach(lo, hi, [&](int x, int y, int z) { cells_.push_back(index(x, y, z)); });  // ascending
-    const Box extent = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
-    const bool full = unknowns == extent[0] * extent[1] * extent[2];
-    if (full) {
-      for (const auto& [size, permutation] : full_boxes_)
-        if (size == extent) {
-          for (const int i : permutation) order_.push_back(cells_[i]);
-          return;
-        }
-    }
-    if (local_.empty()) local_.assign(number_.size(), -1);
-    for (int i = 0; i < unknowns; ++i) local_[cells_[i]] = i;
-    start_.assign(static_cast<std::size_t>(unknowns) + 1, 0);
-    row_.clear();
-    const std::int64_t step[3] = {1, size_[0], static_cast<std::int64_t>(size_[0]) * size_[1]};
-    for (int i = 0; i < unknowns; ++i) {
-      const std::int64_t c = cells_[i];
-      const int at[3] = {static_cast<int>(c % size_[0]), static_cast<int>((c / size_[0]) % size_[1]),
-                         static_cast<int>(c / step[2])};
-      for (int a = 2; a >= 0; --a)  // ascending neighbours: -z, -y, -x, then +x, +y, +z
-        if (at[a] > lo[a]) {
-          const int j = local_[c - step[a]];
-          if (j >= 0) row_.push_back(j);
-        }
-      for (int a = 0; a < 3; ++a)
-        if (at[a] + 1 < hi[a]) {
-          const int j = local_[c + step[a]];
-          if (j >= 0) row_.push_back(j);
-        }
-      start_[i + 1] = static_cast<int>(row_.size());
-    }
-    for (const std::int64_t c : cells_) local_[c] = -1;
-    permutation_.resize(static_cast<std::size_t>(unknowns));
-    if (unknowns > 2 &&
-        amd_order(unknowns, start_.data(), row_.data(), permutation_.data(), nullptr, nullptr) >= AMD_OK) {
-      for (const int i : permutation_) order_.push_back(cells_[i]);
-      if (full) full_boxes_.emplace_back(extent, permutation_);
-    } else {
-      for (const std::int64_t c : cells_) order_.push_back(c);
-    }
-  }
-
-  const HugePageVector<int>& number_;
-  const std::array<int, 3> size_;
-  HugePageVector<int> prefix_;
-  HugePageVector<std::int64_t> order_;
-  std::vector<std::int64_t> cells_;
-  std::vector<int> start_, row_, permutation_;
-  std::vector<int> local_;  ///< a leaf's own number of each of its cells, else -1
-  std::vector<std::pair<Box, std::vector<int>>> full_boxes_;  ///< the AMD order of each full box size seen
-};
-
 /// The sparse LDL' factorization of the free cells' M-matrix (SuiteSparse's LDL for the symbolic analysis, the full
 /// factorization and the solves), with a partial refactorization after a discovery: a column of L changes only if
 /// its column of the matrix changed or one below it in the elimination tree did, so only the changed columns and
@@ -234,15 +83,15 @@ struct HarmonicField::Solver {
   int unknowns = 0;
   bool analysed = false;
 
-  // The matrix's upper triangle (LDL's input), in compressed columns with ascending rows. The partial
-  // refactorization reads the lower triangle's columns from the grid (`lowerColumn` in solve()), so it is not stored.
-  HugePageVector<int> upper_start, upper_row;
-  HugePageVector<double> upper_value;
+  // The matrix, its rows with ascending columns (grid_laplacian.hpp). It is symmetric, so a row is also a column:
+  // LDL reads the entries on and above the diagonal, the partial refactorization those on and below.
+  detail::RowMatrix a;
   // L (unit diagonal, strictly lower, compressed columns with ascending rows), D and the elimination tree.
   HugePageVector<int> l_start, l_row, parent, column_count, flag, pattern, visited;
   HugePageVector<double> l_value, d, work;
   HugePageVector<std::uint8_t> mark;  ///< scratch marks on columns, all clear between calls
   int epoch = 0;
+  bool factorized = false;  ///< L and D are those of the matrix now, up to the columns a discovery changed
   // The solution in elimination order. After a solve it holds y = L^-1 b; x = L^-T D^-1 y is computed lazily, an
   // entry when first read (valueOf), since x's entry j needs only the entries on j's elimination-tree path up.
   HugePageVector<double> solution;
@@ -255,12 +104,9 @@ struct HarmonicField::Solver {
   void factorize();
   /// The columns on the elimination-tree paths from `from` to the root, ascending.
   std::vector<int> pathsUp(const std::vector<int>& from);
-  /// Recomputes the changed columns of L and their ancestors (the only columns a change reaches). lower_column(j,
-  /// emit) calls emit(row, value) for each entry of the matrix's column j on and below the diagonal.
-  template <class LowerColumn>
-  void refactorize(const std::vector<int>& changed, LowerColumn&& lower_column);
-  template <class LowerColumn>
-  void recomputeColumn(int j, LowerColumn& lower_column);
+  /// Recomputes the changed columns of L and their ancestors (the only columns a change reaches).
+  void refactorize(const std::vector<int>& changed);
+  void recomputeColumn(int j);
   /// Starts the solve of A x = b, whose right-hand side has ones at `support` (the goal's neighbours): the forward
   /// solve only. valueOf completes it an entry at a time.
   void solve(const std::vector<int>& support);
@@ -276,9 +122,10 @@ void HarmonicField::Solver::analyse() {
   parent.assign(n, -1);
   column_count.assign(n, 0);
   flag.assign(n, 0);
-  ldl_symbolic(n, upper_start.data(), upper_row.data(), l_start.data(), parent.data(), column_count.data(), flag.data(),
+  ldl_symbolic(n, a.start.data(), a.column.data(), l_start.data(), parent.data(), column_count.data(), flag.data(),
                nullptr, nullptr);
   analysed = true;
+  factorized = false;
 }
 
 void HarmonicField::Solver::factorize() {
@@ -292,10 +139,11 @@ void HarmonicField::Solver::factorize() {
   visited.assign(n, 0);
   mark.assign(n, 0);
   epoch = 0;
-  if (ldl_numeric(n, upper_start.data(), upper_row.data(), upper_value.data(), l_start.data(), parent.data(),
+  if (ldl_numeric(n, a.start.data(), a.column.data(), a.value.data(), l_start.data(), parent.data(),
                   column_count.data(), l_row.data(), l_value.data(), d.data(), work.data(), pattern.data(), flag.data(),
                   nullptr, nullptr) != n)
     throw std::runtime_error("harmonic field: factorization failed (a zero pivot)");
+  factorized = true;
 }
 
 std::vector<int> HarmonicField::Solver::pathsUp(const std::vector<int>& from) {
@@ -310,26 +158,25 @@ std::vector<int> HarmonicField::Solver::pathsUp(const std::vector<int>& from) {
   return columns;
 }
 
-template <class LowerColumn>
-void HarmonicField::Solver::refactorize(const std::vector<int>& changed, LowerColumn&& lower_column) {
-  for (const int j : pathsUp(changed)) recomputeColumn(j, lower_column);
+void HarmonicField::Solver::refactorize(const std::vector<int>& changed) {
+  for (const int j : pathsUp(changed)) recomputeColumn(j);
 }
 
-template <class LowerColumn>
-void HarmonicField::Solver::recomputeColumn(int j, LowerColumn& lower_column) {
-  // The columns k < j with L(j, k) != 0: the elimination-tree paths up from the upper column j's rows.
+void HarmonicField::Solver::recomputeColumn(int j) {
+  // The columns k < j with L(j, k) != 0: the elimination-tree paths up from the rows above the diagonal in column j.
   if (++epoch == 0) {
     std::fill(visited.begin(), visited.end(), 0);
     epoch = 1;
   }
   visited[j] = epoch;
   int count = 0;
-  for (int q = upper_start[j]; q < upper_start[j + 1]; ++q)
-    for (int i = upper_row[q]; visited[i] != epoch; i = parent[i]) {
+  for (int q = a.start[j]; q < a.start[j + 1] && a.column[q] < j; ++q)
+    for (int i = a.column[q]; visited[i] != epoch; i = parent[i]) {
       visited[i] = epoch;
       pattern[count++] = i;
     }
-  lower_column(j, [&](int row, double value) { work[row] = value; });
+  for (int q = a.start[j]; q < a.start[j + 1]; ++q)  // the matrix's column j on and below the diagonal
+    if (a.column[q] >= j) work[a.column[q]] = a.value[q];
   for (int c = 0; c < count; ++c) {
     const int k = pattern[c];
     const int* const begin = l_row.data() + l_start[k];
@@ -439,10 +286,10 @@ int HarmonicField::markObstacles(const std::vector<Obstacle>& obstacles, double 
 
 bool HarmonicField::computeMultigridField() {
   const std::int64_t n = grid_.cells();
-  const int dim = grid_.dimension();
+  const detail::GridMap map{grid_, obstacle_, goal_cell_, condition_};
   // The unknowns: the free cells joined to the goal, the goal excepted, in ascending cell order.
   HugePageVector<int> number;
-  markJoinedToTheGoal(grid_, obstacle_, goal_cell_, number);
+  markJoinedToTheGoal(map, number);
   detail::GridProblem problem;
   problem.size = {grid_.nx, grid_.ny, grid_.nz};
   for (std::int64_t k = 0; k < n; ++k)
@@ -451,42 +298,8 @@ bool HarmonicField::computeMultigridField() {
       problem.cell.push_back(k);
     }
   const int unknowns = static_cast<int>(problem.cell.size());
-  HugePageVector<double> b(unknowns, 0.0);
-  detail::RowMatrix& a = problem.a;
-  a.column.reserve(static_cast<std::size_t>(unknowns) * (2 * dim + 1));
-  a.value.reserve(a.column.capacity());
-  for (int i = 0; i < unknowns; ++i) {
-    const std::int64_t k = problem.cell[i];
-    double diagonal = 2.0 * dim;
-    bool placed = false;
-    const auto place = [&] {
-      a.column.push_back(i);
-      a.value.push_back(0.0);  // set below
-      placed = true;
-    };
-    std::size_t at_diagonal = 0;
-    forEachFace(grid_, k, [&](std::int64_t m) {
-      if (m < 0) return;  // the outer boundary: u = 0 (Dirichlet always)
-      if (!placed && m > k) {
-        at_diagonal = a.column.size();
-        place();
-      }
-      if (number[m] >= 0) {
-        a.column.push_back(number[m]);
-        a.value.push_back(-1.0);
-      } else if (m == goal_cell_) {
-        b[i] += 1.0;  // u = 1 at the goal, moved to the right-hand side
-      } else if (condition_ == ObstacleCondition::Neumann) {
-        diagonal -= 1.0;  // a face on a known obstacle reflects
-      }
-    });
-    if (!placed) {
-      at_diagonal = a.column.size();
-      place();
-    }
-    a.value[at_diagonal] = diagonal;
-    a.start.push_back(static_cast<int>(a.column.size()));
-  }
+  HugePageVector<double> b;
+  detail::assembleLaplacian(map, number, problem.cell, problem.a, &b);
   HugePageVector<double> x;
   detail::PeelingStats stats;
   const bool finished = detail::solveByPeeling(problem, b, x, kMaxPeels, &stats);
@@ -512,35 +325,46 @@ bool HarmonicField::trySolveByMultigrid() {
   const bool ok = computeMultigridField();
   solver_ = std::make_unique<Solver>();
   discovered_.clear();
-  if (choice_ == HarmonicSolver::Automatic && (!ok || last_peels_ > kPeelsWorthIt)) automatic_multigrid_ = false;
+  if (choice_ == HarmonicSolver::Automatic && (!ok || last_peels_ > kPeelsWorthIt)) plan_ = Plan::Direct;
   if (!ok) return false;
   last_solver_ = HarmonicSolver::Multigrid;
-  lazy_ = false;
+  store_ = FieldStore::Grid;
   ++solves_;
   return true;
 }
 
 void HarmonicField::solve() {
-  // Automatic (docs/performance.md): in 3-D the direct factor's work grows as N^2, so large 3-D maps go to
-  // multigrid; in 2-D the choice waits for the direct solver's analysis (below).
-  if (choice_ == HarmonicSolver::Automatic && !decided_ && grid_.dimension() == 3 &&
-      grid_.cells() - obstacle_count_ >= kMultigrid3dFrom) {
-    decided_ = true;
-    automatic_multigrid_ = true;
-  }
-  if ((choice_ == HarmonicSolver::Multigrid || (choice_ == HarmonicSolver::Automatic && automatic_multigrid_)) &&
-      trySolveByMultigrid())
-    return;
-  last_solver_ = HarmonicSolver::Direct;
-  lazy_ = false;  // until the solve below finishes; reads see u_ (zeros, or a multigrid field) meanwhile
-  const int dim = grid_.dimension();
+  if (choice_ == HarmonicSolver::Automatic && plan_ == Plan::Undecided) plan_ = decidePlan();
+  const bool multigrid = choice_ == HarmonicSolver::Multigrid ||
+                         (choice_ == HarmonicSolver::Automatic && plan_ == Plan::Multigrid);
+  if (multigrid && trySolveByMultigrid()) return;
+  solveDirect();  // chosen, or the multigrid field had a trap
+}
 
-  // The unknowns are the free cells a path joined to the goal at the last analysis, numbered in elimination order.
-  // A discovery pins the unknowns it turns into obstacles: each stays in the pattern as a decoupled row (u = 0) with
-  // explicit zeros, so only the changed part of the factor is recomputed. A region a discovery cuts off keeps its
-  // unknowns; with no source left, its u solves to exactly 0 (every term joining it to the goal is an exact zero).
-  // Once a tenth of the unknowns are pinned, a fresh analysis drops the pinned and the cut-off cells.
+/// Automatic (docs/performance.md): multigrid where the direct factor would be dense. In 3-D its work grows as N^2,
+/// so large 3-D maps go to multigrid at once. Otherwise the direct solver's analysis tells: open space (512^2 with
+/// no walls: 39 nonzeros of L per unknown, against 12 for rooms and 18 for a maze) on a large map. Undecided while
+/// no cell is joined to the goal.
+HarmonicField::Plan HarmonicField::decidePlan() {
+  if (grid_.dimension() == 3 && grid_.cells() - obstacle_count_ >= kMultigrid3dFrom) return Plan::Multigrid;
+  updateDirectMatrix();
   Solver& s = *solver_;
+  if (s.unknowns == 0) return Plan::Undecided;
+  if (!s.analysed) s.analyse();
+  const bool dense = s.unknowns >= kMultigrid2dFrom &&
+                     s.l_start[s.unknowns] > kDenseFactor * static_cast<std::int64_t>(s.unknowns);
+  return dense ? Plan::Multigrid : Plan::Direct;
+}
+
+/// The direct solver's matrix for the map now. The unknowns are the free cells a path joined to the goal at the
+/// last numbering, in elimination order. A discovery pins the unknowns it turns into obstacles: each stays in the
+/// pattern as a decoupled row (u = 0) with explicit zeros, so only the changed part of the factor is recomputed. A
+/// region a discovery cuts off keeps its unknowns; with no source left, its u solves to exactly 0 (every term
+/// joining it to the goal is an exact zero). Once a tenth of the unknowns are pinned, a fresh numbering drops the
+/// pinned and the cut-off cells. Returns the unknowns whose rows changed since the last factorization.
+std::vector<int> HarmonicField::updateDirectMatrix() {
+  Solver& s = *solver_;
+  const detail::GridMap map{grid_, obstacle_, goal_cell_, condition_};
   std::vector<int> newly_pinned;
   if (s.analysed)
     for (const std::int64_t k : discovered_) {
@@ -553,100 +377,50 @@ void HarmonicField::solve() {
   discovered_.clear();
   s.pinned_count += static_cast<int>(newly_pinned.size());
   if (!s.analysed || static_cast<std::int64_t>(s.pinned_count) * 10 > s.unknowns) {
-    // The free cells joined to the goal are the unknowns, the goal excepted.
-    markJoinedToTheGoal(grid_, obstacle_, goal_cell_, s.number);
-    s.cell_of = SliceDissection(s.number, grid_.nx, grid_.ny, grid_.nz).order();
+    markJoinedToTheGoal(map, s.number);
+    s.cell_of = detail::SliceDissection(s.number, grid_.nx, grid_.ny, grid_.nz).order();
     s.unknowns = static_cast<int>(s.cell_of.size());
     for (int i = 0; i < s.unknowns; ++i) s.number[s.cell_of[i]] = i;
     s.pinned.assign(static_cast<std::size_t>(s.unknowns), 0);
     s.pinned_count = 0;
-    newly_pinned.clear();
-    // The pattern: the upper triangle, column by column, with ascending rows.
-    s.upper_start.assign(static_cast<std::size_t>(s.unknowns) + 1, 0);
-    s.upper_row.clear();
-    s.upper_row.reserve(static_cast<std::size_t>(s.unknowns) * (dim + 1));  // at most this
-    for (int i = 0; i < s.unknowns; ++i) {
-      std::array<int, 6> coupled;
-      int couplings = 0;
-      forEachFace(grid_, s.cell_of[i], [&](std::int64_t m) {
-        if (m >= 0 && s.number[m] >= 0) coupled[couplings++] = s.number[m];
-      });
-      for (int c = 1; c < couplings; ++c)  // ascending (insertion sort of at most six)
-        for (int e = c; e > 0 && coupled[e - 1] > coupled[e]; --e) std::swap(coupled[e - 1], coupled[e]);
-      for (int c = 0; c < couplings && coupled[c] < i; ++c) s.upper_row.push_back(coupled[c]);
-      s.upper_row.push_back(i);
-      s.upper_start[i + 1] = static_cast<int>(s.upper_row.size());
-    }
-    s.upper_value.assign(s.upper_row.size(), 0.0);
+    detail::assembleLaplacian(map, s.number, s.cell_of, s.a, nullptr);
     s.analysed = false;
+    return {};
   }
-
-  // The values. A free cell's diagonal counts its 2 * dim faces, less (with Neumann obstacles) the faces on known
-  // obstacles; a coupling of two free unknowns is -1. A cell pinned since the analysis (u = 0) is a decoupled row:
-  // diagonal 1, couplings explicit zeros. Outside the grid is the outer boundary, V = 1 (u = 0): Dirichlet always.
-  const int unknowns = s.unknowns;
-  const auto diagonalOf = [&](int i) {
-    if (s.pinned[i]) return 1.0;
-    double diagonal = 2.0 * dim;
-    if (condition_ == ObstacleCondition::Neumann)
-      forEachFace(grid_, s.cell_of[i], [&](std::int64_t m) { diagonal -= m >= 0 && obstacle_[m] ? 1.0 : 0.0; });
-    return diagonal;
-  };
-  const auto coupling = [&](int i, int j) { return s.pinned[i] || s.pinned[j] ? 0.0 : -1.0; };
-  // After a discovery only the columns of the newly pinned cells and of their neighbours change (the couplings, and
-  // the diagonals with Neumann obstacles). The partial refactorization reads its columns of the lower triangle
-  // from the grid; the stored upper triangle is LDL's input to a full factorization, which follows an analysis.
+  // Only the rows of the newly pinned cells and of their neighbours change (the couplings, and the diagonals with
+  // Neumann obstacles).
   std::vector<int> changed;
-  if (s.analysed) {
-    for (const int i : newly_pinned) {
-      changed.push_back(i);
-      forEachFace(grid_, s.cell_of[i], [&](std::int64_t m) {
-        if (m >= 0 && s.number[m] >= 0) changed.push_back(s.number[m]);
-      });
-    }
-  } else {
-    for (int i = 0; i < unknowns; ++i)
-      for (int q = s.upper_start[i]; q < s.upper_start[i + 1]; ++q)
-        s.upper_value[q] = s.upper_row[q] == i ? diagonalOf(i) : coupling(s.upper_row[q], i);
-  }
-  const auto lowerColumn = [&](int j, auto&& emit) {  // the diagonal, then the couplings below it
-    emit(j, diagonalOf(j));
-    forEachFace(grid_, s.cell_of[j], [&](std::int64_t m) {
-      const int row = m >= 0 ? s.number[m] : -1;
-      if (row > j) emit(row, coupling(row, j));
+  for (const int i : newly_pinned) {
+    changed.push_back(i);
+    forEachFace(grid_, s.cell_of[i], [&](std::int64_t m) {
+      if (m >= 0 && s.number[m] >= 0) changed.push_back(s.number[m]);
     });
-  };
-  std::vector<int> support;  // u = 1 at the goal, moved to the right-hand side
-  forEachFace(grid_, goal_cell_, [&](std::int64_t m) {
-    if (m >= 0 && s.number[m] >= 0 && !s.pinned[s.number[m]]) support.push_back(s.number[m]);
-  });
+  }
+  for (const int i : changed) detail::refreshRow(map, s.cell_of, s.pinned, i, s.a);
+  return changed;
+}
 
-  if (unknowns > 0) {
-    if (!s.analysed) {
-      s.analyse();
-      // Automatic, 2-D: multigrid where the factor would be dense, as in open space (512^2 with no walls: 39
-      // nonzeros of L per unknown, against 12 for rooms and 18 for a maze), if the map is large.
-      if (choice_ == HarmonicSolver::Automatic && !decided_) {
-        decided_ = true;
-        if (unknowns >= kMultigrid2dFrom && s.l_start[unknowns] > kDenseFactor * static_cast<std::int64_t>(unknowns)) {
-          automatic_multigrid_ = true;
-          if (!trySolveByMultigrid()) solve();  // failed: now the direct solve, analysed afresh
-          return;                           // either way `s` is gone
-
-        }
-      }
-      s.factorize();
-    } else {
-      s.refactorize(changed, lowerColumn);
-    }
+void HarmonicField::solveDirect() {
+  last_solver_ = HarmonicSolver::Direct;
+  store_ = FieldStore::Grid;  // until the solve below finishes; reads see u_ (zeros, or a multigrid field) meanwhile
+  const std::vector<int> changed = updateDirectMatrix();
+  Solver& s = *solver_;
+  if (s.unknowns > 0) {
+    if (!s.analysed) s.analyse();
+    if (!s.factorized) s.factorize();
+    else s.refactorize(changed);
+    std::vector<int> support;  // u = 1 at the goal, moved to the right-hand side
+    forEachFace(grid_, goal_cell_, [&](std::int64_t m) {
+      if (m >= 0 && s.number[m] >= 0 && !s.pinned[s.number[m]]) support.push_back(s.number[m]);
+    });
     s.solve(support);
   }
-  lazy_ = true;
+  store_ = FieldStore::DirectSolution;
   ++solves_;
 }
 
 double HarmonicField::valueAt(std::int64_t k) const {
-  if (!lazy_) return u_[k];
+  if (store_ == FieldStore::Grid) return u_[k];
   if (k == goal_cell_) return 1.0;
   Solver& s = *solver_;
   const int i = s.number.empty() ? -1 : s.number[k];
@@ -694,33 +468,18 @@ Vec3 HarmonicField::direction(const Vec3& x) const {
       g.x() = lerp(corner[1][0][0] - corner[0][0][0], corner[1][1][0] - corner[0][1][0], t[1]);
       g.y() = lerp(corner[0][1][0] - corner[0][0][0], corner[1][1][0] - corner[1][0][0], t[0]);
     } else {
-      for (int a = 0; a < 3; ++a) {
-        double sum = 0.0;
-        for (int i = 0; i < 2; ++i)
-          for (int j = 0; j < 2; ++j) {
-            // The two corners that differ along axis a, weighted by the other two coordinates.
-            int lo[3], hi[3];
-            const int other[2] = {i, j};
-            for (int b = 0, o = 0; b < 3; ++b) {
-              if (b == a) {
-                lo[b] = 0;
-                hi[b] = 1;
-              } else {
-                lo[b] = hi[b] = other[o++];
-              }
-            }
-            double w = 1.0;
-            for (int b = 0, o = 0; b < 3; ++b)
-              if (b != a) w *= other[o++] ? t[b] : 1.0 - t[b];
-            sum += w * (corner[hi[0]][hi[1]][hi[2]] - corner[lo[0]][lo[1]][lo[2]]);
-          }
-        g[a] = sum;
-      }
+      g = trilinearGradient(corner, t);
     }
   }
   const double norm = g.norm();
   if (norm > 1e-12) return g / norm;
-  // A flat interpolant (a saddle of the interpolation, or a cell beside the goal): climb to the best neighbour.
+  return towardsBestNeighbour(x);  // a flat interpolant: a saddle of the interpolation, or a cell beside the goal
+}
+
+/// The unit vector from x to the centre of the neighbouring cell (of the 3^dim - 1) with the largest u above that of
+/// x's own cell; zero if there is none.
+Vec3 HarmonicField::towardsBestNeighbour(const Vec3& x) const {
+  const int dim = grid_.dimension();
   int ix, iy, iz;
   cellOf(x, ix, iy, iz);
   double best = valueAt(index(ix, iy, iz));
@@ -744,7 +503,7 @@ std::size_t HarmonicField::memoryBytes() const {
   const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   const Solver& s = *solver_;
   return bytes(obstacle_) + bytes(u_) + bytes(s.number) + bytes(s.cell_of) + bytes(s.pinned) +
-         bytes(s.upper_start) + bytes(s.upper_row) + bytes(s.upper_value) + bytes(s.l_start) + bytes(s.l_row) +
+         bytes(s.a.start) + bytes(s.a.column) + bytes(s.a.value) + bytes(s.l_start) + bytes(s.l_row) +
          bytes(s.parent) + bytes(s.column_count) + bytes(s.flag) + bytes(s.pattern) + bytes(s.visited) +
          bytes(s.l_value) + bytes(s.d) + bytes(s.work) + bytes(s.mark) + bytes(s.solution) + bytes(s.ready) +
          bytes(s.path);

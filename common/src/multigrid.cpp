@@ -452,6 +452,62 @@ class Multigrid {
   HugePageVector<double> coarse_b_, coarse_x_;
 };
 
+/// The problem of the next peel. Its unknowns are those of the part (`part_rows` of them, `global` giving their
+/// numbers in `problem`) not kept, that the kept values reach through the rest: the others have no source and stay
+/// 0. Its data are the kept values: b_i = -sum of a_ij u_j over kept j. On return `global` numbers the next part's.
+void nextPeel(const GridProblem& problem, const HugePageVector<double>& u, const HugePageVector<std::uint8_t>& kept,
+              int part_rows, HugePageVector<int>& global, GridProblem& next, HugePageVector<double>& next_data) {
+  const int n = problem.a.rows();
+  // The rest, with the kept values as data: b_i = -sum of a_ij u_j over kept j. Only cells joined to that data
+  // through the rest are unknowns of the next peel; the others have no source and stay 0.
+  HugePageVector<int> local_of(n, -1);
+  HugePageVector<int> next_global, queue;
+  HugePageVector<std::uint8_t> queued(n, 0);
+  for (int i = 0; i < part_rows; ++i) {
+    const int g = global[i];
+    if (kept[g]) continue;
+    double s = 0.0;
+    for (int q = problem.a.start[g]; q < problem.a.start[g + 1]; ++q)
+      if (kept[problem.a.column[q]]) s -= problem.a.value[q] * u[problem.a.column[q]];
+    if (s > 0.0) {
+      queued[g] = 1;
+      queue.push_back(g);
+    }
+  }
+  for (std::size_t h = 0; h < queue.size(); ++h) {
+    const int g = queue[h];
+    for (int q = problem.a.start[g]; q < problem.a.start[g + 1]; ++q) {
+      const int j = problem.a.column[q];
+      if (!kept[j] && !queued[j] && problem.a.value[q] != 0.0) {
+        queued[j] = 1;
+        queue.push_back(j);
+      }
+    }
+  }
+  std::sort(queue.begin(), queue.end());
+  next.size = problem.size;
+  for (const int g : queue) {
+    local_of[g] = static_cast<int>(next_global.size());
+    next_global.push_back(g);
+    next.cell.push_back(problem.cell[g]);
+  }
+  for (const int g : queue) {
+    double s = 0.0;
+    for (int q = problem.a.start[g]; q < problem.a.start[g + 1]; ++q) {
+      const int j = problem.a.column[q];
+      if (kept[j]) {
+        s -= problem.a.value[q] * u[j];
+      } else if (local_of[j] >= 0) {
+        next.a.column.push_back(local_of[j]);
+        next.a.value.push_back(problem.a.value[q]);
+      }
+    }
+    next.a.start.push_back(static_cast<int>(next.a.column.size()));
+    next_data.push_back(s);
+  }
+  global = std::move(next_global);
+}
+
 }  // namespace
 
 bool solveByPeeling(const GridProblem& problem, const HugePageVector<double>& b, HugePageVector<double>& u, int max_peels,
@@ -493,60 +549,13 @@ bool solveByPeeling(const GridProblem& problem, const HugePageVector<double>& b,
         u[global[i]] = x[i];
         kept[global[i]] = 1;
       }
-    // The rest, with the kept values as data: b_i = -sum of a_ij u_j over kept j. Only cells joined to that data
-    // through the rest are unknowns of the next peel; the others have no source and stay 0.
-    HugePageVector<int> local_of(n, -1);
-    HugePageVector<double> next_data;
-    HugePageVector<int> next_global, queue;
-    HugePageVector<std::uint8_t> queued(n, 0);
-    for (int i = 0; i < part->a.rows(); ++i) {
-      const int g = global[i];
-      if (kept[g]) continue;
-      double s = 0.0;
-      for (int q = problem.a.start[g]; q < problem.a.start[g + 1]; ++q)
-        if (kept[problem.a.column[q]]) s -= problem.a.value[q] * u[problem.a.column[q]];
-      if (s > 0.0) {
-        queued[g] = 1;
-        queue.push_back(g);
-      }
-    }
-    for (std::size_t h = 0; h < queue.size(); ++h) {
-      const int g = queue[h];
-      for (int q = problem.a.start[g]; q < problem.a.start[g + 1]; ++q) {
-        const int j = problem.a.column[q];
-        if (!kept[j] && !queued[j] && problem.a.value[q] != 0.0) {
-          queued[j] = 1;
-          queue.push_back(j);
-        }
-      }
-    }
-    std::sort(queue.begin(), queue.end());
     GridProblem next;
-    next.size = problem.size;
-    for (const int g : queue) {
-      local_of[g] = static_cast<int>(next_global.size());
-      next_global.push_back(g);
-      next.cell.push_back(problem.cell[g]);
-    }
-    for (const int g : queue) {
-      double s = 0.0;
-      for (int q = problem.a.start[g]; q < problem.a.start[g + 1]; ++q) {
-        const int j = problem.a.column[q];
-        if (kept[j]) {
-          s -= problem.a.value[q] * u[j];
-        } else if (local_of[j] >= 0) {
-          next.a.column.push_back(local_of[j]);
-          next.a.value.push_back(problem.a.value[q]);
-        }
-      }
-      next.a.start.push_back(static_cast<int>(next.a.column.size()));
-      next_data.push_back(s);
-    }
+    HugePageVector<double> next_data;
+    nextPeel(problem, u, kept, part->a.rows(), global, next, next_data);
     later = std::move(next);
     later_data = std::move(next_data);
     part = &later;
     data = &later_data;
-    global = std::move(next_global);
   }
   return true;
 }

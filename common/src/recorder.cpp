@@ -93,7 +93,7 @@ void RunRecorder::onEvents(const std::vector<Event>& events) {
     std::string detail = e.detail;
     for (char& ch : detail)
       if (ch == '"') ch = '\'';
-    std::fprintf(events_, "%ld,%.17g,%d,%s,\"%s\"\n", e.step, e.time, e.id, e.kind.c_str(), detail.c_str());
+    std::fprintf(events_, "%ld,%.17g,%d,%s,\"%s\"\n", e.step, e.time, e.id, toString(e.kind), detail.c_str());
   }
   std::fflush(events_);
 }
@@ -146,10 +146,8 @@ void RunRecorder::writeSummary(const WorldModel& world, bool complete) {
 namespace swirl {
 namespace {
 
-AgentStatus statusNamed(const std::string& name) {
-  for (AgentStatus st : {AgentStatus::Active, AgentStatus::Arrived, AgentStatus::Failed, AgentStatus::Left,
-                         AgentStatus::Deadlocked, AgentStatus::Rejected})
-    if (name == toString(st)) return st;
+AgentStatus statusOfRow(const std::string& name) {
+  if (const auto status = statusNamed(name)) return *status;
   throw std::runtime_error("unknown status '" + name + "'");
 }
 
@@ -172,41 +170,28 @@ void fillFromSummary(RecordedAgent& a, const nlohmann::json& j) {
   a.max_curvature = number(j, "max_curvature", 0.0);
 }
 
-}  // namespace
+/// Where one step's rows begin in trajectories.csv, and how many there are.
+struct StepRows {
+  long step = 0;
+  std::size_t begin = 0;
+  int rows = 0;
+};
 
-RecordedRun prepareResume(const std::string& directory) {
-  const std::string path = directory + "/trajectories.csv";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot be read");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  const std::size_t header_end = text.find('\n');
-  if (header_end == std::string::npos || text.rfind("step,time,id,status", 0) != 0)
-    throw std::runtime_error(path + ": not a swirl trajectories.csv");
-  text.resize(text.rfind('\n') + 1);  // a half-written last line goes
-
-  // Where each step's rows begin, and how many there are.
-  struct StepRows {
-    std::size_t begin = 0;
-    int rows = 0;
-  };
-  std::vector<std::pair<long, StepRows>> steps;
+/// The steps of trajectories.csv's text (a half-written last line already cut), in order.
+std::vector<StepRows> stepsOf(const std::string& text, std::size_t header_end) {
+  std::vector<StepRows> steps;
   for (std::size_t at = header_end + 1; at < text.size();) {
     const std::size_t end = text.find('\n', at);
     const long step = std::strtol(text.c_str() + at, nullptr, 10);
-    if (steps.empty() || steps.back().first != step) steps.push_back({step, {at, 0}});
-    ++steps.back().second.rows;
+    if (steps.empty() || steps.back().step != step) steps.push_back({step, at, 0});
+    ++steps.back().rows;
     at = end + 1;
   }
-  if (steps.empty())
-    throw std::runtime_error(path + ": no step was recorded (nothing is, with run.record.trajectories: false); start "
-                             "the run again");
-  // The last step may have been cut between its rows: then resume at the one before.
-  std::size_t last = steps.size() - 1;
-  if (last > 0 && steps[last].second.rows < steps[last - 1].second.rows) --last;
+  return steps;
+}
 
-  RecordedRun run;
-  run.step = steps[last].first;
+/// The run's measures and every agent's entry in summary.json, by id.
+std::map<int, nlohmann::json> readSummary(const std::string& directory, RecordedRun& run) {
   std::ifstream sj(directory + "/summary.json");
   if (!sj) throw std::runtime_error(directory + "/summary.json: cannot be read");
   const nlohmann::json summary = nlohmann::json::parse(sj, nullptr, false);
@@ -217,11 +202,14 @@ RecordedRun prepareResume(const std::string& directory) {
   run.min_obstacle_clearance = number(summary, "min_obstacle_clearance", std::numeric_limits<double>::infinity());
   run.overlaps = static_cast<long>(number(summary, "overlaps", 0));
   run.obstacle_overlaps = static_cast<long>(number(summary, "obstacle_overlaps", 0));
+  return by_id;
+}
 
-  // The rows of the resume step: step,time,id,status,x,y,z,...
-  const std::size_t begin = steps[last].second.begin;
-  std::size_t at = begin;
-  for (int r = 0; r < steps[last].second.rows; ++r) {
+/// The agents in the rows of one step (step,time,id,status,x,y,z,...), with what summary.json has of each.
+void readStepRows(const std::string& text, const StepRows& rows, const std::map<int, nlohmann::json>& by_id,
+                  const std::string& directory, RecordedRun& run) {
+  std::size_t at = rows.begin;
+  for (int r = 0; r < rows.rows; ++r) {
     const std::size_t end = text.find('\n', at);
     std::vector<std::string> cells;
     std::size_t from = at;
@@ -234,27 +222,53 @@ RecordedRun prepareResume(const std::string& directory) {
     RecordedAgent a;
     run.time = std::stod(cells[1]);
     a.id = std::stoi(cells[2]);
-    a.status = statusNamed(cells[3]);
+    a.status = statusOfRow(cells[3]);
     a.position = Vec3(std::stod(cells[4]), std::stod(cells[5]), std::stod(cells[6]));
     const auto it = by_id.find(a.id);
-    if (it == by_id.end()) throw std::runtime_error(directory + "/summary.json: agent " + std::to_string(a.id) + " is missing");
-    const nlohmann::json& j = it->second;
-    fillFromSummary(a, j);
+    if (it == by_id.end())
+      throw std::runtime_error(directory + "/summary.json: agent " + std::to_string(a.id) + " is missing");
+    fillFromSummary(a, it->second);
     run.agents.push_back(a);
   }
+}
+
+}  // namespace
+
+RecordedRun prepareResume(const std::string& directory) {
+  const std::string path = directory + "/trajectories.csv";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::size_t header_end = text.find('\n');
+  if (header_end == std::string::npos || text.rfind("step,time,id,status", 0) != 0)
+    throw std::runtime_error(path + ": not a swirl trajectories.csv");
+  text.resize(text.rfind('\n') + 1);  // a half-written last line goes
+  const std::vector<StepRows> steps = stepsOf(text, header_end);
+  if (steps.empty())
+    throw std::runtime_error(path + ": no step was recorded (nothing is, with run.record.trajectories: false); start "
+                             "the run again");
+  // The last step may have been cut between its rows: then resume at the one before.
+  std::size_t last = steps.size() - 1;
+  if (last > 0 && steps[last].rows < steps[last - 1].rows) --last;
+
+  RecordedRun run;
+  run.step = steps[last].step;
+  const std::map<int, nlohmann::json> by_id = readSummary(directory, run);
+  readStepRows(text, steps[last], by_id, directory, run);
   // The agents with no row at that step (left, rejected, removed) are kept as the summary has them.
   for (const auto& [id, j] : by_id) {
     if (std::any_of(run.agents.begin(), run.agents.end(), [&](const RecordedAgent& a) { return a.id == id; })) continue;
     RecordedAgent a;
     a.id = id;
-    a.status = statusNamed(j.at("status").get<std::string>());
+    a.status = statusOfRow(j.at("status").get<std::string>());
     a.position = vec(j.at("final_position"));
     fillFromSummary(a, j);
     a.in_workspace = false;
     run.agents.push_back(a);
   }
   // Cut the file back to just before the resume step: the resumed world records it again.
-  std::filesystem::resize_file(path, begin);
+  std::filesystem::resize_file(path, steps[last].begin);
   return run;
 }
 

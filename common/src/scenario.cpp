@@ -1,5 +1,7 @@
 #include "swirl/scenario.hpp"
 
+#include "scenario_reader.hpp"
+
 #include "swirl/stillness.hpp"
 #include "swirl/validation.hpp"
 
@@ -16,6 +18,11 @@
 
 namespace swirl {
 
+using detail::Reader;
+using detail::showNumber;
+using detail::show;
+using detail::showVec;
+
 ScenarioError::ScenarioError(std::string file, int line, std::string field, std::string value,
                              const std::string& message)
     : std::runtime_error(file + ":" + std::to_string(line) + ": " + field + ": " + message +
@@ -29,134 +36,18 @@ AgentParams defaultAgentParams() { return AgentParams{}; }
 
 namespace {
 
-std::string show(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "null";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
-}
-
-std::string showNumber(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
-std::string showVec(const Vec3& v, int dim) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "[";
-  for (int i = 0; i < dim; ++i) s << (i ? ", " : "") << v[i];
-  s << "]";
-  return s.str();
-}
-
-/// Reads typed values from YAML nodes, and throws ScenarioError naming file, line, field and value.
-class Reader {
- public:
-  Reader(std::string source, int dimension) : source_(std::move(source)), dimension_(dimension) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
-    throw ScenarioError(source_, line(node), field, show(node), message);
-  }
-  [[noreturn]] void failValue(const YAML::Node& node, const std::string& field, const std::string& value,
-                              const std::string& message) const {
-    throw ScenarioError(source_, line(node), field, value, message);
-  }
-  static int line(const YAML::Node& node) { return node.IsDefined() ? node.Mark().line + 1 : 0; }
-
-  void requireMap(const YAML::Node& node, const std::string& field, std::initializer_list<const char*> allowed) const {
-    if (!node.IsMap()) fail(node, field, "must be a mapping");
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      if (!it->first.IsScalar()) fail(it->first, field, "every key must be a plain name");
-      const std::string key = it->first.as<std::string>();
-      const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* k) { return key == k; });
-      if (!known) {
-        std::string list;
-        for (const char* k : allowed) list += (list.empty() ? "" : ", ") + std::string(k);
-        throw ScenarioError(source_, line(it->first), join(field, key), "'" + key + "'",
-                            "unknown key; expected one of: " + list);
-      }
-    }
-  }
-
-  double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "must be a number");
-    double v = 0.0;
-    if (!YAML::convert<double>::decode(node, v) || !std::isfinite(v)) fail(node, field, "must be a finite number");
-    return v;
-  }
-  double positive(const YAML::Node& node, const std::string& field) const {
-    const double v = number(node, field);
-    if (!(v > 0.0)) fail(node, field, "must be > 0");
-    return v;
-  }
-  double nonNegative(const YAML::Node& node, const std::string& field) const {
-    const double v = number(node, field);
-    if (v < 0.0) fail(node, field, "must be >= 0");
-    return v;
-  }
-  /// A speed limit: a positive number, or `none` / null for no limit.
-  double limit(const YAML::Node& node, const std::string& field) const {
-    if (node.IsNull() || (node.IsScalar() && node.Scalar() == "none")) return kUnlimited;
-    return positive(node, field);
-  }
-  int integer(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "must be an integer");
-    long long v = 0;
-    if (!YAML::convert<long long>::decode(node, v)) fail(node, field, "must be an integer");
-    if (v < 0 || v > 2147483647LL) fail(node, field, "must be in [0, 2147483647]");
-    return static_cast<int>(v);
-  }
-  bool boolean(const YAML::Node& node, const std::string& field) const {
-    bool v = false;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v)) fail(node, field, "must be true or false");
-    return v;
-  }
-  std::string word(const YAML::Node& node, const std::string& field, std::initializer_list<const char*> allowed) const {
-    if (!node.IsScalar()) fail(node, field, "must be a word");
-    const std::string v = node.Scalar();
-    std::string list;
-    for (const char* k : allowed) {
-      if (v == k) return v;
-      list += (list.empty() ? "" : ", ") + std::string(k);
-    }
-    fail(node, field, "must be one of: " + list);
-  }
-  /// A point or vector with exactly `dimension` components; z = 0 in 2-D.
-  Vec3 vec(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence() || static_cast<int>(node.size()) != dimension_)
-      fail(node, field, "must be a list of " + std::to_string(dimension_) + " numbers");
-    Vec3 v = Vec3::Zero();
-    for (int i = 0; i < dimension_; ++i) v[i] = number(node[i], field + "[" + std::to_string(i) + "]");
-    return v;
-  }
-  Vec3 vec3(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence() || node.size() != 3) fail(node, field, "must be a list of 3 numbers");
-    Vec3 v;
-    for (int i = 0; i < 3; ++i) v[i] = number(node[i], field + "[" + std::to_string(i) + "]");
-    return v;
-  }
-
-  static std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
-  const std::string& source() const { return source_; }
-  int dimension() const { return dimension_; }
-
- private:
-  std::string source_;
-  int dimension_;
-};
 
 const std::initializer_list<const char*> kAgentKeys = {
     "id",    "radius", "delta",       "beta",      "sensing_range", "target_radius", "start", "goal", "profile",
     "contact_weight", "crf", "prf", "guard", "cooperative", "circulation", "max_speed", "safety"};
 
-/// Applies the agent keys present in `node` on top of `a`. `with_identity` allows id, start and goal.
-void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& field, AgentParams& a,
-                   bool with_identity, bool& has_sensing_range, bool& has_target_radius) {
-  if (with_identity) {
+/// Whose keys a mapping holds: one agent's (with id, start and goal) or agent_defaults'.
+enum class KeysOf { Agent, Defaults };
+
+/// Applies the agent keys present in `node` on top of `a`, and notes in `given` the defaulted keys it gives.
+void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& field, AgentParams& a, KeysOf whose,
+                   GivenKeys& given) {
+  if (whose == KeysOf::Agent) {
     r.requireMap(node, field, kAgentKeys);
   } else {
     r.requireMap(node, field,
@@ -173,11 +64,11 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
   }
   if (node["sensing_range"]) {
     a.sensing_range = r.positive(node["sensing_range"], f("sensing_range"));
-    has_sensing_range = true;
+    given.sensing_range = true;
   }
   if (node["target_radius"]) {
     a.target_radius = r.positive(node["target_radius"], f("target_radius"));
-    has_target_radius = true;
+    given.target_radius = true;
   }
   if (node["start"]) a.start = r.vec(node["start"], f("start"));
   if (node["goal"]) a.goal = r.vec(node["goal"], f("goal"));
@@ -283,107 +174,6 @@ Obstacle readObstacle(const Reader& r, const YAML::Node& node, const std::string
   return HalfSpace{r.vec(node["point"], f("point")), n.normalized()};
 }
 
-/// Line of agents[i].key, or of agents[i] when the key is absent.
-int agentLine(const YAML::Node& agents, std::size_t i, const char* key) {
-  const YAML::Node a = agents[i];
-  return Reader::line(a[key] ? a[key] : a);
-}
-
-void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
-  const YAML::Node agents = root["agents"];
-  const int dim = s.dimension;
-  const auto inBounds = [&](const Vec3& p) {
-    for (int k = 0; k < dim; ++k)
-      if (p[k] < s.workspace_min[k] || p[k] > s.workspace_max[k]) return false;
-    return true;
-  };
-  std::set<int> ids;
-  std::vector<int> striding;  // agents whose step outruns delta/10, told in one warning
-  double longest_step = 0.0, tightest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < s.agents.size(); ++i) {
-    const AgentParams& a = s.agents[i];
-    const std::string field = "agents[" + std::to_string(i) + "]";
-    if (!ids.insert(a.id).second)
-      throw ScenarioError(r.source(), agentLine(agents, i, "id"), field + ".id", std::to_string(a.id), "duplicate id");
-    if (!inBounds(a.start))
-      throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
-                          "outside the workspace");
-    if (!inBounds(a.goal))
-      throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
-                          "outside the workspace");
-    if (a.purpose.kind == PurposeKind::Constant && a.purpose.velocity.norm() == 0.0)
-      throw ScenarioError(r.source(), agentLine(agents, i, "prf"), field + ".prf.velocity", "0",
-                          "a constant purpose field needs a non-zero velocity");
-    const double ring = a.radius + a.sensing_range;
-    const bool point_goal = a.purpose.kind != PurposeKind::Constant;
-    if (a.purpose.kind == PurposeKind::Harmonic) {
-      double cells = 1.0;
-      for (int k = 0; k < dim; ++k) cells *= std::ceil((s.workspace_max[k] - s.workspace_min[k]) / a.purpose.cell);
-      if (cells > 4e6)
-        throw ScenarioError(r.source(), agentLine(agents, i, "prf"), field + ".prf.cell", showNumber(a.purpose.cell),
-                            "the workspace would need " + showNumber(cells) + " cells; at most 4e6 per agent");
-    }
-    if (point_goal && a.target_radius < ring - 1e-12)
-      throw ScenarioError(r.source(), agentLine(agents, i, "target_radius"), field + ".target_radius",
-                          showNumber(a.target_radius),
-                          "the target zone T_i must contain the ring D'_i (eq. 3): needs >= radius + sensing_range = " +
-                              showNumber(ring));
-    for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
-      const Obstacle& ob = s.obstacles[o];
-      if (ballHitsObstacle(ob, a.start, a.radius))
-        throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
-                            "the agent's disc at its start overlaps obstacles[" + std::to_string(o) + "]");
-      if (point_goal) {
-        if (ballHitsObstacle(ob, a.goal, a.radius))
-          throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
-                              "the goal is inside obstacles[" + std::to_string(o) + "] (eq. 3: O and T_i disjoint)");
-        if (ballHitsObstacle(ob, a.goal, a.target_radius))
-          s.warnings.push_back(r.source() + ":" + std::to_string(agentLine(agents, i, "goal")) + ": " + field +
-                               ".goal: " + showVec(a.goal, dim) + ": the target zone T_i (radius " +
-                               showNumber(a.target_radius) + ") meets obstacles[" + std::to_string(o) +
-                               "]; eq. 3 needs O and T_i disjoint, so the convergence guarantee does not hold");
-      }
-    }
-    for (std::size_t j = 0; j < i; ++j) {
-      const AgentParams& b = s.agents[j];
-      const double gap = (a.start - b.start).norm() - a.radius - b.radius;
-      if (gap < 0.0)
-        throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
-                            "the disc overlaps agent " + std::to_string(b.id) + "'s start by " + showNumber(-gap));
-      if (point_goal && b.purpose.kind != PurposeKind::Constant) {
-        const double zone_gap = (a.goal - b.goal).norm() - a.target_radius - b.target_radius;
-        if (zone_gap < 0.0)
-          s.warnings.push_back(r.source() + ":" + std::to_string(agentLine(agents, i, "goal")) + ": " + field +
-                               ".goal: " + showVec(a.goal, dim) + ": the target zone T_i meets agent " +
-                               std::to_string(b.id) + "'s by " + showNumber(-zone_gap) +
-                               " m; eq. 3 needs disjoint target zones, so the convergence guarantee does not hold");
-      }
-    }
-    // A step of v*dt must stay well below delta/10 or discs stride over the interaction shell (docs/design.md).
-    const double v_guess = a.purpose.kind == PurposeKind::Constant
-                               ? a.purpose.velocity.norm()
-                               : std::min(a.purpose.max_speed, a.purpose.kg * (a.goal - a.start).norm());
-    const double v_est = std::min(a.max_speed, v_guess);
-    if (v_est * s.run.dt > a.weight.delta / 10.0) {
-      striding.push_back(a.id);
-      longest_step = std::max(longest_step, v_est * s.run.dt);
-      tightest = std::min(tightest, a.weight.delta / 10.0);
-    }
-  }
-  if (!striding.empty()) {
-    std::string who = striding.size() == 1 ? "agent " + std::to_string(striding[0])
-                                           : std::to_string(striding.size()) + " agents (";
-    if (striding.size() > 1) {
-      for (std::size_t k = 0; k < std::min<std::size_t>(3, striding.size()); ++k)
-        who += (k ? ", " : "") + std::to_string(striding[k]);
-      who += striding.size() > 3 ? " and " + std::to_string(striding.size() - 3) + " more)" : ")";
-    }
-    s.warnings.push_back(r.source() + ": run.dt: " + showNumber(s.run.dt) + " moves " + who + " up to " +
-                         showNumber(longest_step) + " m a step, more than delta/10 = " + showNumber(tightest) +
-                         "; discs may stride over the interaction shell");
-  }
-}
-
 }  // namespace
 
 namespace {
@@ -423,6 +213,71 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
 }
 
 namespace {
+/// The workspace box (in 2-D, in the z = 0 plane).
+void readWorkspace(const Reader& r, const YAML::Node& root, Scenario& s) {
+  if (const YAML::Node ws = root["workspace"]) {
+    r.requireMap(ws, "workspace", {"min", "max"});
+    if (!ws["min"] || !ws["max"]) r.fail(ws, "workspace", "needs min and max");
+    s.workspace_min = r.vec(ws["min"], "workspace.min");
+    s.workspace_max = r.vec(ws["max"], "workspace.max");
+    for (int i = 0; i < s.dimension; ++i)
+      if (!(s.workspace_max[i] > s.workspace_min[i]))
+        r.fail(ws["max"], "workspace.max", "every component must exceed workspace.min's");
+  }
+  if (s.dimension == 2) {
+    s.workspace_min.z() = 0.0;
+    s.workspace_max.z() = 0.0;
+  }
+}
+
+/// The common circulation sense (eq. 16): +z in 2-D; a unit axis of the file's choice in 3-D.
+Vec3 readCirculationAxis(const Reader& r, const YAML::Node& root, int dimension) {
+  Vec3 axis = Vec3::UnitZ();
+  if (const YAML::Node ax = root["circulation_axis"]) {
+    if (dimension == 2) r.fail(ax, "circulation_axis", "is 3-D only: in 2-D circulation is always +90 degrees");
+    axis = r.vec3(ax, "circulation_axis");
+    if (axis.norm() < 1e-12) r.fail(ax, "circulation_axis", "must not be zero");
+    axis.normalize();
+  }
+  return axis;
+}
+
+/// The run mapping: step, duration, integrator, the detector's settings and what is recorded.
+void readRun(const Reader& r, const YAML::Node& run, RunSettings& settings) {
+  r.requireMap(run, "run", {"dt", "duration", "integrator", "arrival_tolerance", "deadlock_window",
+                            "deadlock_min_progress", "curvature_min_speed", "record"});
+  if (run["dt"]) settings.dt = r.positive(run["dt"], "run.dt");
+  if (run["duration"]) settings.duration = r.positive(run["duration"], "run.duration");
+  if (run["integrator"])
+    settings.integrator =
+        r.word(run["integrator"], "run.integrator", {"euler", "rk4"}) == "euler" ? Integrator::Euler : Integrator::RK4;
+  if (run["arrival_tolerance"])
+    settings.arrival_tolerance = r.positive(run["arrival_tolerance"], "run.arrival_tolerance");
+  if (run["deadlock_window"]) settings.deadlock_window = r.positive(run["deadlock_window"], "run.deadlock_window");
+  if (run["deadlock_min_progress"])
+    settings.deadlock_min_progress = r.positive(run["deadlock_min_progress"], "run.deadlock_min_progress");
+  if (run["curvature_min_speed"])
+    settings.curvature_min_speed = r.nonNegative(run["curvature_min_speed"], "run.curvature_min_speed");
+  if (const YAML::Node record = run["record"]) {
+    r.requireMap(record, "run.record", {"every", "trajectories"});
+    if (record["every"]) {
+      const int every = r.integer(record["every"], "run.record.every");
+      if (every < 1) r.fail(record["every"], "run.record.every", "must be at least 1 (a row every this many steps)");
+      settings.record.every = every;
+    }
+    if (record["trajectories"])
+      settings.record.trajectories = r.boolean(record["trajectories"], "run.record.trajectories");
+  }
+  if (settings.dt > settings.duration) r.fail(run["dt"], "run.dt", "must not exceed run.duration");
+  // A stall is a window without progress; a verdict needs the window to outlast the time a body takes to count
+  // as still (stillness.hpp) and to hold more than one step.
+  if (run["deadlock_window"] &&
+      (settings.deadlock_window <= kStillAfter || settings.deadlock_window < 2.0 * settings.dt))
+    r.fail(run["deadlock_window"], "run.deadlock_window",
+           "must be longer than " + std::to_string(static_cast<int>(kStillAfter)) +
+               " s (the time a body takes to count as still) and at least 2 run.dt");
+}
+
 Scenario parseScenarioUnguarded(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
@@ -445,63 +300,14 @@ Scenario parseScenarioUnguarded(const std::string& text, const std::string& sour
   }
   const Reader r(source, s.dimension);
 
-  if (const YAML::Node ws = root["workspace"]) {
-    r.requireMap(ws, "workspace", {"min", "max"});
-    if (!ws["min"] || !ws["max"]) r.fail(ws, "workspace", "needs min and max");
-    s.workspace_min = r.vec(ws["min"], "workspace.min");
-    s.workspace_max = r.vec(ws["max"], "workspace.max");
-    for (int i = 0; i < s.dimension; ++i)
-      if (!(s.workspace_max[i] > s.workspace_min[i]))
-        r.fail(ws["max"], "workspace.max", "every component must exceed workspace.min's");
-  }
-  if (s.dimension == 2) {
-    s.workspace_min.z() = 0.0;
-    s.workspace_max.z() = 0.0;
-  }
-
-  Vec3 axis = Vec3::UnitZ();
-  if (const YAML::Node ax = root["circulation_axis"]) {
-    if (s.dimension == 2) r.fail(ax, "circulation_axis", "is 3-D only: in 2-D circulation is always +90 degrees");
-    axis = r.vec3(ax, "circulation_axis");
-    if (axis.norm() < 1e-12) r.fail(ax, "circulation_axis", "must not be zero");
-    axis.normalize();
-  }
-
-  if (const YAML::Node run = root["run"]) {
-    r.requireMap(run, "run", {"dt", "duration", "integrator", "arrival_tolerance", "deadlock_window",
-                              "deadlock_min_progress", "curvature_min_speed", "record"});
-    if (run["dt"]) s.run.dt = r.positive(run["dt"], "run.dt");
-    if (run["duration"]) s.run.duration = r.positive(run["duration"], "run.duration");
-    if (run["integrator"])
-      s.run.integrator = r.word(run["integrator"], "run.integrator", {"euler", "rk4"}) == "euler" ? Integrator::Euler
-                                                                                                  : Integrator::RK4;
-    if (run["arrival_tolerance"]) s.run.arrival_tolerance = r.positive(run["arrival_tolerance"], "run.arrival_tolerance");
-    if (run["deadlock_window"]) s.run.deadlock_window = r.positive(run["deadlock_window"], "run.deadlock_window");
-    if (run["deadlock_min_progress"])
-      s.run.deadlock_min_progress = r.positive(run["deadlock_min_progress"], "run.deadlock_min_progress");
-    if (run["curvature_min_speed"])
-      s.run.curvature_min_speed = r.nonNegative(run["curvature_min_speed"], "run.curvature_min_speed");
-    if (const YAML::Node record = run["record"]) {
-      r.requireMap(record, "run.record", {"every", "trajectories"});
-      if (record["every"]) {
-        const int every = r.integer(record["every"], "run.record.every");
-        if (every < 1) r.fail(record["every"], "run.record.every", "must be at least 1 (a row every this many steps)");
-        s.run.record.every = every;
-      }
-      if (record["trajectories"]) s.run.record.trajectories = r.boolean(record["trajectories"], "run.record.trajectories");
-    }
-    if (s.run.dt > s.run.duration) r.fail(run["dt"], "run.dt", "must not exceed run.duration");
-    // A stall is a window without progress; a verdict needs the window to outlast the time a body takes to count
-    // as still (stillness.hpp) and to hold more than one step.
-    if (run["deadlock_window"] && (s.run.deadlock_window <= kStillAfter || s.run.deadlock_window < 2.0 * s.run.dt))
-      r.fail(run["deadlock_window"], "run.deadlock_window",
-             "must be longer than " + std::to_string(static_cast<int>(kStillAfter)) +
-                 " s (the time a body takes to count as still) and at least 2 run.dt");
-  }
+  readWorkspace(r, root, s);
+  const Vec3 axis = readCirculationAxis(r, root, s.dimension);
+  if (const YAML::Node run = root["run"]) readRun(r, run, s.run);
 
   AgentParams defaults = defaultAgentParams();
-  bool default_range = false, default_target = false;
-  if (const YAML::Node d = root["agent_defaults"]) readAgentKeys(r, d, "agent_defaults", defaults, false, default_range, default_target);
+  GivenKeys defaults_given;
+  if (const YAML::Node d = root["agent_defaults"])
+    readAgentKeys(r, d, "agent_defaults", defaults, KeysOf::Defaults, defaults_given);
 
   if (const YAML::Node obs = root["obstacles"]) {
     if (!obs.IsSequence()) r.fail(obs, "obstacles", "must be a list");
@@ -510,31 +316,30 @@ Scenario parseScenarioUnguarded(const std::string& text, const std::string& sour
 
   defaults.crf.axis = axis;
   s.agent_defaults = defaults;
-  s.defaults_set_sensing_range = default_range;
-  s.defaults_set_target_radius = default_target;
+  s.defaults_given = defaults_given;
 
   const YAML::Node agents = root["agents"];
   if (!agents || !agents.IsSequence() || agents.size() == 0) r.fail(agents ? agents : root, "agents", "needs at least one agent");
   for (std::size_t i = 0; i < agents.size(); ++i) {
     const std::string field = "agents[" + std::to_string(i) + "]";
     AgentParams a = defaults;
-    bool has_range = default_range, has_target = default_target;
-    readAgentKeys(r, agents[i], field, a, true, has_range, has_target);
+    GivenKeys given = defaults_given;
+    readAgentKeys(r, agents[i], field, a, KeysOf::Agent, given);
     for (const char* key : {"id", "start", "goal"})
       if (!agents[i][key]) r.fail(agents[i], field + "." + key, "is required");
-    completeAgent(a, has_range, has_target);
+    completeAgent(a, given);
     a.crf.axis = axis;
     s.agents.push_back(a);
   }
-  validate(r, root, s);
+  detail::validate(r, root, s);
   for (std::string& w : passageWarnings(s)) s.warnings.push_back(std::move(w));
   return s;
 }
 }  // namespace
 
-void completeAgent(AgentParams& a, bool has_sensing_range, bool has_target_radius) {
-  if (!has_sensing_range) a.sensing_range = a.weight.delta;        // rho'_i = rho_i + delta_i by default
-  if (!has_target_radius) a.target_radius = a.radius + a.sensing_range;  // the smallest T_i eq. 3 allows
+void completeAgent(AgentParams& a, const GivenKeys& given) {
+  if (!given.sensing_range) a.sensing_range = a.weight.delta;        // rho'_i = rho_i + delta_i by default
+  if (!given.target_radius) a.target_radius = a.radius + a.sensing_range;  // the smallest T_i eq. 3 allows
   a.weight.cutoff = a.sensing_range;
 }
 
@@ -543,7 +348,7 @@ AgentParams agentFromDefaults(const Scenario& scenario, int id, const Vec3& star
   a.id = id;
   a.start = start;
   a.goal = goal;
-  completeAgent(a, scenario.defaults_set_sensing_range, scenario.defaults_set_target_radius);
+  completeAgent(a, scenario.defaults_given);
   return a;
 }
 
@@ -557,11 +362,11 @@ AgentParams parseAgentSpec(const Scenario& scenario, const std::string& text, co
   rejectDuplicateKeys(node, "agent", source);
   const Reader r(source, scenario.dimension);
   AgentParams a = scenario.agent_defaults;
-  bool has_range = scenario.defaults_set_sensing_range, has_target = scenario.defaults_set_target_radius;
-  readAgentKeys(r, node, "agent", a, true, has_range, has_target);
+  GivenKeys given = scenario.defaults_given;
+  readAgentKeys(r, node, "agent", a, KeysOf::Agent, given);
   for (const char* key : {"id", "start", "goal"})
     if (!node[key]) r.fail(node, std::string("agent.") + key, "is required");
-  completeAgent(a, has_range, has_target);
+  completeAgent(a, given);
   a.crf.axis = scenario.agent_defaults.crf.axis;
   for (int k = 0; k < scenario.dimension; ++k) {
     if (a.start[k] < scenario.workspace_min[k] || a.start[k] > scenario.workspace_max[k])

@@ -10,11 +10,11 @@
 namespace swirl {
 
 Simulator::Simulator(const Scenario& scenario) : world_(scenario) {
-  for (const AgentParams& a : scenario.agents) admit(a, false);
+  for (const AgentParams& a : scenario.agents) admit(a, Admissions::Batched);
   world_.updateAdmissions();
 }
 
-void Simulator::admit(const AgentParams& a, bool update) {
+void Simulator::admit(const AgentParams& a, Admissions update) {
   world_.addAgent(a, nullptr, update);  // every attempt takes a slot, a refused one too
   memories_.emplace_back(a.radius);
   const Scenario& s = world_.scenario();
@@ -43,7 +43,7 @@ void Simulator::applyDueFaults() {
     const ScheduledFault f = pending_.front();
     pending_.erase(pending_.begin());
     if (f.kind == FaultKind::Add) {
-      admit(f.agent, true);
+      admit(f.agent, Admissions::UpdateNow);
       continue;
     }
     const int slot = slotOf(f.id);
@@ -54,7 +54,7 @@ void Simulator::applyDueFaults() {
       case FaultKind::Freeze:
         held_until_.resize(world_.agents().size(), -std::numeric_limits<double>::infinity());
         held_until_[slot] = f.time + f.seconds;
-        world_.note(f.id, "freeze", "holds still for " + std::to_string(f.seconds) + " s (" + f.text + ")");
+        world_.note(f.id, EventKind::Freeze, "holds still for " + std::to_string(f.seconds) + " s (" + f.text + ")");
         break;
       case FaultKind::Add: break;
     }

@@ -22,12 +22,44 @@ const char* toString(AgentStatus status) {
   return "unknown";
 }
 
+std::optional<AgentStatus> statusNamed(const std::string& name) {
+  for (AgentStatus st : {AgentStatus::Active, AgentStatus::Arrived, AgentStatus::Failed, AgentStatus::Left,
+                         AgentStatus::Deadlocked, AgentStatus::Rejected})
+    if (name == toString(st)) return st;
+  return std::nullopt;
+}
+
+const char* toString(EventKind kind) {
+  switch (kind) {
+    case EventKind::Admit: return "admit";
+    case EventKind::Reject: return "reject";
+    case EventKind::Contact: return "contact";
+    case EventKind::Stall: return "stall";
+    case EventKind::Unstall: return "unstall";
+    case EventKind::Deadlock: return "deadlock";
+    case EventKind::Arrive: return "arrive";
+    case EventKind::Restore: return "restore";
+    case EventKind::Fail: return "fail";
+    case EventKind::Leave: return "leave";
+    case EventKind::Freeze: return "freeze";
+    case EventKind::Join: return "join";
+    case EventKind::Resume: return "resume";
+    case EventKind::Rematch: return "rematch";
+    case EventKind::Lapse: return "lapse";
+    case EventKind::AnnounceRejected: return "announce_rejected";
+    case EventKind::AnnounceWaiting: return "announce_waiting";
+    case EventKind::IncompatibleQos: return "incompatible_qos";
+    case EventKind::CommandRejected: return "command_rejected";
+  }
+  return "unknown";
+}
+
 WorldModel::WorldModel(const Scenario& scenario, ProximityEngine* proximity)
     : scenario_(scenario), grid_(scenario.obstacles.size()), proximity_(proximity ? proximity : &grid_) {
   scenario_.agents.clear();
 }
 
-void WorldModel::emit(int id, std::string kind, std::string detail) {
+void WorldModel::emit(int id, EventKind kind, std::string detail) {
   events_.push_back({step_, time_, id, std::move(kind), std::move(detail)});
 }
 
@@ -37,7 +69,7 @@ std::vector<Event> WorldModel::takeEvents() {
   return out;
 }
 
-int WorldModel::addAgent(const AgentParams& params, std::string* reason, bool update) {
+int WorldModel::addAgent(const AgentParams& params, std::string* reason, Admissions update) {
   std::string why;
   for (const AgentRecord& a : agents_)
     if (a.params.id == params.id && a.present()) why = "duplicate id " + std::to_string(params.id);
@@ -59,15 +91,15 @@ int WorldModel::addAgent(const AgentParams& params, std::string* reason, bool up
   if (!why.empty()) {
     rec.status = AgentStatus::Rejected;
     agents_.push_back(rec);
-    emit(params.id, "reject", why);
+    emit(params.id, EventKind::Reject, why);
     if (reason) *reason = why;
     return -1;
   }
   rec.best_distance = distanceToGoal(rec);
   rec.best_time = time_;
   agents_.push_back(rec);
-  emit(params.id, "admit");
-  if (update) updateAdmissions();
+  emit(params.id, EventKind::Admit);
+  if (update == Admissions::UpdateNow) updateAdmissions();
   return static_cast<int>(agents_.size() - 1);
 }
 
@@ -149,7 +181,7 @@ void WorldModel::evaluateContacts() {
   const auto contact = [&](int slot, int other, const std::string& what, double depth) {
     const std::pair<int, int> key{agents_[slot].params.id, other};
     now.insert(key);
-    if (!contacts_.count(key)) emit(key.first, "contact", what + ", overlap " + std::to_string(depth) + " m");
+    if (!contacts_.count(key)) emit(key.first, EventKind::Contact, what + ", overlap " + std::to_string(depth) + " m");
   };
   const Candidates& last = last_candidates_;
   bool reuse = last_candidates_valid_ && last.slots == slots;
@@ -280,7 +312,7 @@ void WorldModel::confirmRepeats() {
   for (AgentRecord& a : agents_) {
     if (!stalled(a)) continue;
     a.status = AgentStatus::Deadlocked;
-    emit(a.params.id, "deadlock", text);
+    emit(a.params.id, EventKind::Deadlock, text);
   }
 }
 
@@ -321,14 +353,14 @@ void WorldModel::confirmCoveredGoal(AgentRecord& a) {
   if (why.empty() || a.status != AgentStatus::Active) return;
   a.status = AgentStatus::Deadlocked;
   a.goal_covered = true;
-  emit(a.params.id, "deadlock", why);
+  emit(a.params.id, EventKind::Deadlock, why);
 }
 
 void WorldModel::confirmDeadlock(int slot, const std::string& reason) {
   AgentRecord& a = agents_.at(slot);
   if (a.status != AgentStatus::Active) return;
   a.status = AgentStatus::Deadlocked;
-  emit(a.params.id, "deadlock", reason);
+  emit(a.params.id, EventKind::Deadlock, reason);
 }
 
 void WorldModel::updateStatuses() {
@@ -339,11 +371,11 @@ void WorldModel::updateStatuses() {
     const AgentStatus before = a.status;
     if (d <= run.arrival_tolerance) {
       if (before != AgentStatus::Arrived) {
-        if (before == AgentStatus::Deadlocked) emit(a.params.id, "unstall", kVerdictDidNotHold);
+        if (before == AgentStatus::Deadlocked) emit(a.params.id, EventKind::Unstall, kVerdictDidNotHold);
         a.status = AgentStatus::Arrived;
         a.arrival_time = time_;
         a.stalled = false;
-        emit(a.params.id, "arrive");
+        emit(a.params.id, EventKind::Arrive);
       }
       continue;
     }
@@ -359,7 +391,7 @@ void WorldModel::updateStatuses() {
       if (a.stalled && !a.goal_covered) {
         a.stalled = false;
         // A verdict that running on disproves is reported as such: it should never happen.
-        emit(a.params.id, "unstall", a.status == AgentStatus::Deadlocked ? kVerdictDidNotHold : "moving again");
+        emit(a.params.id, EventKind::Unstall, a.status == AgentStatus::Deadlocked ? kVerdictDidNotHold : "moving again");
         a.status = AgentStatus::Active;
       }
     }
@@ -368,7 +400,7 @@ void WorldModel::updateStatuses() {
       char text[200];
       std::snprintf(text, sizeof text, "no progress of %g m in %g s, %.3f m from the goal", run.deadlock_min_progress,
                     run.deadlock_window, d);
-      emit(a.params.id, "stall", text + passagesBeside(a));
+      emit(a.params.id, EventKind::Stall, text + passagesBeside(a));
       confirmCoveredGoal(a);
     }
   }
@@ -387,7 +419,7 @@ int WorldModel::restoreAgent(const AgentParams& params, const Vec3& position, Ag
   rec.best_distance = distanceToGoal(rec);
   rec.best_time = time_;
   agents_.push_back(rec);
-  emit(params.id, "restore", toString(status));
+  emit(params.id, EventKind::Restore, toString(status));
   return static_cast<int>(agents_.size() - 1);
 }
 
@@ -405,13 +437,13 @@ void WorldModel::markFailed(int slot, bool freeze, const std::string& detail) {
   AgentRecord& a = agents_.at(slot);
   a.status = AgentStatus::Failed;
   a.frozen = freeze;
-  emit(a.params.id, "fail", detail);
+  emit(a.params.id, EventKind::Fail, detail);
 }
 
 void WorldModel::markLeft(int slot, const std::string& detail) {
   AgentRecord& a = agents_.at(slot);
   a.status = AgentStatus::Left;
-  emit(a.params.id, "leave", detail);
+  emit(a.params.id, EventKind::Leave, detail);
 }
 
 bool WorldModel::settled() const {

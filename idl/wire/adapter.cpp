@@ -248,11 +248,13 @@ rs::ColorRGBA_ colour(float r, float g, float b, float a) {
   return c;
 }
 
-rs::ColorRGBA_ statusColour(const std::string& status) {
-  if (status == "arrived") return colour(0.2f, 0.7f, 0.3f, 1.0f);
-  if (status == "failed") return colour(0.5f, 0.5f, 0.5f, 1.0f);
-  if (status == "deadlocked") return colour(0.9f, 0.3f, 0.1f, 1.0f);
-  return colour(0.2f, 0.4f, 0.9f, 1.0f);
+rs::ColorRGBA_ statusColour(AgentStatus status) {
+  switch (status) {
+    case AgentStatus::Arrived: return colour(0.2f, 0.7f, 0.3f, 1.0f);
+    case AgentStatus::Failed: return colour(0.5f, 0.5f, 0.5f, 1.0f);
+    case AgentStatus::Deadlocked: return colour(0.9f, 0.3f, 0.1f, 1.0f);
+    default: return colour(0.2f, 0.4f, 0.9f, 1.0f);
+  }
 }
 
 rv::Marker_ marker(double time, const char* ns, std::int32_t id, std::int32_t type, const Vec3& at,
@@ -357,7 +359,7 @@ ros2::MarkerArray toMarkerArray(double time, int dimension, const Vec3& workspac
     }
     rv::Marker_ label = marker(time, "labels", b.id, kText, b.position + Vec3(0.0, 0.0, b.radius + 0.3),
                                Vec3(0.0, 0.0, 0.5), colour(1.0f, 1.0f, 1.0f, 1.0f));
-    label.text(std::to_string(b.id) + " " + b.status);
+    label.text(std::to_string(b.id) + " " + toString(b.status));
     out.markers().push_back(label);
   }
   return out;

@@ -4,6 +4,7 @@
 
 #include "swirl/controller.hpp"
 #include "swirl/geometry.hpp"
+#include "swirl/world_model.hpp"
 
 #include "swirlPubSubTypes.h"
 #include "swirl.h"
@@ -79,7 +80,7 @@ struct MirroredBody {
   Vec3 velocity = Vec3::Zero();  ///< the applied control [m/s]; its heading is the pose's yaw
   double radius = 1.0;           ///< rho_i [m]
   double ring_radius = 2.0;      ///< rho'_i, the outer edge of the sensing ring [m]
-  std::string status;            ///< active, arrived, failed, ...
+  AgentStatus status = AgentStatus::Active;
 };
 
 namespace ros2 {

@@ -81,7 +81,7 @@ TEST(SimulatorFaults, KillFreezeAddAndLeaveHappenAtTheirTimes) {
     a.id = id;
     a.start = Vec3(-5.0, 3.0 * id - 6.0, 0);
     a.goal = Vec3(8.0, 3.0 * id - 6.0, 0);
-    completeAgent(a, false, false);
+    completeAgent(a, GivenKeys{});
     s.agents.push_back(a);
   }
   AgentParams joiner = s.agents[0];

@@ -34,7 +34,7 @@ TEST(WorldModel, RejectsAnOverlappingStartAndADuplicateId) {
   EXPECT_EQ(why, "duplicate id 1");
   const auto events = w.takeEvents();
   ASSERT_EQ(events.size(), 3u);
-  EXPECT_EQ(events[1].kind, "reject");
+  EXPECT_STREQ(toString(events[1].kind), "reject");
   EXPECT_EQ(w.agents()[1].status, AgentStatus::Rejected);
 }
 
@@ -64,7 +64,7 @@ TEST(WorldModel, AnAgentBlockedByAnObstacleIsDeadlockedAfterTheWindow) {
   EXPECT_LT(sim.world().time(), 20.0);  // detected, not run to the 60 s time-out
   EXPECT_GE(sim.world().minObstacleClearance(), -0.1);
   bool said = false;
-  for (const Event& e : sim.world().takeEvents()) said |= e.kind == "deadlock";
+  for (const Event& e : sim.world().takeEvents()) said |= e.kind == EventKind::Deadlock;
   EXPECT_TRUE(said);
 }
 
@@ -99,7 +99,7 @@ TEST(WorldModel, CountsOverlapsAndTheSmallestSeparation) {
   EXPECT_EQ(w.overlaps(), 2);
   const auto events = w.takeEvents();
   ASSERT_EQ(events.size(), 2u);  // one for each agent of the pair
-  EXPECT_EQ(events[0].kind, "contact");
+  EXPECT_STREQ(toString(events[0].kind), "contact");
   EXPECT_EQ(events[0].detail, "agent 2, overlap 0.500000 m");
 }
 
@@ -120,7 +120,7 @@ TEST(WorldModel, AStallBesideADeadBodyNamesThePassageAndItsWidths) {
   for (int k = 0; k < 400 && stall.empty(); ++k) {
     w.step({Vec3::Zero(), Vec3::Zero()}, s.run.dt);  // agent 2 holds still: it stalls
     for (const Event& e : w.takeEvents())
-      if (e.kind == "stall") stall = e.detail;
+      if (e.kind == EventKind::Stall) stall = e.detail;
   }
   EXPECT_NE(stall.find("beside the dead body of agent 1 at (0.00, 0.00, 0.00)"), std::string::npos) << stall;
   EXPECT_NE(stall.find("0.50 m to obstacles[0]"), std::string::npos) << stall;

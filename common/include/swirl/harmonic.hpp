@@ -99,25 +99,37 @@ class HarmonicField {
   bool computeMultigridField();
   /// u at cell k: from u_ after a multigrid solve; after a direct solve, back-substituted when first read.
   double valueAt(std::int64_t k) const;
+  Vec3 towardsBestNeighbour(const Vec3& x) const;
   /// computeMultigridField(), then the bookkeeping: on success its field is the current one; in Automatic mode a
   /// failure, or too many peels, sends the later solves to the direct solver. False when it failed.
   bool trySolveByMultigrid();
+  /// The sparse LDL' solve, refactorizing only what a discovery changed.
+  void solveDirect();
+  std::vector<int> updateDirectMatrix();
+
+  /// Which solver Automatic uses: chosen once, from the map (decidePlan), and left for the direct solver if
+  /// multigrid fails or needs many peels.
+  enum class Plan { Undecided, Direct, Multigrid };
+  Plan decidePlan();
+  /// Where u is read from: u_ (a multigrid field, or zeros before the first solve), or the direct solver's
+  /// solution, completed as it is read.
+  enum class FieldStore { Grid, DirectSolution };
+
   GridSpec grid_;
   Vec3 goal_;
   ObstacleCondition condition_;
   std::int64_t goal_cell_;
   std::vector<std::uint8_t> obstacle_;
   std::vector<double> u_;  ///< the field of a multigrid solve
-  bool lazy_ = false;      ///< the field is the direct solver's, completed as it is read
+  FieldStore store_ = FieldStore::Grid;
   std::unique_ptr<Solver> solver_;
   std::vector<std::int64_t> discovered_;  ///< cells marked since the last solve
   std::int64_t obstacle_count_ = 0;
   int solves_ = 0;
   HarmonicSolver choice_ = HarmonicSolver::Automatic;
+  Plan plan_ = Plan::Undecided;
   HarmonicSolver last_solver_ = HarmonicSolver::Direct;
   int last_peels_ = 0;
-  bool decided_ = false;               ///< Automatic has chosen
-  bool automatic_multigrid_ = false;   ///< and chose multigrid
 };
 
 }  // namespace swirl

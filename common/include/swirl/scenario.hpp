@@ -31,6 +31,13 @@ struct RunSettings {
   RecordSettings record;
 };
 
+/// Which of the agent keys that default from others were given: sensing_range (else delta) and target_radius
+/// (else radius + sensing_range).
+struct GivenKeys {
+  bool sensing_range = false;
+  bool target_radius = false;
+};
+
 struct Scenario {
   std::string name;
   std::string source;           ///< the file it came from, for messages
@@ -40,8 +47,7 @@ struct Scenario {
   std::vector<Obstacle> obstacles;
   std::vector<AgentParams> agents;
   AgentParams agent_defaults;   ///< agent_defaults as given, with the circulation axis
-  bool defaults_set_sensing_range = false;
-  bool defaults_set_target_radius = false;
+  GivenKeys defaults_given;     ///< which of agent_defaults' defaulted keys the file gives
   RunSettings run;
   std::vector<std::string> warnings;  ///< advice that does not stop the run (e.g. dt too coarse for delta)
 };
@@ -81,6 +87,6 @@ AgentParams parseAgentSpec(const Scenario& scenario, const std::string& text, co
 
 /// Fills what depends on other keys: sensing_range defaults to delta, target_radius to radius + sensing_range,
 /// and the exponential cut-off is the ring width.
-void completeAgent(AgentParams& agent, bool has_sensing_range, bool has_target_radius);
+void completeAgent(AgentParams& agent, const GivenKeys& given);
 
 }  // namespace swirl

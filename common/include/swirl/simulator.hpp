@@ -61,7 +61,7 @@ class Simulator {
   /// 1, every small displacement of the cluster dies out.
   double stepGrowth(const std::vector<std::size_t>& cluster) const;
   bool held(std::size_t slot) const { return slot < held_until_.size() && world_.time() < held_until_[slot]; }
-  void admit(const AgentParams& a, bool update);
+  void admit(const AgentParams& a, Admissions update);
 
   void evaluate(const std::vector<Vec3>* positions_by_slot, std::vector<Command>& out) const;
 

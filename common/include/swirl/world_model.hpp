@@ -18,13 +18,39 @@ namespace swirl {
 
 enum class AgentStatus { Active, Arrived, Failed, Left, Deadlocked, Rejected };
 const char* toString(AgentStatus status);
+/// The status of that name (as toString gives it), or nullopt.
+std::optional<AgentStatus> statusNamed(const std::string& name);
+
+/// What happened to an agent. toString gives the name events.csv and the wire use.
+enum class EventKind {
+  Join,              ///< its announcement came (world)
+  Admit,             ///< it is in the run
+  Reject,            ///< refused: a start that overlaps, outside the workspace, a duplicate id, ...
+  AnnounceRejected,  ///< an announcement the world cannot take (invalid, or from another identity)
+  AnnounceWaiting,   ///< an announcement whose writer discovery has not reported yet
+  Contact,           ///< two bodies, or a body and an obstacle, touch
+  Stall,             ///< no progress for the deadlock window
+  Unstall,           ///< moving again
+  Deadlock,          ///< a verdict, with its reason
+  Arrive,
+  Fail,              ///< killed, frozen, or lost
+  Freeze,            ///< held still for a while (a fault)
+  Leave,
+  Restore,           ///< put back by a resumed run
+  Resume,            ///< the run resumes from its record
+  Rematch,           ///< the world re-made a silent agent's sensing writer
+  Lapse,             ///< liveliness lost before the first answer: a grace starts
+  IncompatibleQos,   ///< a writer that cannot match the world's reader
+  CommandRejected,   ///< a command the world refused
+};
+const char* toString(EventKind kind);
 
 /// Something that happened to one agent: join, admit, reject, leave, fail, arrive, stall, unstall, deadlock.
 struct Event {
   long step;
   double time;  ///< [s]
   int id;
-  std::string kind;
+  EventKind kind;
   std::string detail;
 };
 
@@ -56,6 +82,10 @@ struct AgentRecord {
   bool moving() const { return present() && !frozen && status != AgentStatus::Failed; }
 };
 
+/// When an admission's contacts and statuses are brought up to date: at once, or by one updateAdmissions() after a
+/// batch (admitting N agents then costs one broadphase query instead of N).
+enum class Admissions { UpdateNow, Batched };
+
 class WorldModel {
  public:
   /// `proximity`, if given, answers the broadphase (it must outlive the model); else a GridProximity does.
@@ -63,10 +93,8 @@ class WorldModel {
 
   /// Admits an agent if its start is inside the workspace and free of obstacles and bodies.
   /// Returns its slot, or -1 with `reason` set; a refused agent is recorded as rejected.
-  /// `update` false leaves contacts and statuses to one updateAdmissions() after a batch: admitting N agents then
-  /// costs one broadphase query instead of N.
-  int addAgent(const AgentParams& params, std::string* reason = nullptr, bool update = true);
-  /// Contacts and statuses after addAgent(..., false) calls.
+  int addAgent(const AgentParams& params, std::string* reason = nullptr, Admissions update = Admissions::UpdateNow);
+  /// Contacts and statuses after addAgent(..., Admissions::Batched) calls.
   void updateAdmissions();
 
   /// The bodies present now, and the slot each came from. `positions_by_slot`, when given, replaces the
@@ -103,7 +131,7 @@ class WorldModel {
   void markLeft(int slot, const std::string& detail);
 
   /// Records an event from outside the model (a join, a refused command).
-  void note(int id, std::string kind, std::string detail = {}) { emit(id, std::move(kind), std::move(detail)); }
+  void note(int id, EventKind kind, std::string detail = {}) { emit(id, kind, std::move(detail)); }
 
   /// True when every agent is settled: arrived, deadlocked, failed, left or rejected.
   bool settled() const;
@@ -161,7 +189,7 @@ class WorldModel {
   std::string passagesBeside(const AgentRecord& a) const;
   /// Calls a stalled agent deadlocked when a frozen body covers its goal.
   void confirmCoveredGoal(AgentRecord& a);
-  void emit(int id, std::string kind, std::string detail = {});
+  void emit(int id, EventKind kind, std::string detail = {});
 
   Scenario scenario_;
   GridProximity grid_;

@@ -1,0 +1,141 @@
+#include "scenario_reader.hpp"
+
+#include "swirl/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace swirl::detail {
+namespace {
+
+/// Line of agents[i].key, or of agents[i] when the key is absent.
+int agentLine(const YAML::Node& agents, std::size_t i, const char* key) {
+  const YAML::Node a = agents[i];
+  return Reader::line(a[key] ? a[key] : a);
+}
+
+/// Agent i against the obstacles: its start disc outside them; its goal (a point goal only) outside them, and a
+/// warning where its target zone meets one (eq. 3).
+void checkAgainstObstacles(const Reader& r, const YAML::Node& agents, std::size_t i, Scenario& s) {
+  const AgentParams& a = s.agents[i];
+  const std::string field = "agents[" + std::to_string(i) + "]";
+  const int dim = s.dimension;
+  const bool point_goal = a.purpose.kind != PurposeKind::Constant;
+  for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
+    const Obstacle& ob = s.obstacles[o];
+    if (ballHitsObstacle(ob, a.start, a.radius))
+      throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
+                          "the agent's disc at its start overlaps obstacles[" + std::to_string(o) + "]");
+    if (point_goal) {
+      if (ballHitsObstacle(ob, a.goal, a.radius))
+        throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
+                            "the goal is inside obstacles[" + std::to_string(o) + "] (eq. 3: O and T_i disjoint)");
+      if (ballHitsObstacle(ob, a.goal, a.target_radius))
+        s.warnings.push_back(r.source() + ":" + std::to_string(agentLine(agents, i, "goal")) + ": " + field +
+                             ".goal: " + showVec(a.goal, dim) + ": the target zone T_i (radius " +
+                             showNumber(a.target_radius) + ") meets obstacles[" + std::to_string(o) +
+                             "]; eq. 3 needs O and T_i disjoint, so the convergence guarantee does not hold");
+    }
+  }
+}
+
+/// Agent i against the agents listed before it: discs apart at the start, and a warning where target zones meet.
+void checkAgainstEarlierAgents(const Reader& r, const YAML::Node& agents, std::size_t i, Scenario& s) {
+  const AgentParams& a = s.agents[i];
+  const std::string field = "agents[" + std::to_string(i) + "]";
+  const int dim = s.dimension;
+  const bool point_goal = a.purpose.kind != PurposeKind::Constant;
+  for (std::size_t j = 0; j < i; ++j) {
+    const AgentParams& b = s.agents[j];
+    const double gap = (a.start - b.start).norm() - a.radius - b.radius;
+    if (gap < 0.0)
+      throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
+                          "the disc overlaps agent " + std::to_string(b.id) + "'s start by " + showNumber(-gap));
+    if (point_goal && b.purpose.kind != PurposeKind::Constant) {
+      const double zone_gap = (a.goal - b.goal).norm() - a.target_radius - b.target_radius;
+      if (zone_gap < 0.0)
+        s.warnings.push_back(r.source() + ":" + std::to_string(agentLine(agents, i, "goal")) + ": " + field +
+                             ".goal: " + showVec(a.goal, dim) + ": the target zone T_i meets agent " +
+                             std::to_string(b.id) + "'s by " + showNumber(-zone_gap) +
+                             " m; eq. 3 needs disjoint target zones, so the convergence guarantee does not hold");
+    }
+  }
+}
+
+/// One warning for every agent whose estimated step v dt outruns delta/10 (discs may stride over the shell).
+std::string strideWarning(const Reader& r, double dt, const std::vector<int>& striding, double longest_step,
+                          double tightest) {
+  std::string who = striding.size() == 1 ? "agent " + std::to_string(striding[0])
+                                         : std::to_string(striding.size()) + " agents (";
+  if (striding.size() > 1) {
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, striding.size()); ++k)
+      who += (k ? ", " : "") + std::to_string(striding[k]);
+    who += striding.size() > 3 ? " and " + std::to_string(striding.size() - 3) + " more)" : ")";
+  }
+  return r.source() + ": run.dt: " + showNumber(dt) + " moves " + who + " up to " + showNumber(longest_step) +
+         " m a step, more than delta/10 = " + showNumber(tightest) + "; discs may stride over the interaction shell";
+}
+
+}  // namespace
+
+void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
+  const YAML::Node agents = root["agents"];
+  const int dim = s.dimension;
+  const auto inBounds = [&](const Vec3& p) {
+    for (int k = 0; k < dim; ++k)
+      if (p[k] < s.workspace_min[k] || p[k] > s.workspace_max[k]) return false;
+    return true;
+  };
+  std::set<int> ids;
+  std::vector<int> striding;  // agents whose step outruns delta/10, told in one warning
+  double longest_step = 0.0, tightest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    const AgentParams& a = s.agents[i];
+    const std::string field = "agents[" + std::to_string(i) + "]";
+    if (!ids.insert(a.id).second)
+      throw ScenarioError(r.source(), agentLine(agents, i, "id"), field + ".id", std::to_string(a.id), "duplicate id");
+    if (!inBounds(a.start))
+      throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
+                          "outside the workspace");
+    if (!inBounds(a.goal))
+      throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
+                          "outside the workspace");
+    if (a.purpose.kind == PurposeKind::Constant && a.purpose.velocity.norm() == 0.0)
+      throw ScenarioError(r.source(), agentLine(agents, i, "prf"), field + ".prf.velocity", "0",
+                          "a constant purpose field needs a non-zero velocity");
+    const double ring = a.radius + a.sensing_range;
+    const bool point_goal = a.purpose.kind != PurposeKind::Constant;
+    if (a.purpose.kind == PurposeKind::Harmonic) {
+      double cells = 1.0;
+      for (int k = 0; k < dim; ++k) cells *= std::ceil((s.workspace_max[k] - s.workspace_min[k]) / a.purpose.cell);
+      if (cells > 4e6)
+        throw ScenarioError(r.source(), agentLine(agents, i, "prf"), field + ".prf.cell", showNumber(a.purpose.cell),
+                            "the workspace would need " + showNumber(cells) + " cells; at most 4e6 per agent");
+    }
+    if (point_goal && a.target_radius < ring - 1e-12)
+      throw ScenarioError(r.source(), agentLine(agents, i, "target_radius"), field + ".target_radius",
+                          showNumber(a.target_radius),
+                          "the target zone T_i must contain the ring D'_i (eq. 3): needs >= radius + sensing_range = " +
+                              showNumber(ring));
+    checkAgainstObstacles(r, agents, i, s);
+    checkAgainstEarlierAgents(r, agents, i, s);
+    // A step of v*dt must stay well below delta/10 or discs stride over the interaction shell (docs/design.md).
+    const double v_guess = a.purpose.kind == PurposeKind::Constant
+                               ? a.purpose.velocity.norm()
+                               : std::min(a.purpose.max_speed, a.purpose.kg * (a.goal - a.start).norm());
+    const double v_est = std::min(a.max_speed, v_guess);
+    if (v_est * s.run.dt > a.weight.delta / 10.0) {
+      striding.push_back(a.id);
+      longest_step = std::max(longest_step, v_est * s.run.dt);
+      tightest = std::min(tightest, a.weight.delta / 10.0);
+    }
+  }
+  if (!striding.empty()) s.warnings.push_back(strideWarning(r, s.run.dt, striding, longest_step, tightest));
+}
+
+
+}  // namespace swirl::detail

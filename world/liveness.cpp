@@ -1,0 +1,125 @@
+#include "liveness.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
+namespace swirl {
+
+Liveness::Liveness(const WorldOptions& options, WorldModel& model, AgentLinks& links,
+                   wire::SignallingListener& command_listener, wire::SignallingListener& announce_listener)
+    : options_(options),
+      model_(model),
+      links_(links),
+      command_listener_(command_listener),
+      announce_listener_(announce_listener) {}
+
+/// A lost writer fails every agent of its process (one, or all those of an agent host, swirl_agent --ids), but a
+/// loss before an agent's first answer only starts a grace: a process starved past its lease in a start-up storm
+/// runs on and is discovered again, and Fast DDS never reports a writer that has written nothing alive again. Until
+/// its first answer the world cannot tell such an agent from a dead one.
+void Liveness::handleLostWriters() {
+  for (const auto& lost : command_listener_.takeLostWriters()) {
+    const std::string participant = wire::participantOf(lost.handle);
+    for (auto it = links_.all().begin(); it != links_.all().end();) {
+      Link& link = it->second;
+      if (link.participant != participant) {
+        ++it;
+      } else if (!model_.agents()[link.slot].moving()) {
+        it = links_.drop(it);  // arrived or failed already: only its writers go
+      } else if (link.heard) {
+        it = failLost(it, "liveliness lost (no sign of life for " + secondsText(options_.liveliness_lease) + ")");
+      } else {
+        if (!link.lapsed_at) {
+          link.lapsed_at = lost.at;
+          model_.note(it->first, EventKind::Lapse,
+                      std::string(lost.gone ? "its participant's lease ran out" : "liveliness lost") +
+                          " before its first answer: it has " + secondsText(lapseGrace()) +
+                          " to answer before it is taken for failed");
+        }
+        ++it;
+      }
+    }
+  }
+}
+
+/// As long as the first step waits for a first answer.
+double Liveness::lapseGrace() const { return std::max(options_.deadline, options_.start_timeout); }
+
+AgentLinks::Map::iterator Liveness::failLost(AgentLinks::Map::iterator it, const std::string& why) {
+  model_.markFailed(it->second.slot, !options_.remove_failed, why);
+  return links_.drop(it);
+}
+
+/// The rule for a one-sided match, where discovery says matched but no data flows (seen with many processes
+/// starting at once): an agent whose participant lives (its lease holds) but whose answer the world has awaited
+/// for `silence` gets a new sensing writer. That is a new endpoint, so discovery runs again both ways, and the
+/// agent, seeing a second writer on its sensing topic, also re-makes its command writer (agent/main.cpp).
+/// - An agent heard before (its discovery was complete) that is silent for three rounds has failed: a hung agent
+///   is noticed, not waited for at every step.
+/// - An agent never heard may still be discovering, which takes seconds on a lossy network: its rounds back off
+///   (silence, 2 x, 4 x), and after three it is left to the start timeout and the deadline, never failed here.
+/// It also fails an agent whose lease lapsed before its first answer once its grace is over (handleLostWriters).
+void Liveness::reviveSilentLinks() {
+  const Clock::time_point now = Clock::now();
+  if (now < next_silence_check_) return;
+  // Time the world itself was not listening (stopped, or busy before the first step) is nobody's silence.
+  if (const auto gap = now - next_silence_check_; gap > std::chrono::milliseconds(500))
+    for (auto& entry : links_.all())
+      if (entry.second.awaited_since) entry.second.awaited_since = std::min(now, *entry.second.awaited_since + gap);
+  next_silence_check_ = now + std::chrono::milliseconds(100);
+  // Only past its lease is a participant known to live: a killed agent is silent too, until its lease ends (and
+  // the lease check may be late), so the silence must also last two leases.
+  const double silence = std::max(options_.rematch_after, 2.0 * options_.liveliness_lease);
+  for (auto it = links_.all().begin(); it != links_.all().end();) {
+    Link& link = it->second;
+    const int id = it->first;
+    const bool moving = model_.agents()[link.slot].moving();
+    if (link.lapsed_at && moving && now - *link.lapsed_at > std::chrono::duration<double>(lapseGrace())) {
+      it = failLost(it, "liveliness lost before its first answer, and no answer within " + secondsText(lapseGrace()));
+      continue;
+    }
+    const double waited = link.awaited_since ? std::chrono::duration<double>(now - *link.awaited_since).count() : 0;
+    const double round = link.heard ? silence : silence * (1 << link.rematches);
+    if (moving && waited > round) {
+      if (link.rematches < kMaxRematches) {
+        ++link.rematches;
+        link.awaited_since = now;
+        links_.remakeSensingWriter(id);
+        model_.note(id, EventKind::Rematch,
+                    "no command for " + secondsText(waited) + " while its participant lives" +
+                        (link.heard ? "" : ", never heard yet") + ": sensing writer re-made (" +
+                        std::to_string(link.rematches) + " of " + std::to_string(kMaxRematches) + ")");
+      } else if (link.heard) {
+        model_.markFailed(link.slot, !options_.remove_failed,
+                          "silent for " + secondsText(waited) + " after " + std::to_string(kMaxRematches) +
+                              " re-made sensing writers (its participant lives)");
+        it = links_.drop(it);
+        continue;
+      }
+    }
+    ++it;
+  }
+}
+
+/// A command or announcement writer that cannot match (a liveliness lease longer than ours, a data
+/// representation other than XCDR1) would look like an agent that never answers or never comes: say why, once
+/// per writer.
+void Liveness::warnIncompatible() {
+  for (auto [listener, what] : {std::pair{&command_listener_, "command"}, {&announce_listener_, "announcement"}}) {
+    const auto [count, policy] = listener->takeIncompatible();
+    if (count <= 0) continue;
+    std::string reason = "incompatible QoS policy " + std::to_string(policy);
+    if (policy == wire::dds::LIVELINESS_QOS_POLICY_ID)
+      reason = "their liveliness lease is longer than the world's --liveliness " +
+               std::to_string(options_.liveliness_lease) + " s; give both the same value";
+    if (policy == wire::dds::DATAREPRESENTATION_QOS_POLICY_ID)
+      reason = "their data representation is not XCDR1; swirl's types are read as XCDR1 (XCDR_DATA_REPRESENTATION) "
+               "only";
+    const std::string why = std::to_string(count) + " " + what + " writer(s) cannot match the world's reader: " + reason;
+    std::fprintf(stderr, "swirl_world: warning: %s\n", why.c_str());
+    model_.note(-1, EventKind::IncompatibleQos, why);
+  }
+}
+
+}  // namespace swirl
