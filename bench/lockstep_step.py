@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """One lockstep step with N agent processes, against a raw Fast DDS round trip measured in the same run.
 
 Prints the median and p99 of both, and their ratio (the goal in docs/performance.md: a step within 5 round trips).

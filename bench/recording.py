@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """What recording costs: RVO2's Circle (bench/rvo2_circle.py's scene) run by swirl_sim with a row per agent at every
 step, at every 10th step, and with no rows. Prints, for each, the median CPU time (user + system) over --repeat
 runs, the size of trajectories.csv, and the ratio against the run with no rows, measured in the same run.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """RVO2's Circle benchmark generalised to N agents, run with swirl_sim.
 
 A circle of radius 0.8 N m, discs of radius 1.5 m, each bound for the antipodal point, preferred speed 1 m/s

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The distributed scaling runs: lockstep with 10, 50 and 100 agent processes (simple discovery, and the Fast DDS
 Discovery Server), joining time, agent RSS, and host mode (1,000 agents in 4 processes), against a raw Fast DDS
 round trip measured in the same run.
@@ -21,8 +21,9 @@ import threading
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "bench"))
+sys.path[:0] = [os.path.join(ROOT, "bench"), os.path.join(ROOT, "scripts")]
 from lockstep_step import pingpong, quantile  # noqa: E402
+from swirl_tools import procs  # noqa: E402
 
 
 def circle(n, steps, dt, path):
@@ -39,50 +40,18 @@ def circle(n, steps, dt, path):
         f.write("\n".join(lines) + "\n")
 
 
-def run_processes(domain):
-    """(program name, pid) of every process of this run: swirl_agent and swirl_world on this domain, and its
-    Discovery Server (port 11811 + domain), from /proc."""
-    for pid in os.listdir("/proc"):
-        if not pid.isdigit():
-            continue
-        try:
-            with open(f"/proc/{pid}/cmdline", "rb") as f:
-                cmd = f.read().split(b"\0")
-        except OSError:
-            continue
-        name = os.path.basename(cmd[0]).decode(errors="replace") if cmd else ""
-        mark = str(11811 + domain if name == "fast-discovery-server" else domain).encode()
-        if name in ("swirl_agent", "swirl_world", "fast-discovery-server") and mark in cmd:
-            yield name, pid
-
-
 def agent_rss_mib(domain):
     """The RSS of every swirl_agent process on this domain [MiB]."""
-    out = []
-    for name, pid in run_processes(domain):
-        try:
-            with open(f"/proc/{pid}/status") as f:
-                out += [int(line.split()[1]) / 1024 for line in f if name == "swirl_agent" and line.startswith("VmRSS:")]
-        except OSError:
-            pass
-    return out
+    rss = (procs.rss_mib(pid) for pid, name in procs.processes(domain) if name == "swirl_agent")
+    return [r for r in rss if r is not None]
 
 
 def cpu_seconds(domain):
     """CPU time [s] used so far by the agent processes, the world and the Discovery Server of this run."""
-    tick = os.sysconf("SC_CLK_TCK")
     used = {"swirl_agent": 0.0, "swirl_world": 0.0, "fast-discovery-server": 0.0}
-    for name, pid in run_processes(domain):
-        try:
-            with open(f"/proc/{pid}/stat") as f:
-                fields = f.read().rsplit(")", 1)[1].split()
-            used[name] += (int(fields[11]) + int(fields[12])) / tick  # utime + stime
-        except OSError:
-            pass
+    for pid, name in procs.processes(domain):
+        used[name] += procs.cpu_seconds(pid) or 0.0
     return used
-
-
-ONLY = None
 
 
 def run(bin_dir, domain, n, label, launch_args, steps=300, dt=0.01, lease=3.0):

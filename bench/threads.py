@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """What the second core buys: swirl_sim --threads 2 against --threads 1 on RVO2's Circle (bench/rvo2_circle.py's
 scene, safety on, dt 0.25, no trajectory rows), for the first --seconds of simulated time (the crowded middle of
 the run is where the controllers cost most; the whole scene at 10,000 agents takes minutes per run). Prints the

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Runs a scenario in-process again and again, each time with one agent killed at a seeded random time, and counts
 the survivors that arrive. Prints the schedules where some did not, with where they stopped.
 

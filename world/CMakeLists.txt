@@ -15,6 +15,7 @@ target_link_libraries(swirl_scenario PRIVATE swirl_core swirl_cli swirl_warnings
 
 install(TARGETS swirl_sim swirl_scenario swirl_campaign RUNTIME DESTINATION bin)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/swirl_report ${PROJECT_SOURCE_DIR}/scripts/swirl_replay DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/swirl_tools DESTINATION share/swirl/python PATTERN __pycache__ EXCLUDE)
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/replay_template.html DESTINATION share/swirl)
 
 if(SWIRL_CORE_ONLY)

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A slice of the campaign, as a user would run it: swirl_campaign over seeded scenes of every kind, with kills and
 freezes, in-process on both cores; then its campaign.json must show no overlap of any kind, no scene that failed
 to run, no deadlock verdict that a tenfold window disproves, and at least 98 % of the survivors arriving among

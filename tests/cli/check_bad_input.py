@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Bad input through swirl_sim's command line: each gets a message naming file, line, field and value, and exit 2."""
 import argparse
 import os

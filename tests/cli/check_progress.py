@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Progress on a terminal: swirl_sim keeps one line up to date on a terminal (a pseudo-terminal here), with the
 simulation time and the counts; through a pipe it prints no progress at all.
 

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """What a run records, as a user sets it: run.record in the scenario, or swirl_sim's --record-every and
 --no-trajectories. The same run recorded every step, every 10th step and with no rows at all has the same
 summary.json and the same events.csv: every metric is computed from every step whatever is written. The rows that

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """swirl_sim --threads 2 gives the same run as one thread, to the last bit: trajectories.csv, events.csv and
 summary.json are byte for byte the same, on scenes with every PRF kind (attractor, constant, harmonic with maps
 that grow by sensing), both integrators, and kills and freezes."""

@@ -6,7 +6,7 @@ build="$1" source="$2" work="$3"
 rm -rf "$work" && mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 for f in bin/swirl_sim bin/swirl_world bin/swirl_agent bin/swirl_scenario bin/swirl_report bin/swirl_replay \
-         share/swirl/replay_template.html include/swirl/controller.hpp \
+         share/swirl/replay_template.html share/swirl/python/swirl_tools/report.py include/swirl/controller.hpp \
          lib/cmake/swirl/swirlConfig.cmake; do
   [ -e "$work/prefix/$f" ] || { echo "FAIL: $f was not installed"; exit 1; }
 done

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Runs one of the paper's experiments through swirl_sim and checks what the paper claims and what holds.
 
 Usage: check_paper_case.py CASE --sim SWIRL_SIM --scenarios DIR --work DIR

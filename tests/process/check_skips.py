@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A process test that cannot run here (no network namespaces) exits 77, which ctest counts as skipped; with
 SWIRL_REQUIRE_ALL_TESTS=1, as .ci/run sets, it fails instead, so that under CI a skip cannot hide. An `ip` that
 always fails stands in for a machine without namespaces."""

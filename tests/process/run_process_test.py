@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The distributed runtime, tested with real world and agent processes over Fast DDS on loopback.
 
 Usage: run_process_test.py TEST --bin BUILD_DIR --root SOURCE_DIR --domain N --work DIR
@@ -13,7 +13,9 @@ import subprocess
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path[:0] = [os.path.dirname(os.path.abspath(__file__)),
+                os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts")]
+from swirl_tools import procs  # noqa: E402
 from harness import (Processes, check, events, exited, finish, launch, sim_time, statuses, summary,  # noqa: E402
                      trajectories, wait_for)
 
@@ -807,16 +809,7 @@ def test_realtime(args, work):
 
 def swirl_processes(domain):
     """swirl processes on this test's domain still alive, from /proc."""
-    alive = []
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            with open(f"/proc/{pid}/cmdline", "rb") as f:
-                cmd = f.read().split(b"\0")
-        except OSError:
-            continue
-        if any(c.endswith((b"swirl_world", b"swirl_agent")) for c in cmd) and str(domain).encode() in cmd:
-            alive.append(pid)
-    return alive
+    return procs.processes(domain, procs.SWIRL_PROGRAMS)
 
 
 def test_interrupt(args, work):

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """swirl_report on real runs: its numbers agree with what the world model measured (summary.json) and with the
 recording, on a clean run, a run with overlaps, a deadlocked run and a record cut off mid-line.
 

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The ROS 2 mirror across vendors: `swirl_world --ros2` (Fast DDS) runs a scene as five processes, and an
 independent Cyclone DDS reader (swirl_ros2_echo, built from the same IDL by Cyclone's idlc) subscribes to
 rt/swirl/poses and rt/swirl/markers as a ROS 2 node would. What it reads must be what the world recorded.

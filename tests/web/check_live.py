@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The live view in headless Chromium against a live multi-process run: Case 5 as nine processes in realtime,
 with agent 3 killed (SIGKILL) and agent 9 added mid-run. The page must show the agents moving, and show the kill
 and the add within a second of the world knowing them.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The replay page in headless Chromium: it loads offline without console errors, and a screenshot shows every
 agent where trajectories.csv says it is. The controls, the tooltip and the timeline work.
 

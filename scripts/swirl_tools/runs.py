@@ -1,0 +1,57 @@
+"""A swirl run directory: trajectories.csv, summary.json, scenario.yaml and events.csv (docs/recording.md).
+
+A run that was killed can end in a half-written line: the readers here leave it out."""
+import csv
+import io
+import json
+import os
+
+TRAJECTORY_HEADER = "step,time,id,status"
+
+
+class NotARun(ValueError):
+    """A path that is not a swirl run directory, or a file in it that is not swirl's; the message names it."""
+
+
+def complete_trajectory_text(path):
+    """(header, body): the text of trajectories.csv without a half-written last line."""
+    with open(path, "rb") as f:
+        data = f.read().decode(errors="replace")
+    header, _, body = data.partition("\n")
+    if not header.startswith(TRAJECTORY_HEADER):
+        raise NotARun(f"{path}: not a swirl trajectories.csv (header {header[:40]!r})")
+    return header, body[: body.rfind("\n") + 1]
+
+
+class Run:
+    """A run directory read into memory: summary (dict), scenario (dict), rows by agent id (csv
+    dicts, read when first asked for) and events (csv dicts)."""
+
+    def __init__(self, path, need=("trajectories.csv", "summary.json", "scenario.yaml")):
+        import yaml  # Debian's python3-yaml; only the readers of the scenario need it
+
+        for name in need:
+            if not os.path.exists(os.path.join(path, name)):
+                raise NotARun(f"{os.path.join(path, name)}: missing; is {path} a swirl run directory?")
+        self.path = path
+        with open(os.path.join(path, "summary.json")) as f:
+            self.summary = json.load(f)
+        with open(os.path.join(path, "scenario.yaml")) as f:
+            self.scenario = yaml.safe_load(f)
+        self.events = []
+        if os.path.exists(os.path.join(path, "events.csv")):
+            with open(os.path.join(path, "events.csv")) as f:
+                self.events = list(csv.DictReader(f))
+        self._rows = None
+
+    @property
+    def rows(self):
+        """{id: [row dicts]} of trajectories.csv, read on first use (a large run's file is large)."""
+        if self._rows is None:
+            self._rows = {}
+            trajectories = os.path.join(self.path, "trajectories.csv")
+            if os.path.exists(trajectories):
+                header, body = complete_trajectory_text(trajectories)
+                for r in csv.DictReader(io.StringIO(header + "\n" + body)):
+                    self._rows.setdefault(int(r["id"]), []).append(r)
+        return self._rows
