@@ -1,6 +1,9 @@
 #include "grid_laplacian.hpp"
 
+#include <Eigen/SparseCholesky>
+
 #include <array>
+#include <stdexcept>
 #include <utility>
 
 namespace swirl::detail {
@@ -61,6 +64,33 @@ void assembleLaplacian(const GridMap& map, const HugePageVector<int>& number,
     }
     a.start.push_back(static_cast<int>(a.column.size()));
   }
+}
+
+std::vector<double> referenceField(const GridMap& map) {
+  HugePageVector<int> number;
+  markJoinedToTheGoal(map, number);
+  HugePageVector<std::int64_t> cell_of;
+  for (std::int64_t k = 0; k < map.grid.cells(); ++k)
+    if (number[k] >= 0) {
+      number[k] = static_cast<int>(cell_of.size());
+      cell_of.push_back(k);
+    }
+  RowMatrix a;
+  HugePageVector<double> b;
+  assembleLaplacian(map, number, cell_of, a, &b);
+  const int n = a.rows();
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int i = 0; i < n; ++i)
+    for (int q = a.start[i]; q < a.start[i + 1]; ++q) entries.emplace_back(i, a.column[q], a.value[q]);
+  Eigen::SparseMatrix<double> matrix(n, n);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(matrix);
+  if (ldlt.info() != Eigen::Success) throw std::runtime_error("reference field: the factorization failed");
+  const Eigen::VectorXd x = ldlt.solve(Eigen::Map<const Eigen::VectorXd>(b.data(), n));
+  std::vector<double> u(static_cast<std::size_t>(map.grid.cells()), 0.0);
+  u[map.goal_cell] = 1.0;
+  for (int i = 0; i < n; ++i) u[cell_of[i]] = x[i];
+  return u;
 }
 
 void refreshRow(const GridMap& map, const HugePageVector<std::int64_t>& cell_of,

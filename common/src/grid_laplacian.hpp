@@ -48,6 +48,11 @@ void markJoinedToTheGoal(const GridMap& map, HugePageVector<int>& number);
 void assembleLaplacian(const GridMap& map, const HugePageVector<int>& number,
                        const HugePageVector<std::int64_t>& cell_of, RowMatrix& a, HugePageVector<double>* rhs);
 
+/// The reference path, for reading and for tests: u for every cell (1 at the goal, 0 on obstacles and on cells no
+/// path joins to the goal), from this matrix by Eigen's SimplicialLDLT. Its accuracy is absolute, not relative to
+/// u's own size, so it is for small maps: the solvers of harmonic.cpp are the ones that keep 1e-300 accurate.
+std::vector<double> referenceField(const GridMap& map);
+
 /// Sets the values of row i (and so of column i) for the map and the pins now; the pattern stays.
 void refreshRow(const GridMap& map, const HugePageVector<std::int64_t>& cell_of,
                 const HugePageVector<std::uint8_t>& pinned, int i, RowMatrix& a);

@@ -1,6 +1,8 @@
 // The harmonic purpose field (eq. 13): no traps anywhere on mazes and rooms, symmetry, and re-solves.
 #include "swirl/harmonic.hpp"
 
+#include "grid_laplacian.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -543,6 +545,40 @@ TEST(Harmonic, BetweenConcentricBoundariesItIsTheLogarithm) {
   EXPECT_GT(compared, 20000);
   EXPECT_LT(worst, 2e-3) << "largest difference from ln(R/r) / ln(R/r0)";
   std::printf("concentric boundaries: %d cells, largest difference from the closed form %.2g\n", compared, worst);
+}
+
+}  // namespace
+}  // namespace swirl
+
+namespace swirl {
+namespace {
+
+/// Both solvers against the reference path (the matrix assembled once, Eigen's SimplicialLDLT) on small maps, with
+/// both obstacle conditions, wherever u is not too small for the reference's absolute accuracy.
+TEST(Harmonic, BothSolversMatchTheReferencePath) {
+  for (const auto& [name, m] : {std::pair{"maze", maze(6, 6, 2, 3)}, std::pair{"rooms", rooms(3, 3, 8, 2)}}) {
+    for (const ObstacleCondition condition : {ObstacleCondition::Dirichlet, ObstacleCondition::Neumann}) {
+      const HarmonicField direct = fieldOf(m, condition, HarmonicSolver::Direct);
+      const HarmonicField multigrid = fieldOf(m, condition, HarmonicSolver::Multigrid);
+      std::vector<std::uint8_t> obstacle(static_cast<std::size_t>(direct.grid().cells()), 0);
+      for (int y = 0; y < m.height(); ++y)
+        for (int x = 0; x < m.width(); ++x) obstacle[direct.index(x, y, 0)] = direct.isObstacle(x, y);
+      int gx, gy, gz;
+      direct.cellOf(direct.goal(), gx, gy, gz);
+      const std::vector<double> reference =
+          detail::referenceField({direct.grid(), obstacle, direct.index(gx, gy, gz), condition});
+      int compared = 0;
+      for (int y = 0; y < m.height(); ++y)
+        for (int x = 0; x < m.width(); ++x) {
+          const double r = reference[direct.index(x, y, 0)];
+          if (r < 1e-9) continue;
+          ++compared;
+          EXPECT_NEAR(direct.u(x, y), r, 1e-9 * r) << name << " direct at " << x << ", " << y;
+          EXPECT_NEAR(multigrid.u(x, y), r, 1e-6 * r) << name << " multigrid at " << x << ", " << y;
+        }
+      EXPECT_GT(compared, 50) << name;
+    }
+  }
 }
 
 }  // namespace
