@@ -111,9 +111,10 @@ struct HostedAgent {
   long answers = 0;                       ///< commands written
 };
 
-/// Faults a test can inject (--fault): a stand-in for a one-sided match, and a controller that hangs after its
-/// first 20 answers.
-enum class Fault { None, UnmatchedCommandWriter, Hung };
+/// Faults a test can inject (--fault): a stand-in for a one-sided match, a controller that hangs after its first 20
+/// answers, and a stand-in for a handshake that never completes (the first participant is on the next domain, where no
+/// world is).
+enum class Fault { None, UnmatchedCommandWriter, Hung, UnheardFirstParticipant };
 
 /// The agents of one process (one, or many with --ids) on one DDS participant. Each reads only its own admission
 /// and sensing topics and runs its own controller; they share the participant, the announcement writer and the
@@ -122,30 +123,20 @@ class AgentHost {
  public:
   AgentHost(const std::vector<swirl::AgentParams>& agents, const swirl::Scenario& scenario,
             const swirl::wire::NodeOptions& node_options, bool quiet, Fault fault)
-      : quiet_(quiet), fault_(fault), dt_(scenario.run.dt), queue_(agents.size()), node_(node_options) {
+      : quiet_(quiet), fault_(fault), dt_(scenario.run.dt), queue_(agents.size()), node_options_(node_options) {
     announce_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AnnouncementPubSubType>());
     admission_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AdmissionPubSubType>());
     sensing_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::SensingSamplePubSubType>());
     command_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::CommandSamplePubSubType>());
-    announce_ = node_.writer(node_.topic(swirl::wire::kAnnounceTopic, announce_type_), node_.stateWriterQos(swirl::wire::Durability::TransientLocal, 1));
-    // The injected one-sided match: the first command writer is on a topic no world reads, so the world hears
-    // nothing while this agent hears the world.
-    command_ = node_.writer(node_.topic(fault_ == Fault::UnmatchedCommandWriter ? "swirl/fault/unmatched_commands"
-                                                                                : swirl::wire::kCommandTopic,
-                                        command_type_),
-                            node_.commandWriterQos());
     for (std::size_t k = 0; k < agents.size(); ++k) {
       auto a = std::make_unique<HostedAgent>(agents[k], queue_, k);
-      a->admission_reader = node_.reader(node_.topic(swirl::wire::admissionTopic(a->params.id), admission_type_),
-                                  node_.stateReaderQos(swirl::wire::Durability::TransientLocal, 1), &a->listener);
-      a->sensing_reader = node_.reader(node_.topic(swirl::wire::sensingTopic(a->params.id), sensing_type_),
-                                node_.stepReaderQos(), &a->listener);
       if (a->params.purpose.kind == swirl::PurposeKind::Harmonic)
         a->planner = std::make_unique<swirl::HarmonicPlanner>(a->params, scenario.workspace_min,
                                                               scenario.workspace_max, scenario.dimension,
                                                               scenario.obstacles);
       agents_.push_back(std::move(a));
     }
+    connect();
   }
 
   /// Runs until every hosted agent is done or a signal comes; returns the exit status.
@@ -167,6 +158,7 @@ class AgentHost {
           if (a->exit_code < 0) world_remade |= sweep(*a);
         }
         if (world_remade) remakeCommandWriter();
+        noticeUnmatchedAnnouncements();
         next_sweep = Clock::now() + std::chrono::milliseconds(100);
       }
       queue_.wakeup.waitFor(seen, next_sweep);
@@ -175,6 +167,35 @@ class AgentHost {
   }
 
  private:
+  /// Makes the participant and every endpoint: the announcement and command writers, and each agent's admission
+  /// and sensing readers. Called again, it first deletes the old participant with all of its endpoints.
+  void connect() {
+    retired_.clear();
+    const bool first = !node_;
+    node_.reset();
+    swirl::wire::NodeOptions options = node_options_;
+    if (first && fault_ == Fault::UnheardFirstParticipant) options.domain = (options.domain + 1) % 233;  // no world
+    node_ = std::make_unique<swirl::wire::Node>(options);
+    connected_at_ = Clock::now();
+    announce_ = node_->writer(node_->topic(swirl::wire::kAnnounceTopic, announce_type_),
+                              node_->stateWriterQos(swirl::wire::Durability::TransientLocal, 1));
+    // The injected one-sided match: the first command writer is on a topic no world reads, so the world hears
+    // nothing while this agent hears the world.
+    command_ = node_->writer(node_->topic(fault_ == Fault::UnmatchedCommandWriter ? "swirl/fault/unmatched_commands"
+                                                                                  : swirl::wire::kCommandTopic,
+                                          command_type_),
+                             node_->commandWriterQos());
+    for (auto& a : agents_) {
+      a->admission_reader = node_->reader(node_->topic(swirl::wire::admissionTopic(a->params.id), admission_type_),
+                                          node_->stateReaderQos(swirl::wire::Durability::TransientLocal, 1),
+                                          &a->listener);
+      a->sensing_reader = node_->reader(node_->topic(swirl::wire::sensingTopic(a->params.id), sensing_type_),
+                                        node_->stepReaderQos(), &a->listener);
+      a->sensing_writers_seen = 0;
+      a->next_announce = Clock::now();
+    }
+  }
+
   void say(const HostedAgent& a, const std::string& what) const {
     if (!quiet_) std::printf("swirl_agent %d: %s\n", a.params.id, what.c_str());
     std::fflush(stdout);
@@ -213,6 +234,33 @@ class AgentHost {
     return remade;
   }
 
+  /// While an agent waits for its admission and no world has matched this process's announcements for a while:
+  /// the world is not running, is on another domain, or (secure mode) the authentication handshake between the two
+  /// participants never completed, which Fast DDS 2.9 does not retry. Seen with nine secure participants starting
+  /// at once: one agent of eight stayed unmatched for good. So in secure mode the agent makes a new participant (a
+  /// new handshake) after 10 s, then after 20 s, 40 s and every 60 s; in plain mode it says so once.
+  void noticeUnmatchedAnnouncements() {
+    const Clock::time_point now = Clock::now();
+    if (now - connected_at_ < reconnect_after_) return;
+    if (std::all_of(agents_.begin(), agents_.end(), [](const auto& a) { return a->admitted || a->exit_code >= 0; }))
+      return;
+    dds::PublicationMatchedStatus matched;
+    announce_->get_publication_matched_status(matched);
+    if (matched.current_count > 0) return;
+    const double waited = std::chrono::duration<double>(now - connected_at_).count();
+    const bool secure = !node_options_.security_dir.empty();
+    if (!secure && unmatched_said_) return;
+    unmatched_said_ = true;
+    const std::string what = "no world has matched our announcements for " + std::to_string(std::lround(waited)) +
+                             " s (is it running, on this domain" + (secure ? ", with the same CA?); a new participant, "
+                             "for a new authentication handshake" : "?); still announcing");
+    if (agents_.size() == 1) say(*agents_[0], what);
+    else sayHost(what);
+    if (!secure) return;
+    connect();
+    reconnect_after_ = std::min(2 * reconnect_after_, std::chrono::seconds(60));
+  }
+
   /// A new command writer: a new endpoint, which discovery matches afresh. The old one is kept, not deleted: the
   /// world takes a command writer that goes away for a process that died. At most once a second, so a host of
   /// many agents makes one for all of them.
@@ -220,7 +268,7 @@ class AgentHost {
     if (fault_ == Fault::Hung || Clock::now() < next_remake_) return;
     next_remake_ = Clock::now() + std::chrono::seconds(1);
     retired_.push_back(command_);
-    command_ = node_.writer(node_.topic(swirl::wire::kCommandTopic, command_type_), node_.commandWriterQos());
+    command_ = node_->writer(node_->topic(swirl::wire::kCommandTopic, command_type_), node_->commandWriterQos());
     const std::string what = "the world does not hear us (it re-made a sensing writer): command writer re-made";
     if (agents_.size() == 1) say(*agents_[0], what);
     else sayHost(what);
@@ -341,9 +389,13 @@ class AgentHost {
   double dt_;  ///< the world's step [s], for the safety filter
   Clock::time_point next_remake_ = Clock::now();
   ReadyQueue queue_;
+  swirl::wire::NodeOptions node_options_;
+  Clock::time_point connected_at_ = Clock::now();
+  std::chrono::seconds reconnect_after_{10};  ///< secure mode: unmatched this long, a new participant
+  bool unmatched_said_ = false;
   // The agents (and their listeners) outlive the node, whose destructor deletes the readers that call them.
   std::vector<std::unique_ptr<HostedAgent>> agents_;
-  swirl::wire::Node node_;
+  std::unique_ptr<swirl::wire::Node> node_;
   dds::TypeSupport announce_type_, admission_type_, sensing_type_, command_type_;
   dds::DataWriter* announce_ = nullptr;
   dds::DataWriter* command_ = nullptr;
@@ -391,8 +443,10 @@ void addFlags(CLI::App& app, swirl::AgentFlags& f, RunFlags& run) {
   app.add_flag("--non-cooperative", f.non_cooperative, "ignore the CRF (a malfunctioning agent)");
   app.add_flag("--no-circulation", f.no_circulation, "no tangential CRF");
   app.add_flag("--quiet,-q", run.quiet, "print nothing but errors");
-  app.add_option("--fault", run.fault, "inject a fault: a first command writer no world hears, or a hang after 20 answers")
-      ->check(CLI::IsMember({"unmatched-command-writer", "hung"}))
+  app.add_option("--fault", run.fault,
+                 "inject a fault: a first command writer no world hears, a hang after 20 answers, or a first "
+                 "participant whose announcements no world hears")
+      ->check(CLI::IsMember({"unmatched-command-writer", "hung", "unheard-first-participant"}))
       ->group("Testing");
   app.add_option("--secure", run.secure, "DDS Security with the files of scripts/make-security in this folder")
       ->check(CLI::ExistingDirectory);
@@ -417,6 +471,7 @@ swirl::wire::NodeOptions nodeOptions(const RunFlags& run, const std::vector<swir
 Fault faultNamed(const std::string& name) {
   if (name == "hung") return Fault::Hung;
   if (name == "unmatched-command-writer") return Fault::UnmatchedCommandWriter;
+  if (name == "unheard-first-participant") return Fault::UnheardFirstParticipant;
   return Fault::None;
 }
 

@@ -57,6 +57,7 @@ int Admission::drainAnnouncements() {
       }
       a.params.target_radius = a.params.radius + a.params.sensing_range;
       pending_.push_back({a, wire::participantOf(info.publication_handle)});
+      announced_.insert(a.params.id);
       model_.note(a.params.id, EventKind::Join, "incarnation " + std::to_string(a.incarnation));
     } catch (const wire::InvalidSample& e) {
       model_.note(sample.agent_id(), EventKind::AnnounceRejected, e.what());
@@ -140,6 +141,14 @@ void Admission::admitPending() {
   // then.
   if (!replies.empty()) record_events_();
   for (const auto& [id, incarnation, state, reason] : replies) links_.reply(id, incarnation, state, reason);
+}
+
+void Admission::noteAbsent(double waited) {
+  for (int id : expected_)
+    if (!announced_.count(id) && !recorded_.count(id))
+      model_.note(id, EventKind::Absent,
+                  "listed in the scenario, but no announcement of it came within " + secondsText(waited) +
+                      " (--start-timeout); the run goes on without it, and admits it if it comes later");
 }
 
 void Admission::failThoseNotBack() {

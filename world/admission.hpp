@@ -43,6 +43,8 @@ class Admission {
   void admitAtStart();
   /// Admits the agents announced since (in the order they came).
   void admitPending();
+  /// Notes every expected agent that has not announced itself (an absent event each): the run goes on without it.
+  void noteAbsent(double waited);
   /// A resumed run's agents that did not come back: failed bodies where the record left them.
   void failThoseNotBack();
 
@@ -66,6 +68,7 @@ class Admission {
   std::vector<int> expected_;
   std::map<int, RecordedAgent> recorded_;  ///< --resume: agents expected back, by id
   std::set<Key> seen_;
+  std::set<int> announced_;  ///< the ids whose announcement was taken
   /// Secure mode: announcements whose writer's partition is not reported yet, since when; and those warned of.
   std::map<Key, Clock::time_point> unreported_;
   std::set<Key> warned_unreported_;

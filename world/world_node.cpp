@@ -153,6 +153,7 @@ class World {
     }
     const double announced_after = secondsSince(began);
     admission_.admitAtStart();
+    admission_.noteAbsent(announced_after);
     admission_.failThoseNotBack();
     awaitMatches();
     if (!options_.quiet)  // joining is the slow part of a large run: say where its time went

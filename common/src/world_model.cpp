@@ -31,6 +31,7 @@ std::optional<AgentStatus> statusNamed(const std::string& name) {
 
 const char* toString(EventKind kind) {
   switch (kind) {
+    case EventKind::Absent: return "absent";
     case EventKind::Admit: return "admit";
     case EventKind::Reject: return "reject";
     case EventKind::Contact: return "contact";

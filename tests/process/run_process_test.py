@@ -33,8 +33,12 @@ def scenario(args, name):
     return os.path.join(args.root, "scenarios", "paper", name + ".yaml")
 
 
-def everyone_arrived(s, but=()):
+def everyone_arrived(s, but=(), expected=None):
+    """Every agent in the run arrived (but those in `but`), with no overlap; with `expected`, these are all the ids
+    the run had: an agent that was never admitted fails it too."""
     st = {i: v for i, v in statuses(s).items() if i not in but}
+    if expected is not None:
+        check(sorted(statuses(s)) == sorted(expected), f"the run had agents {sorted(expected)}: {sorted(statuses(s))}")
     check(st and all(v == "arrived" for v in st.values()), f"every agent arrived: {st}")
     check(s["overlaps"] == 0, f"no overlap (pair-steps with overlap: {s['overlaps']})")
 
@@ -731,12 +735,14 @@ def test_rogue(args, work):
 
 
 def test_secure(args, work):
-    """DDS Security: a secure run of Case 5 completes; a participant without an identity receives nothing and
-    cannot inject; agent 3's identity may not write in agent 5's partition, and its commands for id 5 are
-    refused."""
+    """DDS Security: a secure run of Case 5 completes with all eight agents; a participant without an identity, and
+    one whose certificate comes from another CA, receive nothing and cannot inject; agent 3's identity may not read
+    the world state, may not write in agent 5's partition, and its commands for id 5 are refused."""
     sec = os.path.join(work, "sec")
-    subprocess.run([os.path.join(args.root, "scripts", "make-security"), sec, "1-8"], check=True, timeout=120,
-                   capture_output=True)
+    other_ca = os.path.join(work, "other-ca")
+    for folder in (sec, other_ca):  # each make-security run makes its own CA
+        subprocess.run([os.path.join(args.root, "scripts", "make-security"), folder, "1-8"], check=True, timeout=120,
+                       capture_output=True)
     out = os.path.join(work, "run")
     name = scenario(args, "case5-lanes")
     rogue = os.path.join(args.bin, "tests", "swirl_rogue")
@@ -756,6 +762,13 @@ def test_secure(args, work):
         log = ps.log_of(stranger)
         check("received 0 world states" in log and "matched 0 reader(s)" in log,
               f"without an identity it receives nothing and reaches no reader: '{log.strip()[-120:]}'")
+        foreign = ps.start("agent3-of-another-ca", [rogue, "--domain", str(args.domain), "--secure", other_ca,
+                                                    "--identity", "agent_3", "--partition", "agent_3", "--victim", "3",
+                                                    "--unknown", "888", "--duration", "3"])
+        check(exited(foreign, 30), "the participant with another CA's certificate ran")
+        log = ps.log_of(foreign)
+        check("received 0 world states" in log and "matched 0 reader(s)" in log,
+              f"with another CA's certificate it receives nothing and reaches no reader: '{log.strip()[-120:]}'")
         cross = ps.start("agent3-as-5", [rogue, "--domain", str(args.domain), "--secure", sec, "--identity", "agent_3",
                                          "--partition", "agent_5", "--victim", "5", "--duration", "1"])
         check(exited(cross, 30) and cross.returncode == 3 and "refused" in ps.log_of(cross),
@@ -764,13 +777,19 @@ def test_secure(args, work):
         check(exited(forged, 90) and forged.returncode == 0 and "matched 1 reader" in ps.log_of(forged),
               f"agent 3's identity in its own partition reached the world's command reader ({forged.returncode}): "
               f"'{ps.log_of(forged).strip()[-120:]}'")
+        log = ps.log_of(forged)
+        check("may not read the world state" in log and "received 0 world states" in log,
+              f"agent 3's identity may not read swirl/world_state, and received none: '{log.strip()[-200:]}'")
         check(exited(world, 180) and world.returncode == 0, f"the secure world finished ({world.returncode})")
     rejected = [e for e in events(out) if e["event"] == "command_rejected"]
     check(any(e["id"] == "5" and "another process than the admitted agent 5" in e["detail"] for e in rejected),
           "agent 3's commands for id 5 were refused as another process's")
-    check(not any("999" in e["detail"] for e in rejected),
-          "nothing of the participant without an identity reached the world (no command for id 999 was even seen)")
-    everyone_arrived(summary(out))
+    check(not any("999" in e["detail"] or "888" in e["detail"] for e in rejected),
+          "nothing of the participants without an identity or with another CA's reached the world (no command for id "
+          "999 or 888 was even seen)")
+    check(not any(e["id"] == "3" for e in rejected),
+          "no command for agent 3 reached the world from the stranger or from another CA's agent 3")
+    everyone_arrived(summary(out), expected=range(1, 9))
 
 
 def test_secure_impersonation(args, work):
@@ -796,7 +815,45 @@ def test_secure_impersonation(args, work):
           f"the event log says why: {refused[:1]}")
     admitted = [e for e in events(out) if e["event"] == "admit" and e["id"] == "5"]
     check(len(admitted) == 1, f"agent 5 was admitted once, as itself ({len(admitted)} admissions)")
-    everyone_arrived(summary(out))
+    everyone_arrived(summary(out), expected=range(1, 9))
+
+
+def test_secure_rejoin(args, work):
+    """A secure agent whose first participant no world hears (a stand-in for an authentication handshake that never
+    completes, --fault unheard-first-participant) makes a new participant after 10 s: it is admitted, says why in
+    its log, and arrives with the other."""
+    sec = os.path.join(work, "sec")
+    subprocess.run([os.path.join(args.root, "scripts", "make-security"), sec, "1-2"], check=True, timeout=120,
+                   capture_output=True)
+    out = os.path.join(work, "run")
+    name = scenario(args, "case1-swap")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out, "--secure", sec, "--start-timeout", "60")
+        ps.agent("agent-1", "--scenario", name, "--id", "1", "--secure", sec)
+        late = ps.agent("agent-2", "--scenario", name, "--id", "2", "--secure", sec,
+                        "--fault", "unheard-first-participant")
+        check(exited(world, 120) and world.returncode == 0, f"the secure world finished ({world.returncode})")
+        check(exited(late, 30) and late.returncode == 0, f"agent 2 exited 0 ({late.returncode})")
+        check("a new participant, for a new authentication handshake" in ps.log_of(late),
+              f"agent 2's log says it made a new participant: '{ps.log_of(late).strip()[-200:]}'")
+    joined = {e["id"]: float(e["time"]) for e in events(out) if e["event"] == "join"}
+    check(sorted(joined) == ["1", "2"], f"both agents joined ({sorted(joined)})")
+    everyone_arrived(summary(out), expected=[1, 2])
+
+
+def test_absent_noted(args, work):
+    """A listed agent that never comes: when --start-timeout passes the run starts without it, an absent event
+    names it, and the agent that came arrives."""
+    out = os.path.join(work, "run")
+    name = scenario(args, "case1-swap")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out, "--start-timeout", "3")
+        ps.agent("agent-1", "--scenario", name, "--id", "1")
+        check(exited(world, 120) and world.returncode == 0, f"the world finished ({world.returncode})")
+    absent = [e for e in events(out) if e["event"] == "absent"]
+    check([e["id"] for e in absent] == ["2"] and "--start-timeout" in absent[0]["detail"],
+          f"one absent event, for agent 2, that says why: {absent}")
+    everyone_arrived(summary(out), expected=[1])
 
 
 def test_realtime(args, work):
@@ -840,6 +897,8 @@ TESTS = {
     "nobody-comes": test_nobody_comes,
     "announced-differs": test_announced_differs,
     "secure-impersonation": test_secure_impersonation,
+    "secure-rejoin": test_secure_rejoin,
+    "absent-noted": test_absent_noted,
     "case1-three-processes": test_case1,
     "lockstep-reproduces-sim": test_reproduces,
     "case5-nine-processes": test_case5,

@@ -24,6 +24,7 @@ std::optional<AgentStatus> statusNamed(const std::string& name);
 /// What happened to an agent. toString gives the name events.csv and the wire use.
 enum class EventKind {
   Join,              ///< its announcement came (world)
+  Absent,            ///< listed, but it did not announce itself before the run started (world)
   Admit,             ///< it is in the run
   Reject,            ///< refused: a start that overlaps, outside the workspace, a duplicate id, ...
   AnnounceRejected,  ///< an announcement the world cannot take (invalid, or from another identity)
