@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The cost of DDS Security: Case 5 in lockstep through scripts/launch, plain and secure (--secure), alternating,
 each run's median step wall time from the world's --step-times. Prints the medians of the runs and the secure to
-plain ratio, measured in the same session (docs/security.md, "Cost"). Not a timed test.
+plain ratio, both measured in the same invocation (docs/security.md, "Cost"). Not a timed test.
 
 Usage: bench/security.py [--runs 3] [--bin build] [--domain 93]
 """

@@ -179,8 +179,8 @@ def schedule(args, ids):
 
 
 class Processes:
-    """The run's child processes by name (world, agent-ID, host-K, discovery-server), each in its own session with
-    its output in logs/NAME.log."""
+    """The run's child processes by name (world, agent-ID, host-K, discovery-server), each in its own process group,
+    with its output in logs/NAME.log."""
 
     AGENTS = ("agent-", "host-")  # single agents and agent hosts
 
