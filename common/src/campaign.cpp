@@ -29,11 +29,8 @@ class StallWatch : public StepObserver {
   void onEvents(const std::vector<Event>& events) override {
     for (const Event& e : events) {
       if (e.kind == EventKind::Deadlock) reason_[e.id] = e.detail;
-      if (e.kind == EventKind::Unstall && e.detail.find("did not hold") != std::string::npos) disproved_.insert(e.id);
     }
   }
-  bool disproved(int id) const { return disproved_.count(id) > 0; }
-  int disprovedCount() const { return static_cast<int>(disproved_.size()); }
   const std::vector<double>& longest() const { return longest_; }
   std::string reason(int id) const {
     const auto it = reason_.find(id);
@@ -43,7 +40,6 @@ class StallWatch : public StepObserver {
  private:
   std::vector<double> longest_;       ///< by slot [s]
   std::map<int, std::string> reason_;  ///< the last deadlock verdict of each id
-  std::set<int> disproved_;            ///< ids whose verdict the run itself disproved
 };
 
 struct Run {
@@ -118,9 +114,11 @@ void judge(const CampaignScene& scene, SceneOutcome& out) {
   out.agent_overlap_pair_steps = world.overlaps();
   out.obstacle_overlap_agent_steps = world.obstacleOverlaps();
   out.min_separation = world.minSeparation();
-  std::vector<int> verdicts;
+  std::vector<const AgentRecord*> verdicts;
   for (std::size_t s = 0; s < world.agents().size(); ++s) {
     const AgentRecord& a = world.agents()[s];
+    // A verdict the run itself disproved (the agent moved on, or arrived) is false too.
+    out.false_deadlock_verdicts += a.withdrawn_verdicts > 0;
     if (a.status == AgentStatus::Rejected) continue;
     ++out.agents;
     if (killed.count(a.params.id) || a.status == AgentStatus::Failed || a.status == AgentStatus::Left) continue;
@@ -130,14 +128,12 @@ void judge(const CampaignScene& scene, SceneOutcome& out) {
       if (s < watch.longest().size()) out.longest_stall_s = std::max(out.longest_stall_s, watch.longest()[s]);
     } else if (a.status == AgentStatus::Deadlocked) {
       ++out.deadlock_verdicts;
-      out.survivors_blocked += watch.reason(a.params.id).rfind("its goal is covered", 0) == 0;
-      verdicts.push_back(a.params.id);
+      out.survivors_blocked += a.goal_covered;
+      verdicts.push_back(&a);
     } else {
       ++out.survivors_unfinished;
     }
   }
-  // A verdict the run itself disproved (the agent moved on, or arrived) is false too.
-  out.false_deadlock_verdicts = watch.disprovedCount();
   if (verdicts.empty()) return;
 
   // Each verdict is put to the test: the same scene, run on with the window ten times as long.
@@ -148,11 +144,12 @@ void judge(const CampaignScene& scene, SceneOutcome& out) {
   Simulator again(longer.scenario);
   again.schedule(longer.faults);
   again.run(nullptr);
-  for (int id : verdicts) {
+  for (const AgentRecord* held : verdicts) {
+    const int id = held->params.id;
     bool freed = false;
     for (const AgentRecord& a : again.world().agents())
       freed = freed || (a.params.id == id && a.status == AgentStatus::Arrived);
-    out.false_deadlock_verdicts += freed && !watch.disproved(id);
+    out.false_deadlock_verdicts += freed && held->withdrawn_verdicts == 0;
     out.verdicts.push_back(std::to_string(id) + ": " + watch.reason(id) +
                            (freed ? " (FALSE: it arrives when the run goes on)" : ""));
   }

@@ -372,7 +372,10 @@ void WorldModel::updateStatuses() {
     const AgentStatus before = a.status;
     if (d <= run.arrival_tolerance) {
       if (before != AgentStatus::Arrived) {
-        if (before == AgentStatus::Deadlocked) emit(a.params.id, EventKind::Unstall, kVerdictDidNotHold);
+        if (before == AgentStatus::Deadlocked) {
+          ++a.withdrawn_verdicts;
+          emit(a.params.id, EventKind::Unstall, kVerdictDidNotHold);
+        }
         a.status = AgentStatus::Arrived;
         a.arrival_time = time_;
         a.stalled = false;
@@ -392,6 +395,7 @@ void WorldModel::updateStatuses() {
       if (a.stalled && !a.goal_covered) {
         a.stalled = false;
         // A verdict that running on disproves is reported as such: it should never happen.
+        a.withdrawn_verdicts += a.status == AgentStatus::Deadlocked;
         emit(a.params.id, EventKind::Unstall, a.status == AgentStatus::Deadlocked ? kVerdictDidNotHold : "moving again");
         a.status = AgentStatus::Active;
       }

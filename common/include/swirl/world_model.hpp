@@ -72,6 +72,7 @@ struct AgentRecord {
   bool stalled = false;
   /// Deadlocked because a frozen body covers its goal: it may still come closer, but it can never arrive.
   bool goal_covered = false;
+  int withdrawn_verdicts = 0;  ///< deadlock verdicts on it that the run disproved (it moved on, or arrived)
   Vec3 last_step = Vec3::Zero();
   bool has_last_step = false;
 
