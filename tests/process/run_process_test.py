@@ -9,6 +9,7 @@ import math
 import os
 import re
 import signal
+import struct
 import subprocess
 import sys
 import time
@@ -856,6 +857,53 @@ def test_absent_noted(args, work):
     everyone_arrived(summary(out), expected=[1])
 
 
+def test_secure_on_the_wire(args, work):
+    """DDS Security encrypts what goes over the wire: Case 1 runs in a network namespace of its own, once plain and
+    once secure, while every frame on its loopback is captured. The bytes of a position the samples carry (agent
+    1's start) are in the plain capture and nowhere in the secure one."""
+    sec = os.path.join(work, "sec")
+    subprocess.run([os.path.join(args.root, "scripts", "make-security"), sec, "1-2"], check=True, timeout=120,
+                   capture_output=True)
+    ns = f"swirl-wire{args.domain}"
+
+    def sh(*cmd):
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=30)
+
+    sh("ip", "netns", "del", ns)
+    made = sh("ip", "netns", "add", ns)
+    try:
+        up = sh("ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up") if made.returncode == 0 else made
+        if up.returncode != 0:
+            print(f"SKIP: cannot make a network namespace here ({up.stderr.strip()}); needs root and iproute2")
+            sys.exit(skip())
+        captured = {}
+        for mode in ("plain", "secure"):
+            out = os.path.join(work, mode)
+            wire = os.path.join(work, f"{mode}.bytes")
+            cap = subprocess.Popen(["ip", "netns", "exec", ns, "/usr/bin/python3",
+                                    os.path.join(args.root, "tests", "process", "capture_loopback.py"), wire],
+                                   stdout=subprocess.PIPE, text=True)
+            check(cap.stdout.readline().strip() == "capturing", f"the {mode} capture started")
+            cmd = ["ip", "netns", "exec", ns, sys.executable, os.path.join(args.root, "scripts", "launch"),
+                   scenario(args, "case1-swap"), "--out", out, "--bin", args.bin, "--domain", str(args.domain),
+                   "--quiet"] + (["--secure", sec] if mode == "secure" else [])
+            proc = subprocess.run(cmd, capture_output=True, text=True, timeout=240)
+            cap.terminate()
+            cap.wait(timeout=10)
+            check(proc.returncode == 0, f"the {mode} run completed ({proc.returncode}): {proc.stdout[-300:]}")
+            everyone_arrived(summary(out), expected=[1, 2])
+            with open(wire, "rb") as f:
+                captured[mode] = f.read()
+        # Agent 1's start, (-4, 0, 0) m, as the three little-endian doubles of a position in a sample (its
+        # announcement, and its sensing at step 0).
+        marker = struct.pack("<3d", -4.0, 0.0, 0.0)
+        check(marker in captured["plain"], f"the plain capture ({len(captured['plain'])} bytes) holds agent 1's start")
+        check(len(captured["secure"]) > 100000 and marker not in captured["secure"],
+              f"the secure capture ({len(captured['secure'])} bytes) does not hold it")
+    finally:
+        sh("ip", "netns", "del", ns)
+
+
 def test_realtime(args, work):
     out = os.path.join(work, "run")
     proc = launch(args.root, args.bin, args.domain, scenario(args, "case1-swap"), out,
@@ -899,6 +947,7 @@ TESTS = {
     "secure-impersonation": test_secure_impersonation,
     "secure-rejoin": test_secure_rejoin,
     "absent-noted": test_absent_noted,
+    "secure-on-the-wire": test_secure_on_the_wire,
     "case1-three-processes": test_case1,
     "lockstep-reproduces-sim": test_reproduces,
     "case5-nine-processes": test_case5,
