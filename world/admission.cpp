@@ -58,6 +58,8 @@ int Admission::drainAnnouncements() {
       a.params.target_radius = a.params.radius + a.params.sensing_range;
       pending_.push_back({a, wire::participantOf(info.publication_handle)});
       announced_.insert(a.params.id);
+      if (const auto lease = node_.writerPartitions().leaseOf(info.publication_handle))
+        leases_[pending_.back().second] = *lease;
       model_.note(a.params.id, EventKind::Join, "incarnation " + std::to_string(a.incarnation));
     } catch (const wire::InvalidSample& e) {
       model_.note(sample.agent_id(), EventKind::AnnounceRejected, e.what());
@@ -122,11 +124,23 @@ int Admission::admitOne(const AgentParams& params, std::string& reason) {
   return model_.addAgent(params, &reason, Admissions::Batched);
 }
 
+/// Why a participant's lease is too long to be admitted, or empty: the world notices a dead agent when its
+/// participant's lease or its command writer's liveliness runs out, so an agent's lease must not exceed the world's
+/// --liveliness (a lease discovery has not reported is taken).
+std::string Admission::leaseTooLong(const std::string& participant) const {
+  const auto it = leases_.find(participant);
+  if (it == leases_.end() || it->second <= options_.liveliness_lease * (1.0 + 1e-6)) return "";
+  return "its participant's lease is " + secondsText(it->second) + ", longer than the world's --liveliness " +
+         secondsText(options_.liveliness_lease) + ": its death would be noticed only after " + secondsText(it->second) +
+         "; give its participant a lease of at most " + secondsText(options_.liveliness_lease);
+}
+
 void Admission::admitPending() {
   std::vector<std::tuple<int, std::uint64_t, msg::AdmissionState, std::string>> replies;
   for (auto& [a, participant] : pending_) {
-    std::string reason;
-    const int slot = admitOne(a.params, reason);
+    std::string reason = leaseTooLong(participant);
+    if (!reason.empty()) model_.note(a.params.id, EventKind::Reject, reason);
+    const int slot = reason.empty() ? admitOne(a.params, reason) : -1;
     if (slot < 0) {
       replies.push_back({a.params.id, a.incarnation, msg::REJECTED, reason});
       if (!options_.quiet) std::printf("swirl_world: agent %d rejected: %s\n", a.params.id, reason.c_str());

@@ -53,6 +53,7 @@ class Admission {
   std::string wrongPartition(int id, const std::vector<std::string>& partitions) const;
   std::string differsFromScenario(const AgentParams& announced) const;
   std::size_t rank(int id) const;
+  std::string leaseTooLong(const std::string& participant) const;
   int admitOne(const AgentParams& params, std::string& reason);
 
   const WorldOptions& options_;
@@ -69,6 +70,7 @@ class Admission {
   std::map<int, RecordedAgent> recorded_;  ///< --resume: agents expected back, by id
   std::set<Key> seen_;
   std::set<int> announced_;  ///< the ids whose announcement was taken
+  std::map<std::string, double> leases_;  ///< the lease of each announcing participant, as discovery reported it [s]
   /// Secure mode: announcements whose writer's partition is not reported yet, since when; and those warned of.
   std::map<Key, Clock::time_point> unreported_;
   std::set<Key> warned_unreported_;

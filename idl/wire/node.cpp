@@ -73,6 +73,26 @@ void WriterPartitions::on_publisher_discovery(dds::DomainParticipant*,
   partitions_[key] = info.info.m_qos.m_partition.names();
 }
 
+void WriterPartitions::on_participant_discovery(dds::DomainParticipant*,
+                                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+  const std::string key(reinterpret_cast<const char*>(info.info.m_guid.guidPrefix.value), 12);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) {
+    leases_.erase(key);
+    return;
+  }
+  leases_[key] = static_cast<double>(info.info.m_leaseDuration.to_ns()) * 1e-9;
+}
+
+std::optional<double> WriterPartitions::leaseOf(const dds::InstanceHandle_t& writer) const {
+  const std::string key = participantOf(writer);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = leases_.find(key);
+  if (it == leases_.end()) return std::nullopt;
+  return it->second;
+}
+
 std::optional<std::vector<std::string>> WriterPartitions::of(const dds::InstanceHandle_t& writer) const {
   const eprosima::fastrtps::rtps::octet* bytes = writer.value;
   const std::string key(reinterpret_cast<const char*>(bytes), 16);

@@ -109,18 +109,24 @@ class SignallingListener : public dds::DataReaderListener {
   dds::QosPolicyId_t incompatible_policy_ = dds::INVALID_QOS_POLICY_ID;
 };
 
-/// What discovery says about the remote writers: the partitions of each one's publisher, by the writer's handle
-/// (a sample's publication_handle). DDS Security's access control admits a writer in partition agent_<k> only
-/// from an identity allowed to publish there, so in secure mode the world takes an id only from its partition.
+/// What discovery says about the remote participants and writers: each participant's lease, and the partitions of
+/// each writer's publisher, by the writer's handle (a sample's publication_handle). DDS Security's access control
+/// admits a writer in partition agent_<k> only from an identity allowed to publish there, so in secure mode the world
+/// takes an id only from its partition.
 class WriterPartitions : public dds::DomainParticipantListener {
  public:
+  void on_participant_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   void on_publisher_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
   /// The partitions of the remote writer with this handle, or nullopt when discovery never reported it.
   std::optional<std::vector<std::string>> of(const dds::InstanceHandle_t& writer) const;
+  /// The lease [s] of the participant of the remote writer with this handle, or nullopt when discovery never
+  /// reported it.
+  std::optional<double> leaseOf(const dds::InstanceHandle_t& writer) const;
 
  private:
   mutable std::mutex mutex_;
   std::map<std::string, std::vector<std::string>> partitions_;  ///< by the writer's 16 GUID bytes
+  std::map<std::string, double> leases_;                        ///< by the participant's 12 GUID prefix bytes [s]
 };
 
 /// Whether a late-joining reader gets the samples written before it came (DDS durability).

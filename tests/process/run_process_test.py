@@ -904,6 +904,23 @@ def test_secure_on_the_wire(args, work):
         sh("ip", "netns", "del", ns)
 
 
+def test_lease_too_long(args, work):
+    """An agent whose participant's lease is longer than the world's --liveliness (3 s against 1 s, as another DDS
+    implementation's default would be) is rejected at admission, exits 3, and the event says why; the other
+    agent arrives."""
+    out = os.path.join(work, "run")
+    name = scenario(args, "case1-swap")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out, "--liveliness", "1", "--start-timeout", "10")
+        slow = ps.agent("agent-1", "--scenario", name, "--id", "1", "--liveliness", "3")
+        ps.agent("agent-2", "--scenario", name, "--id", "2")
+        check(exited(slow, 60) and slow.returncode == 3, f"agent 1 was refused and exited 3 ({slow.returncode})")
+        check(exited(world, 120) and world.returncode == 0, f"the world finished ({world.returncode})")
+    why = [e["detail"] for e in events(out) if e["event"] == "reject" and e["id"] == "1"]
+    check(any("lease is 3 s" in d and "--liveliness 1 s" in d for d in why), f"the event says why: {why}")
+    everyone_arrived(summary(out), but=(1,))
+
+
 def test_realtime(args, work):
     out = os.path.join(work, "run")
     proc = launch(args.root, args.bin, args.domain, scenario(args, "case1-swap"), out,
@@ -948,6 +965,7 @@ TESTS = {
     "secure-rejoin": test_secure_rejoin,
     "absent-noted": test_absent_noted,
     "secure-on-the-wire": test_secure_on_the_wire,
+    "lease-too-long": test_lease_too_long,
     "case1-three-processes": test_case1,
     "lockstep-reproduces-sim": test_reproduces,
     "case5-nine-processes": test_case5,
