@@ -97,6 +97,18 @@ add_test(NAME ros2.mirror_cross_vendor
 set_tests_properties(ros2.mirror_cross_vendor PROPERTIES LABELS ros2 TIMEOUT 180 RESOURCE_LOCK swirl_processes)
 math(EXPR domain "${domain} + 1")
 
+# A stranger's agent on Cyclone DDS, from docs/interface.md and swirl.idl alone: it joins, arrives, leaves and is
+# refused as documented.
+idlc_generate(TARGET swirl_idl_c FILES ${PROJECT_SOURCE_DIR}/idl/swirl.idl WARNINGS no-implicit-extensibility)
+add_executable(swirl_cyclone_agent cyclone/cyclone_agent.c)
+target_link_libraries(swirl_cyclone_agent PRIVATE swirl_idl_c CycloneDDS::ddsc m swirl_warnings)
+add_test(NAME cyclone.agent
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cyclone/check_cyclone_agent.py
+    --bin ${PROJECT_BINARY_DIR} --agent $<TARGET_FILE:swirl_cyclone_agent> --domain ${domain}
+    --work ${CMAKE_CURRENT_BINARY_DIR}/cyclone-runs)
+set_tests_properties(cyclone.agent PROPERTIES LABELS cyclone TIMEOUT 300 RESOURCE_LOCK swirl_processes)
+math(EXPR domain "${domain} + 1")
+
 # The Python module, with pytest (Debian's python3-pytest), as a notebook user would use it.
 if(SWIRL_BUILD_PYTHON)
   add_test(NAME python.pytest

@@ -1,5 +1,7 @@
 #include "liveness.hpp"
 
+#include "wire/type_support.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <utility>
@@ -7,12 +9,14 @@
 namespace swirl {
 
 Liveness::Liveness(const WorldOptions& options, WorldModel& model, AgentLinks& links,
-                   wire::SignallingListener& command_listener, wire::SignallingListener& announce_listener)
+                   wire::SignallingListener& command_listener, wire::SignallingListener& announce_listener,
+                   wire::WriterPartitions& writers)
     : options_(options),
       model_(model),
       links_(links),
       command_listener_(command_listener),
-      announce_listener_(announce_listener) {}
+      announce_listener_(announce_listener),
+      writers_(writers) {}
 
 /// A lost writer fails every agent of its process (one, or all those of an agent host, swirl_agent --ids), but a
 /// loss before an agent's first answer only starts a grace: a process starved past its lease in a start-up storm
@@ -119,6 +123,24 @@ void Liveness::warnIncompatible() {
     const std::string why = std::to_string(count) + " " + what + " writer(s) cannot match the world's reader: " + reason;
     std::fprintf(stderr, "swirl_world: warning: %s\n", why.c_str());
     model_.note(-1, EventKind::IncompatibleQos, why);
+  }
+  // A writer that offers another data representation than XCDR1 (XCDR2, say) does not match, or its samples do not
+  // decode (wire::Guarded drops them): said once per writer, as discovery reports it, and for every dropped sample.
+  for (const std::string& topic : writers_.takeNotXcdr1()) {
+    const std::string why = "a writer on " + topic + " offers no XCDR1: swirl's types are read as XCDR1 " +
+                            "(XCDR_DATA_REPRESENTATION) only, so nothing it writes is read";
+    std::fprintf(stderr, "swirl_world: warning: %s\n", why.c_str());
+    model_.note(-1, EventKind::IncompatibleQos, why);
+  }
+  const long xcdr2 = wire::droppedPayloads().xcdr2.load();
+  if (xcdr2 > xcdr2_told_) {
+    const std::string why = std::to_string(xcdr2 - xcdr2_told_) + " sample(s) encoded as XCDR2 were dropped: " +
+                            "swirl's types are read as XCDR1 (XCDR_DATA_REPRESENTATION) only";
+    if (xcdr2_told_ == 0) {
+      std::fprintf(stderr, "swirl_world: warning: %s\n", why.c_str());
+      model_.note(-1, EventKind::IncompatibleQos, why);
+    }
+    xcdr2_told_ = xcdr2;
   }
 }
 

@@ -7,6 +7,7 @@
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -71,6 +72,19 @@ void WriterPartitions::on_publisher_discovery(dds::DomainParticipant*,
     return;
   }
   partitions_[key] = info.info.m_qos.m_partition.names();
+  // A writer on one of swirl's topics that offers no XCDR1 cannot be read (and another vendor may not match it).
+  const auto& offered = info.info.m_qos.representation.m_value;
+  const bool xcdr1 = offered.empty() || std::find(offered.begin(), offered.end(),
+                                                  dds::XCDR_DATA_REPRESENTATION) != offered.end();
+  const std::string topic = info.info.topicName().to_string();
+  if (!xcdr1 && topic.rfind("swirl/", 0) == 0) not_xcdr1_.push_back(topic);
+}
+
+std::vector<std::string> WriterPartitions::takeNotXcdr1() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> out;
+  out.swap(not_xcdr1_);
+  return out;
 }
 
 void WriterPartitions::on_participant_discovery(dds::DomainParticipant*,

@@ -122,11 +122,14 @@ class WriterPartitions : public dds::DomainParticipantListener {
   /// The lease [s] of the participant of the remote writer with this handle, or nullopt when discovery never
   /// reported it.
   std::optional<double> leaseOf(const dds::InstanceHandle_t& writer) const;
+  /// The topics of the remote writers discovered since the last call whose data representation is not XCDR1.
+  std::vector<std::string> takeNotXcdr1();
 
  private:
   mutable std::mutex mutex_;
   std::map<std::string, std::vector<std::string>> partitions_;  ///< by the writer's 16 GUID bytes
   std::map<std::string, double> leases_;                        ///< by the participant's 12 GUID prefix bytes [s]
+  std::vector<std::string> not_xcdr1_;
 };
 
 /// Whether a late-joining reader gets the samples written before it came (DDS durability).
@@ -162,6 +165,7 @@ class Node {
   const NodeOptions& options() const { return options_; }
   /// The partitions of the remote writers this participant discovered.
   const WriterPartitions& writerPartitions() const { return writer_partitions_; }
+  WriterPartitions& writerPartitions() { return writer_partitions_; }
 
  private:
   NodeOptions options_;
