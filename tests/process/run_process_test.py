@@ -736,8 +736,9 @@ def test_rogue(args, work):
 
 
 def test_secure(args, work):
-    """DDS Security: a secure run of Case 5 completes with all eight agents; a participant without an identity, and
-    one whose certificate comes from another CA, receive nothing and cannot inject; agent 3's identity may not read
+    """DDS Security: a secure run of Case 5 completes with all eight agents; a participant without an identity that
+    puts itself in partition agent_3, and one whose certificate comes from another CA, receive nothing and cannot
+    inject; agent 3's identity may not read
     the world state, may not write in agent 5's partition, and its commands for id 5 are refused."""
     sec = os.path.join(work, "sec")
     other_ca = os.path.join(work, "other-ca")
@@ -758,7 +759,8 @@ def test_secure(args, work):
         forged = ps.start("agent3-forges-5", [rogue, "--domain", str(args.domain), "--secure", sec, "--identity",
                                               "agent_3", "--partition", "agent_3", "--victim", "5", "--unknown", "777",
                                               "--duration", "3", "--wait-match", "60"])
-        stranger = ps.start("stranger", [rogue, "--domain", str(args.domain), "--victim", "3", "--duration", "3"])
+        stranger = ps.start("stranger", [rogue, "--domain", str(args.domain), "--partition", "agent_3", "--victim", "3",
+                                         "--duration", "3"])
         check(exited(stranger, 30), "the participant without an identity ran")
         log = ps.log_of(stranger)
         check("received 0 world states" in log and "matched 0 reader(s)" in log,
