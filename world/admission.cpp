@@ -58,7 +58,7 @@ int Admission::drainAnnouncements() {
       a.params.target_radius = a.params.radius + a.params.sensing_range;
       pending_.push_back({a, wire::participantOf(info.publication_handle)});
       announced_.insert(a.params.id);
-      if (const auto lease = node_.writerPartitions().leaseOf(info.publication_handle))
+      if (const auto lease = node_.discovery().leaseOf(info.publication_handle))
         leases_[pending_.back().second] = *lease;
       model_.note(a.params.id, EventKind::Join, "incarnation " + std::to_string(a.incarnation));
     } catch (const wire::InvalidSample& e) {
@@ -73,7 +73,7 @@ int Admission::drainAnnouncements() {
 /// announcement, so the world waits for the report.
 std::optional<std::vector<std::string>> Admission::writerPartitions(const wire::dds::InstanceHandle_t& writer) const {
   if (options_.secure.empty()) return std::vector<std::string>{};
-  return node_.writerPartitions().of(writer);
+  return node_.discovery().partitionsOf(writer);
 }
 
 /// In secure mode, why an announcement for `id` from a writer in these partitions is not the agent's own: access

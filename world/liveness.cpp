@@ -10,7 +10,7 @@ namespace swirl {
 
 Liveness::Liveness(const WorldOptions& options, WorldModel& model, AgentLinks& links,
                    wire::SignallingListener& command_listener, wire::SignallingListener& announce_listener,
-                   wire::WriterPartitions& writers)
+                   wire::RemoteDiscovery& writers)
     : options_(options),
       model_(model),
       links_(links),

@@ -16,7 +16,7 @@ class Liveness {
  public:
   Liveness(const WorldOptions& options, WorldModel& model, AgentLinks& links,
            wire::SignallingListener& command_listener, wire::SignallingListener& announce_listener,
-           wire::WriterPartitions& writers);
+           wire::RemoteDiscovery& writers);
 
   /// Fails the agents whose command writer was lost, or starts their grace if they have not answered yet.
   void handleLostWriters();
@@ -38,7 +38,7 @@ class Liveness {
   AgentLinks& links_;
   wire::SignallingListener& command_listener_;
   wire::SignallingListener& announce_listener_;
-  wire::WriterPartitions& writers_;
+  wire::RemoteDiscovery& writers_;
   Clock::time_point next_silence_check_ = Clock::now();
   long xcdr2_told_ = 0;  ///< XCDR2 payloads dropped, as last counted
 };

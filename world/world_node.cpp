@@ -55,7 +55,7 @@ class World {
         node_(nodeOptions(o)),
         links_(node_),
         admission_(o, scenario_, model_, node_, links_, announce_listener_, [this] { recordEvents(); }),
-        liveness_(o, model_, links_, command_listener_, announce_listener_, node_.writerPartitions()),
+        liveness_(o, model_, links_, command_listener_, announce_listener_, node_.discovery()),
         inbox_(o, stop, model_, node_, links_, liveness_, wakeup_, command_listener_),
         observers_(o, scenario_, model_, node_),
         state_type_(new wire::Guarded<msg::WorldStatePubSubType>()) {

@@ -349,6 +349,12 @@ std::string WorldModel::passagesBeside(const AgentRecord& a) const {
   return out;
 }
 
+/// A deadlock verdict that running on disproved: counted, and reported as such. It should never happen.
+void WorldModel::withdrawVerdict(AgentRecord& a) {
+  ++a.withdrawn_verdicts;
+  emit(a.params.id, EventKind::Unstall, kVerdictDidNotHold);
+}
+
 void WorldModel::confirmCoveredGoal(AgentRecord& a) {
   const std::string why = goalCovered(a);
   if (why.empty() || a.status != AgentStatus::Active) return;
@@ -372,10 +378,7 @@ void WorldModel::updateStatuses() {
     const AgentStatus before = a.status;
     if (d <= run.arrival_tolerance) {
       if (before != AgentStatus::Arrived) {
-        if (before == AgentStatus::Deadlocked) {
-          ++a.withdrawn_verdicts;
-          emit(a.params.id, EventKind::Unstall, kVerdictDidNotHold);
-        }
+        if (before == AgentStatus::Deadlocked) withdrawVerdict(a);
         a.status = AgentStatus::Arrived;
         a.arrival_time = time_;
         a.stalled = false;
@@ -394,9 +397,8 @@ void WorldModel::updateStatuses() {
       a.best_time = time_;
       if (a.stalled && !a.goal_covered) {
         a.stalled = false;
-        // A verdict that running on disproves is reported as such: it should never happen.
-        a.withdrawn_verdicts += a.status == AgentStatus::Deadlocked;
-        emit(a.params.id, EventKind::Unstall, a.status == AgentStatus::Deadlocked ? kVerdictDidNotHold : "moving again");
+        if (a.status == AgentStatus::Deadlocked) withdrawVerdict(a);
+        else emit(a.params.id, EventKind::Unstall, "moving again");
         a.status = AgentStatus::Active;
       }
     }

@@ -62,7 +62,7 @@ std::string guidBytes(const eprosima::fastrtps::rtps::GUID_t& guid) {
 }
 }  // namespace
 
-void WriterPartitions::on_publisher_discovery(dds::DomainParticipant*,
+void RemoteDiscovery::on_publisher_discovery(dds::DomainParticipant*,
                                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
   using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
   const std::string key = guidBytes(info.info.guid());
@@ -80,14 +80,14 @@ void WriterPartitions::on_publisher_discovery(dds::DomainParticipant*,
   if (!xcdr1 && topic.rfind("swirl/", 0) == 0) not_xcdr1_.push_back(topic);
 }
 
-std::vector<std::string> WriterPartitions::takeNotXcdr1() {
+std::vector<std::string> RemoteDiscovery::takeNotXcdr1() {
   const std::lock_guard<std::mutex> lock(mutex_);
   std::vector<std::string> out;
   out.swap(not_xcdr1_);
   return out;
 }
 
-void WriterPartitions::on_participant_discovery(dds::DomainParticipant*,
+void RemoteDiscovery::on_participant_discovery(dds::DomainParticipant*,
                                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
   using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
   const std::string key(reinterpret_cast<const char*>(info.info.m_guid.guidPrefix.value), 12);
@@ -99,7 +99,7 @@ void WriterPartitions::on_participant_discovery(dds::DomainParticipant*,
   leases_[key] = static_cast<double>(info.info.m_leaseDuration.to_ns()) * 1e-9;
 }
 
-std::optional<double> WriterPartitions::leaseOf(const dds::InstanceHandle_t& writer) const {
+std::optional<double> RemoteDiscovery::leaseOf(const dds::InstanceHandle_t& writer) const {
   const std::string key = participantOf(writer);
   const std::lock_guard<std::mutex> lock(mutex_);
   const auto it = leases_.find(key);
@@ -107,7 +107,7 @@ std::optional<double> WriterPartitions::leaseOf(const dds::InstanceHandle_t& wri
   return it->second;
 }
 
-std::optional<std::vector<std::string>> WriterPartitions::of(const dds::InstanceHandle_t& writer) const {
+std::optional<std::vector<std::string>> RemoteDiscovery::partitionsOf(const dds::InstanceHandle_t& writer) const {
   const eprosima::fastrtps::rtps::octet* bytes = writer.value;
   const std::string key(reinterpret_cast<const char*>(bytes), 16);
   const std::lock_guard<std::mutex> lock(mutex_);
@@ -167,7 +167,7 @@ Node::Node(const NodeOptions& options) : options_(options) {
     p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", dir + "permissions_" + options.identity + ".p7s");
     p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
   }
-  participant_ = factory->create_participant(options.domain, qos, &writer_partitions_, dds::StatusMask::none());
+  participant_ = factory->create_participant(options.domain, qos, &discovery_, dds::StatusMask::none());
   if (!participant_) eprosima::fastdds::dds::Log::Flush();  // Fast DDS logs why, asynchronously
   if (!participant_)
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(options.domain) +

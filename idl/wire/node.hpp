@@ -109,16 +109,16 @@ class SignallingListener : public dds::DataReaderListener {
   dds::QosPolicyId_t incompatible_policy_ = dds::INVALID_QOS_POLICY_ID;
 };
 
-/// What discovery says about the remote participants and writers: each participant's lease, and the partitions of
-/// each writer's publisher, by the writer's handle (a sample's publication_handle). DDS Security's access control
-/// admits a writer in partition agent_<k> only from an identity allowed to publish there, so in secure mode the world
-/// takes an id only from its partition.
-class WriterPartitions : public dds::DomainParticipantListener {
+/// What discovery says about the remote participants and writers: each participant's lease, each writer's data
+/// representation, and the partitions of each writer's publisher, by the writer's handle (a sample's
+/// publication_handle). DDS Security's access control admits a writer in partition agent_<k> only from an identity
+/// allowed to publish there, so in secure mode the world takes an id only from its partition.
+class RemoteDiscovery : public dds::DomainParticipantListener {
  public:
   void on_participant_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   void on_publisher_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
   /// The partitions of the remote writer with this handle, or nullopt when discovery never reported it.
-  std::optional<std::vector<std::string>> of(const dds::InstanceHandle_t& writer) const;
+  std::optional<std::vector<std::string>> partitionsOf(const dds::InstanceHandle_t& writer) const;
   /// The lease [s] of the participant of the remote writer with this handle, or nullopt when discovery never
   /// reported it.
   std::optional<double> leaseOf(const dds::InstanceHandle_t& writer) const;
@@ -164,12 +164,13 @@ class Node {
 
   const NodeOptions& options() const { return options_; }
   /// The partitions of the remote writers this participant discovered.
-  const WriterPartitions& writerPartitions() const { return writer_partitions_; }
-  WriterPartitions& writerPartitions() { return writer_partitions_; }
+  /// What discovery reported about the remote participants and writers.
+  const RemoteDiscovery& discovery() const { return discovery_; }
+  RemoteDiscovery& discovery() { return discovery_; }
 
  private:
   NodeOptions options_;
-  WriterPartitions writer_partitions_;  ///< the participant's listener: outlives the participant
+  RemoteDiscovery discovery_;  ///< the participant's listener: outlives the participant
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;

@@ -4,6 +4,7 @@
 Usage: run_process_test.py TEST --bin BUILD_DIR --root SOURCE_DIR --domain N --work DIR
 """
 import argparse
+import contextlib
 import csv
 import math
 import os
@@ -32,6 +33,35 @@ def skip():
 
 def scenario(args, name):
     return os.path.join(args.root, "scenarios", "paper", name + ".yaml")
+
+
+def sh(*cmd):
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=30)
+
+
+@contextlib.contextmanager
+def loopback_namespace(ns, *setup, what="a network namespace", needs="root and iproute2"):
+    """A network namespace of its own with its loopback up and `setup` (commands run inside it) done, deleted at the
+    end. The test is skipped (see skip()) when it cannot be made here."""
+    sh("ip", "netns", "del", ns)
+    try:
+        steps = [sh("ip", "netns", "add", ns)]
+        for cmd in (["ip", "link", "set", "lo", "up"], *setup):
+            if steps[-1].returncode == 0:
+                steps.append(sh("ip", "netns", "exec", ns, *cmd))
+        bad = next((r for r in steps if r.returncode != 0), None)
+        if bad is not None:
+            print(f"SKIP: cannot make {what} here ({' '.join(bad.args)}: {bad.stderr.strip()}); needs {needs}")
+            sys.exit(skip())
+        yield
+    finally:
+        sh("ip", "netns", "del", ns)
+
+
+def make_security(args, folder, ids):
+    """scripts/make-security FOLDER IDS: a CA of its own, and the identities and permissions of the agents IDS."""
+    subprocess.run([os.path.join(args.root, "scripts", "make-security"), folder, ids], check=True, timeout=120,
+                   capture_output=True)
 
 
 def everyone_arrived(s, but=(), expected=None):
@@ -297,23 +327,12 @@ def test_lossy(args, work, percent):
     """A run inside a network namespace whose loopback drops `percent` % of UDP packets at random (nftables'
     numgen; tc netem is not available in every kernel). Every packet of every process goes through it."""
     ns = f"swirl-loss{args.domain}"
-
-    def sh(*cmd):
-        return subprocess.run(cmd, capture_output=True, text=True, timeout=30)
-
-    sh("ip", "netns", "del", ns)
-    made = sh("ip", "netns", "add", ns)
-    try:
-        steps = [made, sh("ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up"),
-                 sh("ip", "netns", "exec", ns, "nft", "add", "table", "inet", "swirl_loss"),
-                 sh("ip", "netns", "exec", ns, "nft", "add chain inet swirl_loss out { type filter hook output priority 0; }"),
-                 sh("ip", "netns", "exec", ns, "nft", "add", "rule", "inet", "swirl_loss", "out", "meta", "l4proto",
-                    "udp", "numgen", "random", "mod", "100", "<", str(percent), "counter", "drop")]
-        bad = next((r for r in steps if r.returncode != 0), None)
-        if bad is not None:
-            print(f"SKIP: cannot make a network namespace with {percent} % packet loss here "
-                  f"({' '.join(bad.args)}: {bad.stderr.strip()}); needs root, iproute2 and nftables")
-            sys.exit(skip())
+    loss = [["nft", "add", "table", "inet", "swirl_loss"],
+            ["nft", "add chain inet swirl_loss out { type filter hook output priority 0; }"],
+            ["nft", "add", "rule", "inet", "swirl_loss", "out", "meta", "l4proto", "udp", "numgen", "random", "mod",
+             "100", "<", str(percent), "counter", "drop"]]
+    with loopback_namespace(ns, *loss, what=f"a network namespace with {percent} % packet loss",
+                            needs="root, iproute2 and nftables"):
         out = os.path.join(work, "run")
         cmd = ["ip", "netns", "exec", ns, sys.executable, os.path.join(args.root, "scripts", "launch"),
                os.path.join(args.root, "tests", "process", "lossy-scene.yaml"), "--out", out, "--domain",
@@ -335,8 +354,6 @@ def test_lossy(args, work, percent):
                         os.path.join(args.root, "tests", "process", "lossy-scene.yaml"), "--out", sim_out,
                         "--integrator", "euler", "-q"], check=True, timeout=120)
         compare(sim_out, out, f"{percent} % loss")
-    finally:
-        sh("ip", "netns", "del", ns)
 
 
 def test_multi_host(args, work):
@@ -349,9 +366,6 @@ def test_multi_host(args, work):
     bridge = f"swirl-br{d}"
     subnet = f"10.77.{d % 250}"
     address = {"world": f"{subnet}.1", "a1": f"{subnet}.2", "a2": f"{subnet}.3"}
-
-    def sh(*cmd):
-        return subprocess.run(cmd, capture_output=True, text=True, timeout=30)
 
     def remove():
         for ns in [bridge, *spaces.values()]:
@@ -743,8 +757,7 @@ def test_secure(args, work):
     sec = os.path.join(work, "sec")
     other_ca = os.path.join(work, "other-ca")
     for folder in (sec, other_ca):  # each make-security run makes its own CA
-        subprocess.run([os.path.join(args.root, "scripts", "make-security"), folder, "1-8"], check=True, timeout=120,
-                       capture_output=True)
+        make_security(args, folder, "1-8")
     out = os.path.join(work, "run")
     name = scenario(args, "case5-lanes")
     rogue = os.path.join(args.bin, "tests", "swirl_rogue")
@@ -799,8 +812,7 @@ def test_secure_impersonation(args, work):
     """Agent 3's identity announces itself as agent 5, before the real agent 5 comes: the world refuses it, and the
     event log says why; then the real agent 5 (its own identity) is admitted and arrives with the others."""
     sec = os.path.join(work, "sec")
-    subprocess.run([os.path.join(args.root, "scripts", "make-security"), sec, "1-8"], check=True, timeout=120,
-                   capture_output=True)
+    make_security(args, sec, "1-8")
     out = os.path.join(work, "run")
     name = scenario(args, "case5-lanes")
     with Processes(args.bin, args.domain, work) as ps:
@@ -826,8 +838,7 @@ def test_secure_rejoin(args, work):
     completes, --fault unheard-first-participant) makes a new participant after 10 s: it is admitted, says why in
     its log, and arrives with the other."""
     sec = os.path.join(work, "sec")
-    subprocess.run([os.path.join(args.root, "scripts", "make-security"), sec, "1-2"], check=True, timeout=120,
-                   capture_output=True)
+    make_security(args, sec, "1-2")
     out = os.path.join(work, "run")
     name = scenario(args, "case1-swap")
     with Processes(args.bin, args.domain, work) as ps:
@@ -864,20 +875,9 @@ def test_secure_on_the_wire(args, work):
     once secure, while every frame on its loopback is captured. The bytes of a position the samples carry (agent
     1's start) are in the plain capture and nowhere in the secure one."""
     sec = os.path.join(work, "sec")
-    subprocess.run([os.path.join(args.root, "scripts", "make-security"), sec, "1-2"], check=True, timeout=120,
-                   capture_output=True)
+    make_security(args, sec, "1-2")
     ns = f"swirl-wire{args.domain}"
-
-    def sh(*cmd):
-        return subprocess.run(cmd, capture_output=True, text=True, timeout=30)
-
-    sh("ip", "netns", "del", ns)
-    made = sh("ip", "netns", "add", ns)
-    try:
-        up = sh("ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up") if made.returncode == 0 else made
-        if up.returncode != 0:
-            print(f"SKIP: cannot make a network namespace here ({up.stderr.strip()}); needs root and iproute2")
-            sys.exit(skip())
+    with loopback_namespace(ns):
         captured = {}
         for mode in ("plain", "secure"):
             out = os.path.join(work, mode)
@@ -902,8 +902,6 @@ def test_secure_on_the_wire(args, work):
         check(marker in captured["plain"], f"the plain capture ({len(captured['plain'])} bytes) holds agent 1's start")
         check(len(captured["secure"]) > 100000 and marker not in captured["secure"],
               f"the secure capture ({len(captured['secure'])} bytes) does not hold it")
-    finally:
-        sh("ip", "netns", "del", ns)
 
 
 def test_lease_too_long(args, work):

@@ -191,6 +191,7 @@ class WorldModel {
   std::string passagesBeside(const AgentRecord& a) const;
   /// Calls a stalled agent deadlocked when a frozen body covers its goal.
   void confirmCoveredGoal(AgentRecord& a);
+  void withdrawVerdict(AgentRecord& a);
   void emit(int id, EventKind kind, std::string detail = {});
 
   Scenario scenario_;
