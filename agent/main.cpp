@@ -237,8 +237,9 @@ class AgentHost {
   /// While an agent waits for its admission and no world has matched this process's announcements for a while:
   /// the world is not running, is on another domain, or (secure mode) the authentication handshake between the two
   /// participants never completed, which Fast DDS 2.9 does not retry. Seen with nine secure participants starting
-  /// at once: one agent of eight stayed unmatched for good. So in secure mode the agent makes a new participant (a
-  /// new handshake) after 10 s, then after 20 s, 40 s and every 60 s; in plain mode it says so once.
+  /// at once: one agent of eight stayed unmatched for good, and a second handshake can fail too. So in secure mode
+  /// the agent makes a new participant (a new handshake) every 10 s, three times, well within the world's default
+  /// --start-timeout of 30 s; then after 20 s, 40 s and every 60 s. In plain mode it says so once.
   void noticeUnmatchedAnnouncements() {
     const Clock::time_point now = Clock::now();
     if (now - connected_at_ < reconnect_after_) return;
@@ -258,7 +259,7 @@ class AgentHost {
     else sayHost(what);
     if (!secure) return;
     connect();
-    reconnect_after_ = std::min(2 * reconnect_after_, std::chrono::seconds(60));
+    if (++reconnects_ >= 3) reconnect_after_ = std::min(2 * reconnect_after_, std::chrono::seconds(60));
   }
 
   /// A new command writer: a new endpoint, which discovery matches afresh. The old one is kept, not deleted: the
@@ -392,6 +393,7 @@ class AgentHost {
   swirl::wire::NodeOptions node_options_;
   Clock::time_point connected_at_ = Clock::now();
   std::chrono::seconds reconnect_after_{10};  ///< secure mode: unmatched this long, a new participant
+  int reconnects_ = 0;                        ///< new participants made so far
   bool unmatched_said_ = false;
   // The agents (and their listeners) outlive the node, whose destructor deletes the readers that call them.
   std::vector<std::unique_ptr<HostedAgent>> agents_;

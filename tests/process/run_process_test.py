@@ -819,7 +819,8 @@ def test_secure_impersonation(args, work):
         world = ps.world(name, out, "--secure", sec, "--start-timeout", "60")
         ps.start("agent3-as-5", [os.path.join(args.bin, "tests", "swirl_rogue"), "--domain", str(args.domain),
                                  "--secure", sec, "--identity", "agent_3", "--partition", "agent_3",
-                                 "--announce-as", "5", "--start", "-2", "1.3", "--victim", "5", "--duration", "30"])
+                                 "--announce-as", "5", "--start", "-2", "1.3", "--victim", "5", "--duration", "30",
+                                 "--wait-match", "60"])
         check(wait_for(lambda: any(e["event"] == "announce_rejected" and e["id"] == "5" for e in events(out)), 60,
                        "the impostor's announcement to be refused"), "the world refused agent 3's identity as agent 5")
         for i in range(1, 9):

@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <thread>
 
 int main(int argc, char** argv) {
@@ -50,32 +51,62 @@ int main(int argc, char** argv) {
   options.security_dir = secure;
   options.identity = identity;
   options.publish_partition = partition;
-  swirl::wire::Node node(options);
-  dds::TypeSupport type(new swirl::msg::CommandSamplePubSubType());
-  dds::DataWriter* w = nullptr;
-  try {
-    w = node.writer(node.topic(swirl::wire::kCommandTopic, type), node.commandWriterQos());
-  } catch (const std::exception& e) {
-    std::printf("swirl_rogue: refused: %s\n", e.what());
-    std::fflush(stdout);
-    std::_Exit(3);
-  }
-  // What it can see of the run: the world's state, which every participant of the domain could read.
+  // Its participant, command writer and world-state reader, made again when a secure handshake never completes
+  // (as the agent does, agent/main.cpp).
   swirl::wire::Wakeup wakeup;
   swirl::wire::SignallingListener listener(wakeup);
-  dds::TypeSupport state_type(new swirl::msg::WorldStatePubSubType());
+  std::unique_ptr<swirl::wire::Node> node;
+  dds::DataWriter* w = nullptr;
   dds::DataReader* states = nullptr;
-  try {
-    states = node.reader(node.topic(swirl::wire::kWorldStateTopic, state_type), node.stateReaderQos(swirl::wire::Durability::Volatile, 1), &listener);
-  } catch (const std::exception& e) {  // a secure identity without the right to read it
-    std::printf("swirl_rogue: may not read the world state: %s\n", e.what());
+  dds::DataWriter* announcer = nullptr;  // with --announce-as
+  const auto participate = [&] {
+    w = nullptr;
+    states = nullptr;
+    announcer = nullptr;
+    node.reset();
+    node = std::make_unique<swirl::wire::Node>(options);
+    dds::TypeSupport type(new swirl::msg::CommandSamplePubSubType());
+    try {
+      w = node->writer(node->topic(swirl::wire::kCommandTopic, type), node->commandWriterQos());
+    } catch (const std::exception& e) {
+      std::printf("swirl_rogue: refused: %s\n", e.what());
+      std::fflush(stdout);
+      std::_Exit(3);
+    }
+    // What it can see of the run: the world's state, which every participant of the domain could read.
+    dds::TypeSupport state_type(new swirl::msg::WorldStatePubSubType());
+    try {
+      states = node->reader(node->topic(swirl::wire::kWorldStateTopic, state_type),
+                            node->stateReaderQos(swirl::wire::Durability::Volatile, 1), &listener);
+    } catch (const std::exception& e) {  // a secure identity without the right to read it
+      std::printf("swirl_rogue: may not read the world state: %s\n", e.what());
+    }
+    if (announce_as != 0) {
+      dds::TypeSupport announce_type(new swirl::msg::AnnouncementPubSubType());
+      announcer = node->writer(node->topic(swirl::wire::kAnnounceTopic, announce_type),
+                               node->stateWriterQos(swirl::wire::Durability::TransientLocal, 1));
+    }
+  };
+  participate();
+  // A secure participant can take seconds to authenticate under load: the duration starts once it is matched. A
+  // secure handshake that Fast DDS 2.9 never completes shows as no match for 10 s: then a new participant.
+  const auto now = [] { return std::chrono::steady_clock::now(); };
+  auto participated_at = now();
+  for (const auto give_up = now() + std::chrono::duration<double>(wait_match); now() < give_up;) {
+    dds::PublicationMatchedStatus commands, announcements;
+    w->get_publication_matched_status(commands);
+    if (announcer) announcer->get_publication_matched_status(announcements);
+    if (commands.current_count > 0 && (!announcer || announcements.current_count > 0)) break;
+    if (!secure.empty() && now() - participated_at > std::chrono::seconds(10)) {
+      std::printf("swirl_rogue: no reader matched in 10 s; a new participant\n");
+      participate();
+      participated_at = now();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   long received = 0;
   std::uint64_t incarnation = 0;
   if (announce_as != 0) {  // an announcement as another agent would write it, repeated as agents repeat theirs
-    dds::TypeSupport announce_type(new swirl::msg::AnnouncementPubSubType());
-    dds::DataWriter* announcer =
-        node.writer(node.topic(swirl::wire::kAnnounceTopic, announce_type), node.stateWriterQos(swirl::wire::Durability::TransientLocal, 1));
     swirl::AgentParams p;
     p.id = announce_as;
     p.start = swirl::Vec3(start[0], start[1], 0.0);
@@ -92,7 +123,7 @@ int main(int argc, char** argv) {
   if (forge) {  // the victim's announcement, as every participant of a plain domain can read it
     dds::TypeSupport announce_type(new swirl::msg::AnnouncementPubSubType());
     dds::DataReader* announcements =
-        node.reader(node.topic(swirl::wire::kAnnounceTopic, announce_type), node.stateReaderQos(swirl::wire::Durability::TransientLocal, 1), nullptr);
+        node->reader(node->topic(swirl::wire::kAnnounceTopic, announce_type), node->stateReaderQos(swirl::wire::Durability::TransientLocal, 1), nullptr);
     bool found = false;
     for (const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
          !found && std::chrono::steady_clock::now() < give_up;) {
@@ -112,14 +143,6 @@ int main(int argc, char** argv) {
     std::printf("swirl_rogue: agent %d's incarnation is %llu\n", victim, static_cast<unsigned long long>(incarnation));
   }
 
-  // A secure participant can take seconds to authenticate under load: the duration starts once it is matched.
-  for (const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_match);
-       std::chrono::steady_clock::now() < give_up;) {
-    dds::PublicationMatchedStatus m;
-    w->get_publication_matched_status(m);
-    if (m.current_count > 0) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
