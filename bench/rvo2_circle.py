@@ -9,7 +9,7 @@ CPU time as a multiple of RVO2's for the whole scene and RVO2's makespan. RVO2 i
 not run here: its figures are its own doStep time, measured on this machine class (single-threaded, RVO2's Circle
 defaults, dt 0.25).
 
-Usage: bench/rvo2_circle.py [--agents 250,1000] [--dt 0.05,0.25] [--compare-off] [--bin build/world]
+Usage: bench/rvo2_circle.py [--agents 250,1000] [--dt 0.05,0.25] [--compare-off | --off-only] [--bin build/world]
 """
 import argparse
 import json
@@ -70,6 +70,7 @@ def main():
     p.add_argument("--agents", default="250,1000")
     p.add_argument("--dt", default="0.05,0.25")
     p.add_argument("--compare-off", action="store_true", help="also run each scene with the safety filter off")
+    p.add_argument("--off-only", action="store_true", help="run each scene with the safety filter off only")
     p.add_argument("--bin", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "world"))
     p.add_argument("--json", help="also write the rows here")
     a = p.parse_args()
@@ -80,7 +81,7 @@ def main():
     with tempfile.TemporaryDirectory() as work:
         for n in [int(v) for v in a.agents.split(",")]:
             for dt in [float(v) for v in a.dt.split(",")]:
-                for safety in ([True, False] if a.compare_off else [True]):
+                for safety in ([False] if a.off_only else [True, False] if a.compare_off else [True]):
                     r = run(sim, n, dt, safety, work)
                     rvo2_cpu, rvo2_makespan = RVO2.get(n, (float("nan"), float("nan")))
                     r["cpu_over_rvo2"] = r["cpu_s"] / rvo2_cpu

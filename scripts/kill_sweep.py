@@ -2,8 +2,10 @@
 """Runs a scenario in-process again and again, each time with one agent killed at a seeded random time, and counts
 the survivors that arrive. Prints the schedules where some did not, with where they stopped.
 
-Usage: scripts/kill_sweep.py SCENARIO [--runs 40] [--seed 1] [--until 16] [--bin build/world] [--json FILE]
-Each run is `swirl_sim SCENARIO --kill ID@T` with ID drawn from the scenario's agents and T uniform in [0, until].
+Usage: scripts/kill_sweep.py SCENARIO [--runs 40] [--seed 1] [--until 16] [--duration S] [--bin build/world]
+                             [--json FILE]
+Each run is `swirl_sim SCENARIO --kill ID@T` with ID drawn from the scenario's agents and T uniform in [0, until]
+(and `--duration S` when given: a survivor slowed by the dead body may need longer than the scenario's run).
 Exit status: 0, or 1 when any run overlapped.
 """
 import argparse
@@ -29,6 +31,7 @@ def main():
     p.add_argument("--runs", type=int, default=40)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--until", type=float, default=16.0, help="latest kill time [s]")
+    p.add_argument("--duration", type=float, help="run each schedule this long instead of run.duration [s]")
     p.add_argument("--bin", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "world"))
     p.add_argument("--json", help="also write every run here: victim, time, fates and overlaps")
     a = p.parse_args()
@@ -40,8 +43,9 @@ def main():
         for k in range(a.runs):
             victim, t = rng.choice(ids), round(rng.uniform(0.0, a.until), 3)
             out = os.path.join(work, str(k))
+            longer = ["--duration", str(a.duration)] if a.duration else []
             subprocess.run([os.path.join(a.bin, "swirl_sim"), a.scenario, "-o", out, "--kill", f"{victim}@{t}", "-q",
-                            "--no-trajectories"], check=True)
+                            "--no-trajectories"] + longer, check=True)
             with open(os.path.join(out, "summary.json")) as f:
                 s = json.load(f)
             others = [g for g in s["agents"] if g["id"] != victim]

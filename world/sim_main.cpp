@@ -60,6 +60,8 @@ int main(int argc, char** argv) {
   app.add_option("scenario", scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
   app.add_option("--out,-o", out_dir, "run directory to write")->required();
   app.add_option("--integrator", integrator, "override run.integrator")->check(CLI::IsMember({"euler", "rk4"}));
+  double duration = 0.0;
+  app.add_option("--duration", duration, "override run.duration [s]")->check(swirl::cli::positive());
   app.add_flag("--quiet,-q", quiet, "print nothing but errors");
   app.add_option("--kill", kills, "kill agent ID at simulation time T [s]: its body stays frozen (ID@T)");
   app.add_option("--freeze", freezes, "agent ID holds still from T for SECONDS, then carries on (ID@T:SECONDS)");
@@ -78,6 +80,7 @@ int main(int argc, char** argv) {
     swirl::Scenario scenario = swirl::loadScenario(scenario_path);
     if (integrator == "euler") scenario.run.integrator = swirl::Integrator::Euler;
     if (integrator == "rk4") scenario.run.integrator = swirl::Integrator::RK4;
+    if (duration > 0.0) scenario.run.duration = duration;
     for (const std::string& w : scenario.warnings) std::cerr << "warning: " << w << "\n";
 
     std::vector<swirl::ScheduledFault> faults;

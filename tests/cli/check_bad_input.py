@@ -37,6 +37,8 @@ CASES = [
     ("record-unknown-key", GOOD.replace("duration: 20", "duration: 20, record: {often: 2}"), [],
      [":4:", "run.record.often", "'often'"]),
     ("record-every-flag-zero", GOOD, ["--record-every", "0"], ["--record-every", "0"]),
+    ("duration-flag-nan", GOOD, ["--duration", "nan"], ["--duration", "nan"]),
+    ("duration-flag-negative", GOOD, ["--duration", "-5"], ["--duration", "-5"]),
     ("duplicate-key", GOOD.replace("dimension: 2", "dimension: 2\ndimension: 3"), [],
      [":3:", "dimension", "twice", "line 2"]),
     ("duplicate-nested-key", GOOD.replace("{id: 2,", "{id: 2, radius: 1, radius: 2,"), [],

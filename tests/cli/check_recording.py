@@ -43,7 +43,7 @@ def main():
             f.write(edited)
         return path
 
-    def run(name, scenario, *flags):
+    def run(name, scenario, *flags, arrivals=True):
         out = os.path.join(a.work, name)
         proc = subprocess.run([a.sim, scenario, "--out", out, "--quiet", "--kill", "3@4", *flags],
                               capture_output=True, text=True, timeout=300)
@@ -55,7 +55,7 @@ def main():
         with open(os.path.join(out, "trajectories.csv")) as f:
             rows = list(csv.DictReader(f))
         report = subprocess.run([a.report, out], capture_output=True, text=True, timeout=120)
-        check(report.returncode == 0 and "arrived" in report.stdout,
+        check(report.returncode == 0 and ("arrived" in report.stdout or not arrivals),
               f"{name}: swirl_report reads it ({report.returncode}) {report.stderr[-300:]}")
         return summary, events, rows
 
@@ -64,6 +64,7 @@ def main():
     none, none_events, none_rows = run("no-rows", scene_with("{trajectories: false}"))
     flags, flags_events, flag_rows = run("flags", a.scenario, "--record-every", "7")
     off, _, off_rows = run("flag-off", scene_with("{every: 3}"), "--no-trajectories")
+    cut, _, _ = run("duration", a.scenario, "--duration", "2", arrivals=False)
 
     agents = len(full["agents"])
     check(full["steps"] > 100 and len(full_rows) >= agents * full["steps"],
@@ -83,6 +84,8 @@ def main():
               f"{name}: rows at steps 0, {every}, 2x{every}, ...: {steps[:4]} ... {steps[-1] if steps else None}")
     check(not none_rows and not off_rows, f"no rows without trajectories: {len(none_rows)} and {len(off_rows)} "
                                           "(--no-trajectories overrides run.record.every)")
+    check(cut["time"] <= 2.0 + cut["dt"] and cut["time"] < full["time"] and cut["steps"] < full["steps"],
+          f"--duration 2 ends the run at 2 s: {cut['time']} s and {cut['steps']} steps, against {full['time']} s")
     full_by_key = {(r["step"], r["id"]): r for r in full_rows}
     check(all(full_by_key[(r["step"], r["id"])] == r for r in tenth_rows),
           "each row of the sparse record equals the same step's row of the full record")
