@@ -176,7 +176,7 @@ class AgentHost {
     swirl::wire::NodeOptions options = node_options_;
     if (first && fault_ == Fault::UnheardFirstParticipant) options.domain = (options.domain + 1) % 233;  // no world
     node_ = std::make_unique<swirl::wire::Node>(options);
-    connected_at_ = Clock::now();
+    handshake_.made(Clock::now());
     announce_ = node_->writer(node_->topic(swirl::wire::kAnnounceTopic, announce_type_),
                               node_->stateWriterQos(swirl::wire::Durability::TransientLocal, 1));
     // The injected one-sided match: the first command writer is on a topic no world reads, so the world hears
@@ -237,18 +237,17 @@ class AgentHost {
   /// While an agent waits for its admission and no world has matched this process's announcements for a while:
   /// the world is not running, is on another domain, or (secure mode) the authentication handshake between the two
   /// participants never completed, which Fast DDS 2.9 does not retry. Seen with nine secure participants starting
-  /// at once: one agent of eight stayed unmatched for good, and a second handshake can fail too. So in secure mode
-  /// the agent makes a new participant (a new handshake) every 10 s, three times, well within the world's default
-  /// --start-timeout of 30 s; then after 20 s, 40 s and every 60 s. In plain mode it says so once.
+  /// at once: one agent of eight stayed unmatched for good. So in secure mode the agent makes a new participant (a
+  /// new handshake) on swirl::wire::HandshakeRetry's schedule; in plain mode it says so once.
   void noticeUnmatchedAnnouncements() {
     const Clock::time_point now = Clock::now();
-    if (now - connected_at_ < reconnect_after_) return;
+    if (!handshake_.due(now)) return;
     if (std::all_of(agents_.begin(), agents_.end(), [](const auto& a) { return a->admitted || a->exit_code >= 0; }))
       return;
     dds::PublicationMatchedStatus matched;
     announce_->get_publication_matched_status(matched);
     if (matched.current_count > 0) return;
-    const double waited = std::chrono::duration<double>(now - connected_at_).count();
+    const double waited = handshake_.waited(now);
     const bool secure = !node_options_.security_dir.empty();
     if (!secure && unmatched_said_) return;
     unmatched_said_ = true;
@@ -258,8 +257,8 @@ class AgentHost {
     if (agents_.size() == 1) say(*agents_[0], what);
     else sayHost(what);
     if (!secure) return;
+    handshake_.failed();
     connect();
-    if (++reconnects_ >= 3) reconnect_after_ = std::min(2 * reconnect_after_, std::chrono::seconds(60));
   }
 
   /// A new command writer: a new endpoint, which discovery matches afresh. The old one is kept, not deleted: the
@@ -391,9 +390,7 @@ class AgentHost {
   Clock::time_point next_remake_ = Clock::now();
   ReadyQueue queue_;
   swirl::wire::NodeOptions node_options_;
-  Clock::time_point connected_at_ = Clock::now();
-  std::chrono::seconds reconnect_after_{10};  ///< secure mode: unmatched this long, a new participant
-  int reconnects_ = 0;                        ///< new participants made so far
+  swirl::wire::HandshakeRetry handshake_;  ///< when a participant that no world matched is made again
   bool unmatched_said_ = false;
   // The agents (and their listeners) outlive the node, whose destructor deletes the readers that call them.
   std::vector<std::unique_ptr<HostedAgent>> agents_;

@@ -69,19 +69,21 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--agents", default="250,1000")
     p.add_argument("--dt", default="0.05,0.25")
-    p.add_argument("--compare-off", action="store_true", help="also run each scene with the safety filter off")
-    p.add_argument("--off-only", action="store_true", help="run each scene with the safety filter off only")
+    which = p.add_mutually_exclusive_group()
+    which.add_argument("--compare-off", action="store_true", help="also run each scene with the safety filter off")
+    which.add_argument("--off-only", action="store_true", help="run each scene with the safety filter off only")
     p.add_argument("--bin", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "world"))
     p.add_argument("--json", help="also write the rows here")
     a = p.parse_args()
     sim = os.path.join(a.bin, "swirl_sim")
+    safeties = [True, False] if a.compare_off else [False] if a.off_only else [True]
     rows = []
     print(f"{'N':>6} {'dt':>5} {'safety':>6} {'CPU s':>8} {'steps':>7} {'arrived':>8} {'makespan s':>10} "
           f"{'min sep m':>10} {'overlaps':>9} {'x RVO2 CPU':>10} {'RVO2 makespan':>13}", flush=True)
     with tempfile.TemporaryDirectory() as work:
         for n in [int(v) for v in a.agents.split(",")]:
             for dt in [float(v) for v in a.dt.split(",")]:
-                for safety in ([False] if a.off_only else [True, False] if a.compare_off else [True]):
+                for safety in safeties:
                     r = run(sim, n, dt, safety, work)
                     rvo2_cpu, rvo2_makespan = RVO2.get(n, (float("nan"), float("nan")))
                     r["cpu_over_rvo2"] = r["cpu_s"] / rvo2_cpu

@@ -39,11 +39,11 @@ def main():
     rng = random.Random(a.seed)
     ids = agent_ids(a.scenario)
     survivors = arrived = overlapped = 0
+    longer = ["--duration", str(a.duration)] if a.duration else []
     with tempfile.TemporaryDirectory() as work:
         for k in range(a.runs):
             victim, t = rng.choice(ids), round(rng.uniform(0.0, a.until), 3)
             out = os.path.join(work, str(k))
-            longer = ["--duration", str(a.duration)] if a.duration else []
             subprocess.run([os.path.join(a.bin, "swirl_sim"), a.scenario, "-o", out, "--kill", f"{victim}@{t}", "-q",
                             "--no-trajectories"] + longer, check=True)
             with open(os.path.join(out, "summary.json")) as f:

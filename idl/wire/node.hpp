@@ -12,6 +12,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <map>
@@ -130,6 +131,29 @@ class RemoteDiscovery : public dds::DomainParticipantListener {
   std::map<std::string, std::vector<std::string>> partitions_;  ///< by the writer's 16 GUID bytes
   std::map<std::string, double> leases_;                        ///< by the participant's 12 GUID prefix bytes [s]
   std::vector<std::string> not_xcdr1_;
+};
+
+/// When to make again a secure participant that nothing has matched: Fast DDS 2.9 does not start a failed
+/// authentication handshake again, so only a new participant brings a new one. Every 10 s, three times (a second
+/// handshake can fail too, and the world's default --start-timeout is 30 s), then after 20 s, 40 s and every 60 s.
+class HandshakeRetry {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// A participant was made at `now`; its wait starts.
+  void made(Clock::time_point now) { made_at_ = now; }
+  /// True once the participant made last has waited its turn unmatched.
+  bool due(Clock::time_point now) const { return now - made_at_ >= wait_; }
+  /// How long the participant made last has waited [s].
+  double waited(Clock::time_point now) const { return std::chrono::duration<double>(now - made_at_).count(); }
+  /// It went unmatched: the next participant waits the next turn of the schedule.
+  void failed() {
+    if (++failures_ >= 3) wait_ = std::min(2 * wait_, std::chrono::seconds(60));
+  }
+
+ private:
+  Clock::time_point made_at_ = Clock::now();
+  std::chrono::seconds wait_{10};
+  int failures_ = 0;
 };
 
 /// Whether a late-joining reader gets the samples written before it came (DDS durability).

@@ -89,18 +89,19 @@ int main(int argc, char** argv) {
   };
   participate();
   // A secure participant can take seconds to authenticate under load: the duration starts once it is matched. A
-  // secure handshake that Fast DDS 2.9 never completes shows as no match for 10 s: then a new participant.
+  // secure handshake that Fast DDS 2.9 never completes shows as no match: then a new participant, as the agent's.
   const auto now = [] { return std::chrono::steady_clock::now(); };
-  auto participated_at = now();
+  swirl::wire::HandshakeRetry handshake;
   for (const auto give_up = now() + std::chrono::duration<double>(wait_match); now() < give_up;) {
     dds::PublicationMatchedStatus commands, announcements;
     w->get_publication_matched_status(commands);
     if (announcer) announcer->get_publication_matched_status(announcements);
     if (commands.current_count > 0 && (!announcer || announcements.current_count > 0)) break;
-    if (!secure.empty() && now() - participated_at > std::chrono::seconds(10)) {
-      std::printf("swirl_rogue: no reader matched in 10 s; a new participant\n");
+    if (!secure.empty() && handshake.due(now())) {
+      std::printf("swirl_rogue: no reader matched in %.0f s; a new participant\n", handshake.waited(now()));
+      handshake.failed();
       participate();
-      participated_at = now();
+      handshake.made(now());
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

@@ -1,5 +1,6 @@
 // The wire adapter: round trips and the validation of every sample, without any transport.
 #include "wire/adapter.hpp"
+#include "wire/node.hpp"
 
 #include <gtest/gtest.h>
 
@@ -97,6 +98,24 @@ TEST(Adapter, KeepsTheNearestWhenTooManyAreSeen) {
   const SensingIn in = fromMessage(toMessage(1, 0, 0.0, Vec3::Zero(), s));
   ASSERT_EQ(in.sensing.neighbours.size(), kMaxObservations);
   EXPECT_EQ(in.sensing.neighbours[0].offset.x(), 1.0);
+}
+
+TEST(HandshakeRetry, EveryTenSecondsThreeTimesThenLonger) {
+  using std::chrono::seconds;
+  HandshakeRetry retry;
+  HandshakeRetry::Clock::time_point t{};
+  retry.made(t);
+  std::vector<long> waits;  // the wait before each new participant [s]
+  for (int k = 0; k < 6; ++k) {
+    long waited = 0;
+    while (!retry.due(t + seconds(waited))) ++waited;
+    waits.push_back(waited);
+    t += seconds(waited);
+    retry.failed();
+    retry.made(t);
+  }
+  EXPECT_EQ(waits, (std::vector<long>{10, 10, 10, 20, 40, 60}));
+  EXPECT_DOUBLE_EQ(retry.waited(t + seconds(7)), 7.0);
 }
 
 }  // namespace
