@@ -11,6 +11,7 @@ add_library(swirl_core
   src/safety.cpp
   src/faults.cpp
   src/stillness.cpp
+  src/yielding.cpp
   src/campaign.cpp
   src/scenario.cpp
   src/scenario_checks.cpp

@@ -8,6 +8,7 @@ add_executable(swirl_unit_tests
   unit/test_controller.cpp
   unit/test_safety.cpp
   unit/test_stillness.cpp
+  unit/test_yielding.cpp
   unit/test_sensing.cpp
   unit/test_scenario.cpp
   unit/test_agent_flags.cpp

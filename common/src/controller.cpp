@@ -43,9 +43,9 @@ Vec3 purposeVelocity(const AgentParams& params, const Vec3& x, const PurposeFiel
 }
 
 Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& sensing,
-                       const PurposeField* purpose_override, double dt) {
+                       const PurposeField* purpose_override, double dt, double purpose_weight) {
   Command cmd;
-  cmd.ug = purposeVelocity(params, x, purpose_override);
+  cmd.ug = purpose_weight * purposeVelocity(params, x, purpose_override);
 
   if (params.cooperative) {
     CrfParams crf = params.crf;

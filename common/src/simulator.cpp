@@ -17,6 +17,7 @@ Simulator::Simulator(const Scenario& scenario) : world_(scenario) {
 void Simulator::admit(const AgentParams& a, Admissions update) {
   world_.addAgent(a, nullptr, update);  // every attempt takes a slot, a refused one too
   memories_.emplace_back(a.radius);
+  yieldings_.emplace_back(a);
   const Scenario& s = world_.scenario();
   planners_.push_back(a.purpose.kind == PurposeKind::Harmonic
                           ? std::make_unique<HarmonicPlanner>(a, s.workspace_min, s.workspace_max, s.dimension,
@@ -72,7 +73,8 @@ void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector
       const Vec3& x = positions_by_slot ? (*positions_by_slot)[s] : agents[s].position;
       const HarmonicPlanner* planner = planners_[s].get();
       memories_[s].mark(x, sensing[s]);
-      out[s] = computeCommand(agents[s].params, x, sensing[s], planner, world_.scenario().run.dt);
+      out[s] = computeCommand(agents[s].params, x, sensing[s], planner, world_.scenario().run.dt,
+                              yieldings_[s].weight());
       if (planner) out[s].replans = planner->replans();
     }
   });
@@ -90,8 +92,10 @@ void Simulator::commands(std::vector<Command>& by_slot) {
       const AgentParams& p = agents[s].params;
       const Vec3& x = agents[s].position;
       if (planner) planner->observe(x, sensing[s]);
-      memories_[s].observe(x, world_.time(), purposeVelocity(p, x, planner), p.crf.axis, sensing[s]);
-      by_slot[s] = computeCommand(p, x, sensing[s], planner, world_.scenario().run.dt);
+      const Vec3 ug = purposeVelocity(p, x, planner);
+      memories_[s].observe(x, world_.time(), ug, p.crf.axis, sensing[s]);
+      const double purpose_weight = yieldings_[s].observe(x, world_.time(), ug, sensing[s]);
+      by_slot[s] = computeCommand(p, x, sensing[s], planner, world_.scenario().run.dt, purpose_weight);
       if (planner) by_slot[s].replans = planner->replans();
     }
   });

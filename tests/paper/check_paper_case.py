@@ -185,13 +185,15 @@ def case5(args, work, paper):
 
 
 def case5_kill_sweep(args, work):
-    """Case 5 with one agent killed at a seeded random time, 20 schedules, through scripts/kill_sweep.py: nothing
-    overlaps in any of them, every victim is recorded failed, and the survivors get past the dead body
-    (docs/guarantees.md has the full numbers and the places where they do not)."""
+    """Case 5 with one agent killed at a seeded random time, 20 schedules, through scripts/kill_sweep.py, each given
+    400 s (a survivor slowed by the dead body may need longer than the scenario's 40 s): nothing overlaps in any of
+    them, every victim is recorded failed, and every survivor gets past the dead body (the rails are 6 m apart, so
+    the road beside a dead disc 2 m across is at least 2 m wide on one side)."""
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     out = os.path.join(work, "sweep.json")
     proc = subprocess.run([sys.executable, os.path.join(root, "scripts", "kill_sweep.py"),
                            os.path.join(args.scenarios, "case5-lanes.yaml"), "--runs", "20", "--seed", "2024",
+                           "--duration", "400",
                            "--bin", os.path.dirname(args.sim), "--json", out], capture_output=True, text=True,
                           timeout=600)
     print(proc.stdout[-3000:], proc.stderr[-2000:])
@@ -203,7 +205,7 @@ def case5_kill_sweep(args, work):
         check(r["overlaps"] == 0 and r["obstacle_overlaps"] == 0,
               f"{kill}: no overlap ({r['overlaps']} agent, {r['obstacle_overlaps']} obstacle pair-steps)")
         check(r["fates"][str(r["victim"])] == "failed", f"{kill}: the victim is recorded failed")
-    check(sweep["arrived"] >= 0.9 * sweep["survivors"], f"{sweep['arrived']} of {sweep['survivors']} survivors arrived")
+    check(sweep["arrived"] == sweep["survivors"], f"{sweep['arrived']} of {sweep['survivors']} survivors arrived")
     return {"survivors": sweep["survivors"], "arrived": sweep["arrived"]}
 
 

@@ -98,15 +98,20 @@ def compare(sim_out, dist_out, label):
 
 
 def test_reproduces(args, work):
+    """Lockstep over processes gives the in-process run bit for bit: the paper's swap, Case 5, the unknown clutter
+    (re-planning in each agent process), and a knot on Case 5's road that only giving way undoes (the agents' own
+    memory of who holds still, and their drawn times), where every agent must also arrive."""
     sim = os.path.join(args.bin, "world", "swirl_sim")
-    for name in ("case1-swap", "case5-lanes", "case7-swap-unknown-clutter"):
+    knot = os.path.join(args.root, "scenarios", "findings", "case5-still-agent.yaml")
+    for path in [scenario(args, n) for n in ("case1-swap", "case5-lanes", "case7-swap-unknown-clutter")] + [knot]:
+        name = os.path.splitext(os.path.basename(path))[0]
         sim_out = os.path.join(work, name + "-sim")
-        subprocess.run([sim, scenario(args, name), "--out", sim_out, "--integrator", "euler", "-q"], check=True,
-                       timeout=120)
+        subprocess.run([sim, path, "--out", sim_out, "--integrator", "euler", "-q"], check=True, timeout=120)
         dist_out = os.path.join(work, name + "-dist")
-        proc = launch(args.root, args.bin, args.domain, scenario(args, name), dist_out)
+        proc = launch(args.root, args.bin, args.domain, path, dist_out)
         check(proc.returncode == 0, f"{name}: the launcher exited {proc.returncode}")
         compare(sim_out, dist_out, name)
+    everyone_arrived(summary(os.path.join(work, "case5-still-agent-dist")))
 
 
 def test_case7(args, work):

@@ -95,11 +95,12 @@ class PurposeField {
 Vec3 purposeVelocity(const AgentParams& params, const Vec3& x, const PurposeField* purpose_override);
 
 /// u_i of eq. 18 for agent `params` at position `x`, from its own sensing.
-/// `purpose_override`, when not null, supplies ug in place of `params.purpose`.
+/// `purpose_override`, when not null, supplies ug in place of `params.purpose`. `purpose_weight` scales ug: -1 while
+/// the agent gives way (yielding.hpp).
 /// `dt` is the step the command will be applied for [s]: the safety filter keeps every Euler step of dt free of
 /// overlap. dt = 0 is continuous time: then only a body in contact bounds u.
 Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& sensing,
-                       const PurposeField* purpose_override = nullptr, double dt = 0.0);
+                       const PurposeField* purpose_override = nullptr, double dt = 0.0, double purpose_weight = 1.0);
 
 /// The safety filter alone (docs/design.md): the velocity nearest to `nominal` with |u| <= max_speed and, when
 /// dt > 0, |u| <= (sensing_range - margin) / (2 dt), that closes at most half the gap to each sensed neighbour and

@@ -5,6 +5,7 @@
 #include "swirl/parallel.hpp"
 #include "swirl/planner.hpp"
 #include "swirl/stillness.hpp"
+#include "swirl/yielding.hpp"
 #include "swirl/world_model.hpp"
 
 #include <memory>
@@ -68,6 +69,7 @@ class Simulator {
   WorldModel world_;
   std::vector<std::unique_ptr<HarmonicPlanner>> planners_;  ///< by slot; null for the other PRF kinds
   std::vector<StillnessMemory> memories_;  ///< by slot: what each agent remembers of its neighbours
+  std::vector<Yielding> yieldings_;        ///< by slot: when each agent gives way
   std::vector<ScheduledFault> pending_;  ///< by time
   std::vector<double> held_until_;       ///< by slot: a frozen agent holds still until then [s]
   std::vector<Vec3> last_velocity_;      ///< by slot: the velocity of the last step [m/s]
