@@ -142,31 +142,49 @@ bool PairFinder::sweep(const std::vector<Body>& bodies, double cell, std::vector
   // The forward neighbours of cell K: K + 1, and rows of three cells starting at K + offset - 1.
   const std::uint64_t rows[4] = {W, WH - W, WH, WH + W};
   const int row_count = flat ? 1 : 4;
-  std::size_t row_at[4] = {0, 0, 0, 0};
-  const auto test = [&](std::size_t a, std::size_t b) {
-    const Entry &p = sorted_[a], &q = sorted_[b];
-    const double reach = p.reach + q.reach;
-    const double dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
-    if (dx * dx + dy * dy + dz * dz < reach * reach)
-      pairs.emplace_back(static_cast<int>(std::min(p.index, q.index)), static_cast<int>(std::max(p.index, q.index)));
-  };
-  for (std::size_t a = 0; a < n;) {
-    const std::uint64_t K = keys_[a];
-    std::size_t b = a;
-    while (b < n && keys_[b] == K) ++b;  // the run [a, b) of cell K
-    for (std::size_t i = a; i < b; ++i)
-      for (std::size_t j = i + 1; j < b; ++j) test(i, j);
-    for (std::size_t j = b; j < n && keys_[j] == K + 1; ++j)
-      for (std::size_t i = a; i < b; ++i) test(i, j);
-    for (int r = 0; r < row_count; ++r) {
-      const std::uint64_t first = K + rows[r] - 1, last = K + rows[r] + 1;
-      std::size_t& at = row_at[r];
-      while (at < n && keys_[at] < first) ++at;
-      for (std::size_t j = at; j < n && keys_[j] <= last; ++j)
+  // The runs of cells that start in [from, to), each with its forward neighbours, into `out`.
+  const auto sweepRuns = [&](std::size_t from, std::size_t to, std::vector<std::pair<int, int>>& out) {
+    const auto test = [&](std::size_t a, std::size_t b) {
+      const Entry &p = sorted_[a], &q = sorted_[b];
+      const double reach = p.reach + q.reach;
+      const double dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
+      if (dx * dx + dy * dy + dz * dz < reach * reach)
+        out.emplace_back(static_cast<int>(std::min(p.index, q.index)), static_cast<int>(std::max(p.index, q.index)));
+    };
+    while (from > 0 && from < to && keys_[from] == keys_[from - 1]) ++from;  // the run there belongs to the range before
+    std::size_t row_at[4] = {0, 0, 0, 0};
+    for (int r = 0; r < row_count && from < to; ++r)
+      row_at[r] = static_cast<std::size_t>(
+          std::lower_bound(keys_.begin(), keys_.end(), keys_[from] + rows[r] - 1) - keys_.begin());
+    for (std::size_t a = from; a < to;) {
+      const std::uint64_t K = keys_[a];
+      std::size_t b = a;
+      while (b < n && keys_[b] == K) ++b;  // the run [a, b) of cell K
+      for (std::size_t i = a; i < b; ++i)
+        for (std::size_t j = i + 1; j < b; ++j) test(i, j);
+      for (std::size_t j = b; j < n && keys_[j] == K + 1; ++j)
         for (std::size_t i = a; i < b; ++i) test(i, j);
+      for (int r = 0; r < row_count; ++r) {
+        const std::uint64_t first = K + rows[r] - 1, last = K + rows[r] + 1;
+        std::size_t& at = row_at[r];
+        while (at < n && keys_[at] < first) ++at;
+        for (std::size_t j = at; j < n && keys_[j] <= last; ++j)
+          for (std::size_t i = a; i < b; ++i) test(i, j);
+      }
+      a = b;
     }
-    a = b;
-  }
+  };
+  // In slices for the executor: each slice's pairs apart, then joined and sorted, so any split gives the same list.
+  const std::size_t slices = n >= kSliceBodies ? kSlices : 1;
+  range_pairs_.resize(slices);
+  parallel_(slices, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s) {
+      std::vector<std::pair<int, int>>& out = s == 0 ? pairs : range_pairs_[s];
+      out.clear();
+      sweepRuns(n * s / slices, n * (s + 1) / slices, out);
+    }
+  });
+  for (std::size_t s = 1; s < slices; ++s) pairs.insert(pairs.end(), range_pairs_[s].begin(), range_pairs_[s].end());
   sortPairs(pairs, n, sort_buffer_, sort_start_);
   return true;
 }
@@ -234,29 +252,41 @@ void senseSurface(const Body& body, const Obstacle& obstacle, int dimension, std
 }
 
 void senseFromCandidates(const std::vector<Body>& bodies, const ProximityAnswer& candidates,
-                         const std::vector<Obstacle>& obstacles, std::vector<Sensing>& out, int dimension) {
-  out.resize(bodies.size());
-  for (Sensing& s : out) {
-    s.neighbours.clear();
-    s.boundary.clear();
-    s.surface.clear();
-  }
-  // Pairs are sorted by (i, j). The first pass gives each j its neighbours i < j in increasing order; the second
-  // appends each i's neighbours j > i in increasing order. So every list is in increasing neighbour index,
+                         const std::vector<Obstacle>& obstacles, std::vector<Sensing>& out, int dimension,
+                         const ParallelFor& parallel, const std::vector<int>* out_index) {
+  const std::size_t n = bodies.size();
+  if (!out_index) out.resize(n);
+  // Each body's candidates, in increasing index: the pairs are sorted by (i, j), so one pass in their order gives
+  // body b its i < b in increasing order before its j > b. So every list is in increasing neighbour index,
   // whatever engine found the pairs, and the controller's sums come out the same.
-  for (const auto& [i, j] : candidates.pairs)
-    if (inRing(bodies[j], bodies[i])) out[j].neighbours.push_back({bodies[i].position - bodies[j].position, bodies[i].radius});
-  for (const auto& [i, j] : candidates.pairs)
-    if (inRing(bodies[i], bodies[j])) out[i].neighbours.push_back({bodies[j].position - bodies[i].position, bodies[j].radius});
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    if (bodies[i].sensing_range <= 0.0) continue;
-    for (int o : candidates.obstacles[i]) {
-      BoundaryObservation obs;
-      if (!senseObstacle(bodies[i], obstacles[o], obs)) continue;
-      out[i].boundary.push_back(obs);
-      if (bodies[i].surface_spacing > 0.0) senseSurface(bodies[i], obstacles[o], dimension, out[i].surface);
-    }
+  std::vector<std::uint32_t> start(n + 1, 0), candidate(2 * candidates.pairs.size());
+  for (const auto& [i, j] : candidates.pairs) ++start[i + 1], ++start[j + 1];
+  for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (const auto& [i, j] : candidates.pairs) {
+    candidate[fill[j]++] = static_cast<std::uint32_t>(i);
+    candidate[fill[i]++] = static_cast<std::uint32_t>(j);
   }
+  parallel(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      Sensing& s = out[out_index ? static_cast<std::size_t>((*out_index)[k]) : k];
+      s.neighbours.clear();
+      s.boundary.clear();
+      s.surface.clear();
+      const Body& self = bodies[k];
+      for (std::uint32_t c = start[k]; c < start[k + 1]; ++c) {
+        const Body& other = bodies[candidate[c]];
+        if (inRing(self, other)) s.neighbours.push_back({other.position - self.position, other.radius});
+      }
+      if (self.sensing_range <= 0.0) continue;
+      for (int o : candidates.obstacles[k]) {
+        BoundaryObservation obs;
+        if (!senseObstacle(self, obstacles[o], obs)) continue;
+        s.boundary.push_back(obs);
+        if (self.surface_spacing > 0.0) senseSurface(self, obstacles[o], dimension, s.surface);
+      }
+    }
+  });
 }
 
 }  // namespace swirl

@@ -63,7 +63,7 @@ void Simulator::applyDueFaults() {
 }
 
 void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector<Command>& out) const {
-  std::vector<Sensing> sensing;
+  std::vector<Sensing>& sensing = stage_sensing_;
   world_.senseAll(sensing, positions_by_slot);
   const auto& agents = world_.agents();
   out.assign(agents.size(), Command{});
@@ -81,7 +81,7 @@ void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector
 }
 
 void Simulator::commands(std::vector<Command>& by_slot) {
-  std::vector<Sensing> sensing;
+  std::vector<Sensing>& sensing = sensing_;
   world_.senseAll(sensing);
   const auto& agents = world_.agents();
   by_slot.assign(agents.size(), Command{});

@@ -128,27 +128,21 @@ void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>
   Candidates& c = last_candidates_;
   bodies(c.bodies, c.slots, positions_by_slot);
   proximity_->query(c.bodies, c.answer);
-  senseFromCandidates(c.bodies, c.answer, scenario_.obstacles, sensed_, scenario_.dimension);
   last_candidates_valid_ = true;
-  const std::vector<int>& slots = c.slots;
-  // Copies into the caller's lists keep their storage from step to step (no allocation per agent per step).
+  // Into the caller's lists, which keep their storage from step to step when the caller keeps them.
   by_slot.resize(agents_.size());
   for (Sensing& s : by_slot) {
     s.neighbours.clear();
     s.boundary.clear();
     s.surface.clear();
   }
-  for (std::size_t k = 0; k < slots.size(); ++k) {
-    Sensing& to = by_slot[slots[k]];
-    to.neighbours.assign(sensed_[k].neighbours.begin(), sensed_[k].neighbours.end());
-    to.boundary.assign(sensed_[k].boundary.begin(), sensed_[k].boundary.end());
-    to.surface.assign(sensed_[k].surface.begin(), sensed_[k].surface.end());
-  }
+  senseFromCandidates(c.bodies, c.answer, scenario_.obstacles, by_slot, scenario_.dimension, parallel_, &c.slots);
 }
 
 void WorldModel::step(const std::vector<Vec3>& velocity_by_slot, double dt) {
   const double min_speed = scenario_.run.curvature_min_speed;
-  for (std::size_t s = 0; s < agents_.size(); ++s) {
+  parallel_(agents_.size(), [&](std::size_t begin, std::size_t end) {
+  for (std::size_t s = begin; s < end; ++s) {
     AgentRecord& a = agents_[s];
     if (!a.moving() || s >= velocity_by_slot.size()) continue;
     const Vec3 dx = velocity_by_slot[s] * dt;
@@ -166,6 +160,7 @@ void WorldModel::step(const std::vector<Vec3>& velocity_by_slot, double dt) {
     a.path_length += len;
     a.position += dx;
   }
+  });
   ++step_;
   time_ = static_cast<double>(step_) * dt;
   evaluateContacts();

@@ -31,9 +31,9 @@ double Yielding::observe(const Vec3& x, double time, const Vec3& ug, const Sensi
   bool still_ahead = false;
   for (const NeighbourObservation& n : sensing.neighbours)
     still_ahead = still_ahead || (n.still && n.offset.dot(ug) > 0.0 &&
-                                  n.offset.norm() - n.radius - params_.radius <= 0.5 * params_.radius);
+                                  n.offset.norm() - n.radius - radius_ <= 0.5 * radius_);
   if (!still_ahead) return 1.0;
-  until_ = time + duration(params_.id, times_++);
+  until_ = time + duration(id_, times_++);
   since_ = std::numeric_limits<double>::infinity();  // a fresh wait once it stops giving way
   giving_way_ = true;
   last_direction_ = Vec3::Zero();

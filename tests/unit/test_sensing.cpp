@@ -126,5 +126,37 @@ TEST(Sensing, EachAgentSeesOnlyItsOwnRingAndTheObstaclesInIt) {
   EXPECT_TRUE(out[1].boundary.empty());                          // the wall is 1.2 from it too, beyond 0.5
 }
 
+/// An executor that calls the body once per index, last index first: any split must give the same answers.
+void backwardsOneByOne(std::size_t n, const IndexRange& body) {
+  for (std::size_t k = n; k-- > 0;) body(k, k + 1);
+}
+
+TEST(Sensing, SplitWorkGivesTheSameSensingAsOneThread) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(-60.0, 60.0), rad(0.3, 1.2), range(0.0, 2.0);
+  std::vector<Body> bodies;
+  for (int i = 0; i < 6000; ++i) bodies.push_back({Vec3(pos(rng), pos(rng), 0.0), rad(rng), range(rng)});
+  const std::vector<Obstacle> obstacles = {HalfSpace{Vec3(0, 55, 0), Vec3(0, -1, 0)}};
+  ProximityAnswer one, split;
+  GridProximity serial(obstacles.size()), sliced(obstacles.size());
+  sliced.setParallel(backwardsOneByOne);
+  serial.query(bodies, one);
+  sliced.query(bodies, split);
+  EXPECT_GT(one.pairs.size(), 1000u);
+  EXPECT_EQ(split.pairs, one.pairs);
+  std::vector<Sensing> a, b(bodies.size() + 3);
+  std::vector<int> slot(bodies.size());
+  for (std::size_t k = 0; k < slot.size(); ++k) slot[k] = static_cast<int>(k) + 3;  // written by slot, past 3 others
+  senseFromCandidates(bodies, one, obstacles, a);
+  senseFromCandidates(bodies, one, obstacles, b, 2, backwardsOneByOne, &slot);
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const Sensing &x = a[k], &y = b[slot[k]];
+    ASSERT_EQ(x.neighbours.size(), y.neighbours.size()) << k;
+    for (std::size_t m = 0; m < x.neighbours.size(); ++m) EXPECT_EQ(x.neighbours[m].offset, y.neighbours[m].offset);
+    ASSERT_EQ(x.boundary.size(), y.boundary.size()) << k;
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(b[k].neighbours.empty());
+}
+
 }  // namespace
 }  // namespace swirl

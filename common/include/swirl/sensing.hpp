@@ -4,6 +4,7 @@
 
 #include "swirl/controller.hpp"
 #include "swirl/geometry.hpp"
+#include "swirl/parallel.hpp"
 
 #include <utility>
 #include <cstdint>
@@ -35,7 +36,14 @@ class PairFinder {
   /// The pairs of candidatePairs(bodies), written to `pairs`.
   void find(const std::vector<Body>& bodies, std::vector<std::pair<int, int>>& pairs);
 
+  /// Spreads the search over slices of the sorted bodies with `parallel`; the pairs are the same.
+  void setParallel(ParallelFor parallel) { parallel_ = std::move(parallel); }
+
  private:
+  static constexpr std::size_t kSlices = 8;           ///< slices of the sweep, from this many bodies on:
+  static constexpr std::size_t kSliceBodies = 2048;  ///< below, one slice costs less than the joining
+  ParallelFor parallel_ = serialFor;
+  std::vector<std::vector<std::pair<int, int>>> range_pairs_;  ///< slices 1 on, kept for their storage
   struct Entry {  // a body in bucket order: where it is [m], how far it reaches [m] and its index (40 bytes)
     double x, y, z, reach;
     std::uint32_t index;
@@ -83,6 +91,8 @@ class ProximityEngine {
  public:
   virtual ~ProximityEngine() = default;
   virtual void query(const std::vector<Body>& bodies, ProximityAnswer& out) = 0;
+  /// An executor the engine may spread its work with; the answers stay the same. Ignored by default.
+  virtual void setParallel(const ParallelFor& /*parallel*/) {}
 };
 
 /// The pure engine: a uniform grid for the pairs; every obstacle is a candidate for every body.
@@ -90,6 +100,7 @@ class GridProximity : public ProximityEngine {
  public:
   explicit GridProximity(std::size_t obstacle_count) : obstacle_count_(obstacle_count) {}
   void query(const std::vector<Body>& bodies, ProximityAnswer& out) override;
+  void setParallel(const ParallelFor& parallel) override { pairs_.setParallel(parallel); }
 
  private:
   std::size_t obstacle_count_;
@@ -98,8 +109,12 @@ class GridProximity : public ProximityEngine {
 
 /// The ring sensing of every body: neighbours from the candidate pairs (each list in increasing index order) and,
 /// for every candidate obstacle whose boundary comes within the ring, its nearest boundary point (eq. 4).
+/// Body k's sensing goes to out[k], or to out[(*out_index)[k]] when `out_index` is given (then `out` must be large
+/// enough, and entries no body maps to are left as they are). `parallel` spreads the bodies; any split gives the
+/// same lists.
 void senseFromCandidates(const std::vector<Body>& bodies, const ProximityAnswer& candidates,
-                         const std::vector<Obstacle>& obstacles, std::vector<Sensing>& out, int dimension = 2);
+                         const std::vector<Obstacle>& obstacles, std::vector<Sensing>& out, int dimension = 2,
+                         const ParallelFor& parallel = serialFor, const std::vector<int>* out_index = nullptr);
 
 /// The boundary observation of one obstacle for one body, if it lies within the ring.
 bool senseObstacle(const Body& body, const Obstacle& obstacle, BoundaryObservation& out);

@@ -43,7 +43,10 @@ class Simulator {
 
   /// Spreads each step's per-agent work (the controllers, their memories and maps) with `parallel`. The run is
   /// the same, to the last bit, whatever the executor.
-  void setParallel(ParallelFor parallel) { parallel_ = std::move(parallel); }
+  void setParallel(ParallelFor parallel) {
+    world_.setParallel(parallel);
+    parallel_ = std::move(parallel);
+  }
 
   /// Faults for run() to apply (checkFaults() should have passed them).
   void schedule(std::vector<ScheduledFault> faults);
@@ -70,6 +73,8 @@ class Simulator {
   std::vector<std::unique_ptr<HarmonicPlanner>> planners_;  ///< by slot; null for the other PRF kinds
   std::vector<StillnessMemory> memories_;  ///< by slot: what each agent remembers of its neighbours
   std::vector<Yielding> yieldings_;        ///< by slot: when each agent gives way
+  std::vector<Sensing> sensing_;                ///< by slot, kept for its storage: a warm step allocates little
+  mutable std::vector<Sensing> stage_sensing_;  ///< the same for RK4's stages
   std::vector<ScheduledFault> pending_;  ///< by time
   std::vector<double> held_until_;       ///< by slot: a frozen agent holds still until then [s]
   std::vector<Vec3> last_velocity_;      ///< by slot: the velocity of the last step [m/s]

@@ -107,6 +107,12 @@ class WorldModel {
   /// `positions_by_slot`.
   void senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>* positions_by_slot = nullptr) const;
 
+  /// Spreads the per-agent parts of sensing and of the step with `parallel`; any executor gives the same bits.
+  void setParallel(ParallelFor parallel) {
+    if (proximity_) proximity_->setParallel(parallel);
+    parallel_ = std::move(parallel);
+  }
+
   /// Advances by dt with the given velocity per slot (eq. 7, x += v dt; ignored for non-moving agents), then
   /// updates contacts, statuses and measures, and time.
   void step(const std::vector<Vec3>& velocity_by_slot, double dt);
@@ -166,7 +172,7 @@ class WorldModel {
   std::vector<Body> contact_bodies_;
   std::vector<int> contact_slots_;
   ProximityAnswer contact_answer_;
-  mutable std::vector<Sensing> sensed_;  ///< senseAll's working lists, kept for their storage
+  ParallelFor parallel_ = serialFor;
 
   void evaluateContacts();
   void updateStatuses();

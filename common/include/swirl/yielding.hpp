@@ -18,7 +18,7 @@ class Yielding {
   /// step projected on the direction of ug there, summed (so going around an obstacle as a harmonic field leads is
   /// headway, and going to and fro or around a loop is not).
   explicit Yielding(const AgentParams& params, double wait = 4.0, double progress = 0.05)
-      : params_(params), wait_(wait), progress_(progress) {}
+      : id_(params.id), radius_(params.radius), wait_(wait), progress_(progress) {}
 
   /// Takes in one sample at `time` [s] from position `x`, with ug and the still marks of stillness.hpp already set
   /// in `sensing`, and returns the weight of ug for this step: +1, or -1 while the agent gives way.
@@ -34,7 +34,8 @@ class Yielding {
   static double duration(int id, int k);
 
  private:
-  AgentParams params_;
+  int id_;
+  double radius_;  ///< [m]
   double wait_;
   double progress_;
   Vec3 last_x_ = Vec3::Zero();
