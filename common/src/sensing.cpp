@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <cstdint>
 
 namespace swirl {
@@ -99,26 +100,39 @@ void PairFinder::find(const std::vector<Body>& bodies, std::vector<std::pair<int
 bool PairFinder::sweep(const std::vector<Body>& bodies, double cell, std::vector<std::pair<int, int>>& pairs) {
   const std::size_t n = bodies.size();
   const auto cellOf = [cell](double v) { return static_cast<long long>(std::floor(v / cell)); };
-  long long lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = cellOf(bodies[0].position[a]);
-  for (const Body& b : bodies)
-    for (int a = 0; a < 3; ++a) {
-      const long long k = cellOf(b.position[a]);
-      lo[a] = std::min(lo[a], k), hi[a] = std::max(hi[a], k);
+  // The box of occupied cells, slice by slice on the executor, then over the slices.
+  const std::size_t slices = n >= kSliceBodies ? kSlices : 1;
+  std::array<std::array<long long, 6>, kSlices> box;
+  parallelIfMany(parallel_, slices, 2, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s) {
+      std::array<long long, 6>& b = box[s];  // lo x, y, z, then hi x, y, z
+      for (int a = 0; a < 3; ++a) b[a] = b[a + 3] = cellOf(bodies[n * s / slices].position[a]);
+      for (std::size_t i = n * s / slices; i < n * (s + 1) / slices; ++i)
+        for (int a = 0; a < 3; ++a) {
+          const long long k = cellOf(bodies[i].position[a]);
+          b[a] = std::min(b[a], k), b[a + 3] = std::max(b[a + 3], k);
+        }
     }
+  });
+  long long lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = box[0][a], hi[a] = box[0][a + 3];
+  for (std::size_t s = 1; s < slices; ++s)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], box[s][a]), hi[a] = std::max(hi[a], box[s][a + 3]);
   // One empty cell of margin on each side in x and y, so that x - 1, x + 1 and y - 1 never wrap into another row.
   const double wx = static_cast<double>(hi[0] - lo[0]) + 3, wy = static_cast<double>(hi[1] - lo[1]) + 3,
                wz = static_cast<double>(hi[2] - lo[2]) + 1;
   if (wx * wy * wz > 0x1p62) return false;
   const std::uint64_t W = static_cast<std::uint64_t>(wx), WH = W * static_cast<std::uint64_t>(wy);
   keyed_.resize(n), keyed_scratch_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& p = bodies[i].position;
-    keyed_[i] = {static_cast<std::uint64_t>(cellOf(p.z()) - lo[2]) * WH +
-                     static_cast<std::uint64_t>(cellOf(p.y()) - lo[1] + 1) * W +
-                     static_cast<std::uint64_t>(cellOf(p.x()) - lo[0] + 1),
-                 static_cast<std::uint32_t>(i)};
-  }
+  parallelIfMany(parallel_, n, kManyLightItems, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3& p = bodies[i].position;
+      keyed_[i] = {static_cast<std::uint64_t>(cellOf(p.z()) - lo[2]) * WH +
+                       static_cast<std::uint64_t>(cellOf(p.y()) - lo[1] + 1) * W +
+                       static_cast<std::uint64_t>(cellOf(p.x()) - lo[0] + 1),
+                   static_cast<std::uint32_t>(i)};
+    }
+  });
   // LSD radix sort, 11 bits a pass (a 2,048-entry count fits the L1 cache), as many passes as the largest key needs.
   const std::uint64_t top = WH * static_cast<std::uint64_t>(wz);
   std::size_t count[2049];
@@ -130,14 +144,16 @@ bool PairFinder::sweep(const std::vector<Body>& bodies, double cell, std::vector
     keyed_.swap(keyed_scratch_);
   }
   sorted_.resize(n), keys_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    // Bodies given in no spatial order are a random gather: ask for them ahead of time.
-    if (k + 16 < n) __builtin_prefetch(&bodies[keyed_[k + 16].index]);
-    const Body& body = bodies[keyed_[k].index];
-    sorted_[k] = {body.position.x(), body.position.y(), body.position.z(), body.radius + body.sensing_range,
-                  keyed_[k].index};
-    keys_[k] = keyed_[k].key;
-  }
+  parallelIfMany(parallel_, n, kManyLightItems, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      // Bodies given in no spatial order are a random gather: ask for them ahead of time.
+      if (k + 16 < end) __builtin_prefetch(&bodies[keyed_[k + 16].index]);
+      const Body& body = bodies[keyed_[k].index];
+      sorted_[k] = {body.position.x(), body.position.y(), body.position.z(), body.radius + body.sensing_range,
+                    keyed_[k].index};
+      keys_[k] = keyed_[k].key;
+    }
+  });
   const bool flat = hi[2] == lo[2];
   // The forward neighbours of cell K: K + 1, and rows of three cells starting at K + offset - 1.
   const std::uint64_t rows[4] = {W, WH - W, WH, WH + W};
@@ -175,9 +191,8 @@ bool PairFinder::sweep(const std::vector<Body>& bodies, double cell, std::vector
     }
   };
   // In slices for the executor: each slice's pairs apart, then joined and sorted, so any split gives the same list.
-  const std::size_t slices = n >= kSliceBodies ? kSlices : 1;
   range_pairs_.resize(slices);
-  parallel_(slices, [&](std::size_t begin, std::size_t end) {
+  parallelIfMany(parallel_, slices, 2, [&](std::size_t begin, std::size_t end) {
     for (std::size_t s = begin; s < end; ++s) {
       std::vector<std::pair<int, int>>& out = s == 0 ? pairs : range_pairs_[s];
       out.clear();
@@ -267,7 +282,7 @@ void senseFromCandidates(const std::vector<Body>& bodies, const ProximityAnswer&
     candidate[fill[j]++] = static_cast<std::uint32_t>(i);
     candidate[fill[i]++] = static_cast<std::uint32_t>(j);
   }
-  parallel(n, [&](std::size_t begin, std::size_t end) {
+  parallelIfMany(parallel, n, kManyLightItems / 8, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       Sensing& s = out[out_index ? static_cast<std::size_t>((*out_index)[k]) : k];
       s.neighbours.clear();

@@ -141,25 +141,25 @@ void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>
 
 void WorldModel::step(const std::vector<Vec3>& velocity_by_slot, double dt) {
   const double min_speed = scenario_.run.curvature_min_speed;
-  parallel_(agents_.size(), [&](std::size_t begin, std::size_t end) {
-  for (std::size_t s = begin; s < end; ++s) {
-    AgentRecord& a = agents_[s];
-    if (!a.moving() || s >= velocity_by_slot.size()) continue;
-    const Vec3 dx = velocity_by_slot[s] * dt;
-    const double len = dx.norm();
-    // Curvature kappa = |d tau / ds| (Case 2): the turn between two steps over the arc between their midpoints.
-    if (a.has_last_step) {
-      const double prev = a.last_step.norm();
-      if (prev >= min_speed * dt && len >= min_speed * dt) {
-        const double turn = std::atan2(a.last_step.cross(dx).norm(), a.last_step.dot(dx));
-        a.max_curvature = std::max(a.max_curvature, turn / (0.5 * (prev + len)));
+  parallelIfMany(parallel_, agents_.size(), kManyLightItems, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s) {
+      AgentRecord& a = agents_[s];
+      if (!a.moving() || s >= velocity_by_slot.size()) continue;
+      const Vec3 dx = velocity_by_slot[s] * dt;
+      const double len = dx.norm();
+      // Curvature kappa = |d tau / ds| (Case 2): the turn between two steps over the arc between their midpoints.
+      if (a.has_last_step) {
+        const double prev = a.last_step.norm();
+        if (prev >= min_speed * dt && len >= min_speed * dt) {
+          const double turn = std::atan2(a.last_step.cross(dx).norm(), a.last_step.dot(dx));
+          a.max_curvature = std::max(a.max_curvature, turn / (0.5 * (prev + len)));
+        }
       }
+      a.last_step = dx;
+      a.has_last_step = true;
+      a.path_length += len;
+      a.position += dx;
     }
-    a.last_step = dx;
-    a.has_last_step = true;
-    a.path_length += len;
-    a.position += dx;
-  }
   });
   ++step_;
   time_ = static_cast<double>(step_) * dt;

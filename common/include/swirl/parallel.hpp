@@ -19,4 +19,17 @@ inline void serialFor(std::size_t n, const IndexRange& body) {
   if (n > 0) body(0, n);
 }
 
+/// `parallel` for at least `at_least` items, else serialFor: for light work per item, where waking a second thread
+/// costs more than it saves on a short list.
+inline void parallelIfMany(const ParallelFor& parallel, std::size_t n, std::size_t at_least, const IndexRange& body) {
+  if (n >= at_least) {
+    parallel(n, body);
+  } else {
+    serialFor(n, body);
+  }
+}
+
+/// Items of light work (a few arithmetic operations each) from which they are worth spreading.
+inline constexpr std::size_t kManyLightItems = 2048;
+
 }  // namespace swirl
