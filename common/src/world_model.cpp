@@ -1,6 +1,7 @@
 #include "swirl/world_model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -8,6 +9,35 @@ namespace swirl {
 
 namespace {
 constexpr const char* kVerdictDidNotHold = "moving again: the deadlock verdict did not hold";
+
+/// The least of some gaps [m], and how many of them are negative (overlaps).
+struct Gaps {
+  double least = std::numeric_limits<double>::infinity();
+  long negative = 0;
+  void add(double gap) {
+    least = std::min(least, gap);
+    negative += gap < 0.0;
+  }
+};
+
+/// `add(k, gaps)` for k in [0, n), in slices on `parallel`, then the slices together (a minimum and a count: the
+/// same whatever the split).
+template <class Add>
+Gaps gapsOver(const ParallelFor& parallel, std::size_t n, const Add& add) {
+  constexpr std::size_t kSlices = 8;
+  const std::size_t slices = n >= kManyLightItems ? kSlices : 1;
+  std::array<Gaps, kSlices> by_slice{};
+  parallelIfMany(parallel, slices, 2, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s)
+      for (std::size_t k = n * s / slices; k < n * (s + 1) / slices; ++k) add(k, by_slice[s]);
+  });
+  Gaps all;
+  for (std::size_t s = 0; s < slices; ++s) {
+    all.least = std::min(all.least, by_slice[s].least);
+    all.negative += by_slice[s].negative;
+  }
+  return all;
+}
 }  // namespace
 
 const char* toString(AgentStatus status) {
@@ -185,27 +215,39 @@ void WorldModel::evaluateContacts() {
     reuse = (b[k].position - last.bodies[k].position).norm() <= last.bodies[k].sensing_range;
   if (!reuse) proximity_->query(b, contact_answer_);
   const ProximityAnswer& candidates = reuse ? last.answer : contact_answer_;
-  for (const auto& [i, j] : candidates.pairs) {
-    const double sep = (b[i].position - b[j].position).norm() - b[i].radius - b[j].radius;
-    min_separation_ = std::min(min_separation_, sep);
-    if (sep < 0.0) {
-      ++overlaps_;
-      const int a = agents_[slots[i]].params.id, c = agents_[slots[j]].params.id;
-      contact(slots[i], c, "agent " + std::to_string(c), -sep);
-      contact(slots[j], a, "agent " + std::to_string(a), -sep);
-    }
+  // The gaps first, on the executor; the contacts' events, in order, only when some gap is negative.
+  const auto separation = [&](std::size_t p) {
+    const auto [i, j] = candidates.pairs[p];
+    return (b[i].position - b[j].position).norm() - b[i].radius - b[j].radius;
+  };
+  const Gaps pairs = gapsOver(parallel_, candidates.pairs.size(),
+                              [&](std::size_t p, Gaps& gaps) { gaps.add(separation(p)); });
+  min_separation_ = std::min(min_separation_, pairs.least);
+  overlaps_ += pairs.negative;
+  for (std::size_t p = 0; pairs.negative > 0 && p < candidates.pairs.size(); ++p) {
+    const double sep = separation(p);
+    if (sep >= 0.0) continue;
+    const auto [i, j] = candidates.pairs[p];
+    const int a = agents_[slots[i]].params.id, c = agents_[slots[j]].params.id;
+    contact(slots[i], c, "agent " + std::to_string(c), -sep);
+    contact(slots[j], a, "agent " + std::to_string(a), -sep);
   }
-  for (std::size_t k = 0; k < b.size(); ++k) {
+  // Each obstacle within reach of body k; out of reach, every engine may leave it out.
+  const auto clearances = [&](std::size_t k, const auto& take) {
     for (int o : candidates.obstacles[k]) {
       const double clearance = nearestBoundary(scenario_.obstacles[o], b[k].position).signed_distance - b[k].radius;
-      if (clearance >= b[k].sensing_range) continue;  // out of reach: every engine may leave it out
-      min_obstacle_clearance_ = std::min(min_obstacle_clearance_, clearance);
-      if (clearance < 0.0) {
-        ++obstacle_overlaps_;
-        contact(slots[k], -1 - o, "obstacle " + std::to_string(o), -clearance);
-      }
+      if (clearance < b[k].sensing_range) take(o, clearance);
     }
-  }
+  };
+  const Gaps walls = gapsOver(parallel_, b.size(), [&](std::size_t k, Gaps& gaps) {
+    clearances(k, [&](int, double clearance) { gaps.add(clearance); });
+  });
+  min_obstacle_clearance_ = std::min(min_obstacle_clearance_, walls.least);
+  obstacle_overlaps_ += walls.negative;
+  for (std::size_t k = 0; walls.negative > 0 && k < b.size(); ++k)
+    clearances(k, [&](int o, double clearance) {
+      if (clearance < 0.0) contact(slots[k], -1 - o, "obstacle " + std::to_string(o), -clearance);
+    });
   contacts_.swap(now);
   last_candidates_valid_ = false;
 }
