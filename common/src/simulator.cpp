@@ -84,10 +84,13 @@ void Simulator::commands(std::vector<Command>& by_slot) {
   std::vector<Sensing>& sensing = sensing_;
   world_.senseAll(sensing);
   const auto& agents = world_.agents();
-  by_slot.assign(agents.size(), Command{});
+  by_slot.resize(agents.size());
   parallel_(agents.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t s = begin; s < end; ++s) {
-      if (!agents[s].moving() || held(s)) continue;
+      if (!agents[s].moving() || held(s)) {
+        by_slot[s] = Command{};
+        continue;
+      }
       HarmonicPlanner* planner = planners_[s].get();
       const AgentParams& p = agents[s].params;
       const Vec3& x = agents[s].position;
@@ -104,15 +107,15 @@ void Simulator::commands(std::vector<Command>& by_slot) {
 void Simulator::step(const std::vector<Command>* first_stage) {
   const RunSettings& run = world_.scenario().run;
   const double dt = run.dt;
-  std::vector<Command> k1;
-  if (first_stage) {
-    k1 = *first_stage;
-  } else {
-    commands(k1);
+  if (!first_stage) {
+    commands(own_first_stage_);
+    first_stage = &own_first_stage_;
   }
+  const std::vector<Command>& k1 = *first_stage;
   const auto& agents = world_.agents();
   const std::size_t n = agents.size();
-  std::vector<Vec3> velocity(n, Vec3::Zero());
+  std::vector<Vec3>& velocity = next_velocity_;
+  velocity.resize(n);
   if (run.integrator == Integrator::Euler) {
     for (std::size_t s = 0; s < n; ++s) velocity[s] = k1[s].u;
   } else {
@@ -133,7 +136,7 @@ void Simulator::step(const std::vector<Command>* first_stage) {
   for (std::size_t s = 0; s < n; ++s) someone_held = someone_held || held(s);
   world_.setRepeatable(!someone_held && pending_.empty());
   world_.step(velocity, dt);
-  last_velocity_ = std::move(velocity);
+  last_velocity_.swap(velocity);
 }
 
 std::vector<std::size_t> Simulator::clusterOf(std::size_t slot) const {

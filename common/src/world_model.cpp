@@ -141,17 +141,20 @@ void WorldModel::updateAdmissions() {
 
 void WorldModel::bodies(std::vector<Body>& out, std::vector<int>& slots,
                         const std::vector<Vec3>* positions_by_slot) const {
-  out.clear();
   slots.clear();
-  for (std::size_t s = 0; s < agents_.size(); ++s) {
-    const AgentRecord& a = agents_[s];
-    if (!a.present()) continue;
-    // Agents that map what they see (harmonic PRF, unknown map) also get samples of the boundary in their ring.
-    const bool maps = a.moving() && mapsWhatItSenses(a.params);
-    out.push_back({positions_by_slot ? (*positions_by_slot)[s] : a.position, a.params.radius,
-                   a.moving() ? a.params.sensing_range : 0.0, maps ? 0.5 * a.params.purpose.cell : 0.0});
-    slots.push_back(static_cast<int>(s));
-  }
+  for (std::size_t s = 0; s < agents_.size(); ++s)
+    if (agents_[s].present()) slots.push_back(static_cast<int>(s));
+  out.resize(slots.size());
+  parallelIfMany(parallel_, slots.size(), kManyLightItems, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t s = static_cast<std::size_t>(slots[k]);
+      const AgentRecord& a = agents_[s];
+      // Agents that map what they see (harmonic PRF, unknown map) also get samples of the boundary in their ring.
+      const bool maps = a.moving() && mapsWhatItSenses(a.params);
+      out[k] = {positions_by_slot ? (*positions_by_slot)[s] : a.position, a.params.radius,
+                a.moving() ? a.params.sensing_range : 0.0, maps ? 0.5 * a.params.purpose.cell : 0.0};
+    }
+  });
 }
 
 void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>* positions_by_slot) const {
