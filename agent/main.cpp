@@ -93,9 +93,9 @@ class ReadyListener : public dds::DataReaderListener {
 
 /// One agent of this process: its controller, its own admission and sensing topics, and where it stands.
 struct HostedAgent {
-  HostedAgent(const swirl::AgentParams& p, ReadyQueue& queue, std::size_t index)
+  HostedAgent(const swirl::AgentParams& p, double deadlock_window, ReadyQueue& queue, std::size_t index)
       : params(p), incarnation(std::random_device{}() * 4294967296ULL + std::random_device{}()), listener(queue, index),
-        memory(p.radius), yielding(p) {}
+        memory(p.radius), yielding(p, deadlock_window) {}
   swirl::AgentParams params;
   std::uint64_t incarnation;
   ReadyListener listener;  // outlives the readers: the node is destroyed first (see AgentHost)
@@ -131,7 +131,7 @@ class AgentHost {
     sensing_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::SensingSamplePubSubType>());
     command_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::CommandSamplePubSubType>());
     for (std::size_t k = 0; k < agents.size(); ++k) {
-      auto a = std::make_unique<HostedAgent>(agents[k], queue_, k);
+      auto a = std::make_unique<HostedAgent>(agents[k], scenario.run.deadlock_window, queue_, k);
       if (a->params.purpose.kind == swirl::PurposeKind::Harmonic)
         a->planner = std::make_unique<swirl::HarmonicPlanner>(a->params, scenario.workspace_min,
                                                               scenario.workspace_max, scenario.dimension,
@@ -337,6 +337,7 @@ class AgentHost {
       checkStep(in);
       swirl::Command c =
           swirl::computeCommand(a.params, in.position, in.sensing, a.planner.get(), dt_, purpose_weight);
+      a.yielding.noteCommand(c);
       if (a.planner) c.replans = a.planner->replans();
       if (fault_ == Fault::Hung && a.answers >= 20) continue;  // the injected hang: after 20 answers, no more
       swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, in.step, c, swirl::wire::CommandKind::Move);

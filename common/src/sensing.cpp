@@ -101,18 +101,15 @@ bool PairFinder::sweep(const std::vector<Body>& bodies, double cell, std::vector
   const std::size_t n = bodies.size();
   const auto cellOf = [cell](double v) { return static_cast<long long>(std::floor(v / cell)); };
   // The box of occupied cells, slice by slice on the executor, then over the slices.
-  const std::size_t slices = n >= kSliceBodies ? kSlices : 1;
   std::array<std::array<long long, 6>, kSlices> box;
-  parallelIfMany(parallel_, slices, 2, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t s = begin; s < end; ++s) {
-      std::array<long long, 6>& b = box[s];  // lo x, y, z, then hi x, y, z
-      for (int a = 0; a < 3; ++a) b[a] = b[a + 3] = cellOf(bodies[n * s / slices].position[a]);
-      for (std::size_t i = n * s / slices; i < n * (s + 1) / slices; ++i)
-        for (int a = 0; a < 3; ++a) {
-          const long long k = cellOf(bodies[i].position[a]);
-          b[a] = std::min(b[a], k), b[a + 3] = std::max(b[a + 3], k);
-        }
-    }
+  const std::size_t slices = inSlices(parallel_, n, [&](std::size_t begin, std::size_t end, std::size_t s) {
+    std::array<long long, 6>& b = box[s];  // lo x, y, z, then hi x, y, z
+    for (int a = 0; a < 3; ++a) b[a] = b[a + 3] = cellOf(bodies[begin].position[a]);
+    for (std::size_t i = begin; i < end; ++i)
+      for (int a = 0; a < 3; ++a) {
+        const long long k = cellOf(bodies[i].position[a]);
+        b[a] = std::min(b[a], k), b[a + 3] = std::max(b[a + 3], k);
+      }
   });
   long long lo[3], hi[3];
   for (int a = 0; a < 3; ++a) lo[a] = box[0][a], hi[a] = box[0][a + 3];
@@ -190,14 +187,12 @@ bool PairFinder::sweep(const std::vector<Body>& bodies, double cell, std::vector
       a = b;
     }
   };
-  // In slices for the executor: each slice's pairs apart, then joined and sorted, so any split gives the same list.
-  range_pairs_.resize(slices);
-  parallelIfMany(parallel_, slices, 2, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t s = begin; s < end; ++s) {
-      std::vector<std::pair<int, int>>& out = s == 0 ? pairs : range_pairs_[s];
-      out.clear();
-      sweepRuns(n * s / slices, n * (s + 1) / slices, out);
-    }
+  // Each slice's pairs apart, then joined and sorted: any split gives the same list.
+  range_pairs_.resize(kSlices);
+  inSlices(parallel_, n, [&](std::size_t begin, std::size_t end, std::size_t s) {
+    std::vector<std::pair<int, int>>& out = s == 0 ? pairs : range_pairs_[s];
+    out.clear();
+    sweepRuns(begin, end, out);
   });
   for (std::size_t s = 1; s < slices; ++s) pairs.insert(pairs.end(), range_pairs_[s].begin(), range_pairs_[s].end());
   sortPairs(pairs, n, sort_buffer_, sort_start_);
@@ -282,7 +277,7 @@ void senseFromCandidates(const std::vector<Body>& bodies, const ProximityAnswer&
     candidate[fill[j]++] = static_cast<std::uint32_t>(i);
     candidate[fill[i]++] = static_cast<std::uint32_t>(j);
   }
-  parallelIfMany(parallel, n, kManyLightItems / 8, [&](std::size_t begin, std::size_t end) {
+  parallelIfMany(parallel, n, kManyItems, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       Sensing& s = out[out_index ? static_cast<std::size_t>((*out_index)[k]) : k];
       s.neighbours.clear();

@@ -17,7 +17,7 @@ Simulator::Simulator(const Scenario& scenario) : world_(scenario) {
 void Simulator::admit(const AgentParams& a, Admissions update) {
   world_.addAgent(a, nullptr, update);  // every attempt takes a slot, a refused one too
   memories_.emplace_back(a.radius);
-  yieldings_.emplace_back(a);
+  yieldings_.emplace_back(a, world_.scenario().run.deadlock_window);
   const Scenario& s = world_.scenario();
   planners_.push_back(a.purpose.kind == PurposeKind::Harmonic
                           ? std::make_unique<HarmonicPlanner>(a, s.workspace_min, s.workspace_max, s.dimension,
@@ -99,6 +99,7 @@ void Simulator::commands(std::vector<Command>& by_slot) {
       memories_[s].observe(x, world_.time(), ug, p.crf.axis, sensing[s]);
       const double purpose_weight = yieldings_[s].observe(x, world_.time(), ug, sensing[s]);
       by_slot[s] = computeCommand(p, x, sensing[s], planner, world_.scenario().run.dt, purpose_weight);
+      yieldings_[s].noteCommand(by_slot[s]);
       if (planner) by_slot[s].replans = planner->replans();
     }
   });
@@ -208,8 +209,10 @@ void Simulator::confirmStalls() {
     const std::vector<std::size_t> cluster = clusterOf(s);
     for (std::size_t c : cluster) seen[c] = 1;
     if (cluster.size() > kLargest) continue;
-    // Every memory must have settled: a neighbour not yet seen still would change the field when it is.
+    // Every memory must have settled: a neighbour not yet seen still would change the field when it is. And no
+    // agent may be about to give way.
     if (!std::all_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return memories_[c].allStill(); })) continue;
+    if (std::any_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return yieldings_[c].mayGiveWay(); })) continue;
     const double growth = stepGrowth(cluster);
     if (!(growth < 1.0 - 1e-6)) continue;
     // The equilibrium itself is within |v| dt / (1 - growth) of here: it must lie within the progress that counts.

@@ -24,12 +24,9 @@ struct Gaps {
 /// same whatever the split).
 template <class Add>
 Gaps gapsOver(const ParallelFor& parallel, std::size_t n, const Add& add) {
-  constexpr std::size_t kSlices = 8;
-  const std::size_t slices = n >= kManyLightItems ? kSlices : 1;
   std::array<Gaps, kSlices> by_slice{};
-  parallelIfMany(parallel, slices, 2, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t s = begin; s < end; ++s)
-      for (std::size_t k = n * s / slices; k < n * (s + 1) / slices; ++k) add(k, by_slice[s]);
+  const std::size_t slices = inSlices(parallel, n, [&](std::size_t begin, std::size_t end, std::size_t s) {
+    for (std::size_t k = begin; k < end; ++k) add(k, by_slice[s]);
   });
   Gaps all;
   for (std::size_t s = 0; s < slices; ++s) {
@@ -164,10 +161,14 @@ void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>
   last_candidates_valid_ = true;
   // Into the caller's lists, which keep their storage from step to step when the caller keeps them.
   by_slot.resize(agents_.size());
-  for (Sensing& s : by_slot) {
-    s.neighbours.clear();
-    s.boundary.clear();
-    s.surface.clear();
+  for (std::size_t s = 0, k = 0; s < by_slot.size(); ++s) {  // the slots of absent agents; the others are filled
+    if (k < c.slots.size() && static_cast<std::size_t>(c.slots[k]) == s) {
+      ++k;
+      continue;
+    }
+    by_slot[s].neighbours.clear();
+    by_slot[s].boundary.clear();
+    by_slot[s].surface.clear();
   }
   senseFromCandidates(c.bodies, c.answer, scenario_.obstacles, by_slot, scenario_.dimension, parallel_, &c.slots);
 }

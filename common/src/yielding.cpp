@@ -1,9 +1,20 @@
 #include "swirl/yielding.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace swirl {
+
+Yielding::Yielding(const AgentParams& params, double deadlock_window, double progress)
+    : id_(params.id),
+      radius_(params.radius),
+      goal_(params.goal),
+      flow_(finishDirection(params)),
+      target_radius_(params.target_radius),
+      cooperative_(params.cooperative),
+      wait_(std::min(4.0, 0.4 * deadlock_window)),
+      progress_(progress) {}
 
 double Yielding::duration(int id, int k) {
   // A fraction in [0, 1) from (id, k): splitmix64's finaliser, so that neighbouring ids draw far apart.
@@ -17,26 +28,34 @@ double Yielding::duration(int id, int k) {
 }
 
 double Yielding::observe(const Vec3& x, double time, const Vec3& ug, const Sensing& sensing) {
+  // Backing off counts against the headway, and coming back only makes it up: neither is new ground.
   headway_ += (x - last_x_).dot(last_direction_);
   last_x_ = x;
-  giving_way_ = time < until_;
-  last_direction_ = giving_way_ || ug.squaredNorm() <= 0.0 ? Vec3(Vec3::Zero()) : Vec3(ug.normalized());
-  if (giving_way_) return -1.0;
-  if (headway_ > best_ + progress_ || time < since_) {  // headway, or the first sample after giving way: a fresh wait
-    best_ = headway_;
+  const double speed = ug.norm();
+  last_direction_ = speed > 0.0 ? Vec3(ug / speed) : Vec3(Vec3::Zero());
+  if (time < until_) return -1.0;
+  if (giving_way_) {  // it has given way: a fresh wait from where it stops
+    giving_way_ = false;
     since_ = time;
+  }
+  if (headway_ > best_ + progress_ || time < since_) {  // new ground (or the first sample): a fresh stop
+    best_ = std::max(best_, headway_);
+    since_ = time;
+    attempts_ = 0;
+    blocked_ = false;
     return 1.0;
   }
-  if (time - since_ < wait_ || ug.squaredNorm() <= 0.0) return 1.0;
-  bool still_ahead = false;
+  // Within its target zone T_i (eq. 3) it settles at its goal, and a non-cooperative agent never gives way.
+  blocked_ = false;
+  const double to_goal = flow_ != Vec3::Zero() ? (goal_ - x).dot(flow_) : (goal_ - x).norm();
+  if (!cooperative_ || !wedged_ || speed <= 0.0 || to_goal <= target_radius_) return 1.0;
   for (const NeighbourObservation& n : sensing.neighbours)
-    still_ahead = still_ahead || (n.still && n.offset.dot(ug) > 0.0 &&
-                                  n.offset.norm() - n.radius - radius_ <= 0.5 * radius_);
-  if (!still_ahead) return 1.0;
-  until_ = time + duration(id_, times_++);
-  since_ = std::numeric_limits<double>::infinity();  // a fresh wait once it stops giving way
+    blocked_ = blocked_ ||
+               (n.still && n.offset.dot(ug) > 0.0 && n.offset.norm() - n.radius - radius_ <= 0.5 * radius_);
+  if (!blocked_ || attempts_ >= kAttempts || time - since_ < wait_) return 1.0;
+  until_ = time + duration(id_, attempts_++);
+  ++times_;
   giving_way_ = true;
-  last_direction_ = Vec3::Zero();
   return -1.0;
 }
 

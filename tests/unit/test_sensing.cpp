@@ -135,7 +135,9 @@ TEST(Sensing, SplitWorkGivesTheSameSensingAsOneThread) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> pos(-60.0, 60.0), rad(0.3, 1.2), range(0.0, 2.0);
   std::vector<Body> bodies;
-  for (int i = 0; i < 6000; ++i) bodies.push_back({Vec3(pos(rng), pos(rng), 0.0), rad(rng), range(rng)});
+  for (int i = 0; i < 6000; ++i)  // every tenth maps what it sees
+    bodies.push_back({Vec3(pos(rng), pos(rng), 0.0), rad(rng), range(rng), i % 10 == 0 ? 0.5 : 0.0});
+  for (int i = 0; i < 900; ++i) bodies.push_back({Vec3(0.003 * i, 0.0, 0.0), 0.3, 0.5});  // one cell, over a slice
   const std::vector<Obstacle> obstacles = {HalfSpace{Vec3(0, 55, 0), Vec3(0, -1, 0)}};
   ProximityAnswer one, split;
   GridProximity serial(obstacles.size()), sliced(obstacles.size());
@@ -152,8 +154,13 @@ TEST(Sensing, SplitWorkGivesTheSameSensingAsOneThread) {
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const Sensing &x = a[k], &y = b[slot[k]];
     ASSERT_EQ(x.neighbours.size(), y.neighbours.size()) << k;
-    for (std::size_t m = 0; m < x.neighbours.size(); ++m) EXPECT_EQ(x.neighbours[m].offset, y.neighbours[m].offset);
+    for (std::size_t m = 0; m < x.neighbours.size(); ++m) {
+      EXPECT_EQ(x.neighbours[m].offset, y.neighbours[m].offset);
+      EXPECT_EQ(x.neighbours[m].radius, y.neighbours[m].radius);
+    }
     ASSERT_EQ(x.boundary.size(), y.boundary.size()) << k;
+    for (std::size_t m = 0; m < x.boundary.size(); ++m) EXPECT_EQ(x.boundary[m].offset, y.boundary[m].offset);
+    EXPECT_EQ(x.surface, y.surface) << k;
   }
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(b[k].neighbours.empty());
 }

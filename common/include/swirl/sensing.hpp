@@ -40,8 +40,6 @@ class PairFinder {
   void setParallel(ParallelFor parallel) { parallel_ = std::move(parallel); }
 
  private:
-  static constexpr std::size_t kSlices = 8;           ///< slices of the sweep, from this many bodies on:
-  static constexpr std::size_t kSliceBodies = 2048;  ///< below, one slice costs less than the joining
   ParallelFor parallel_ = serialFor;
   std::vector<std::vector<std::pair<int, int>>> range_pairs_;  ///< slices 1 on, kept for their storage
   struct Entry {  // a body in bucket order: where it is [m], how far it reaches [m] and its index (40 bytes)

@@ -167,7 +167,7 @@ class WorldModel {
     std::vector<Body> bodies;  ///< as they were then; sensing_range is how far each may move before a re-query
     ProximityAnswer answer;
   };
-  mutable Candidates last_candidates_;  ///< kept for its storage: a step allocates nothing once warm
+  mutable Candidates last_candidates_;  ///< kept for its storage
   mutable bool last_candidates_valid_ = false;
   std::vector<Body> contact_bodies_;
   std::vector<int> contact_slots_;
