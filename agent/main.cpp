@@ -14,8 +14,7 @@
 #include "swirl/controller.hpp"
 #include "swirl/planner.hpp"
 #include "swirl/scenario.hpp"
-#include "swirl/stillness.hpp"
-#include "swirl/yielding.hpp"
+#include "swirl/agent_memory.hpp"
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
@@ -95,15 +94,14 @@ class ReadyListener : public dds::DataReaderListener {
 struct HostedAgent {
   HostedAgent(const swirl::AgentParams& p, double deadlock_window, ReadyQueue& queue, std::size_t index)
       : params(p), incarnation(std::random_device{}() * 4294967296ULL + std::random_device{}()), listener(queue, index),
-        memory(p.radius), yielding(p, deadlock_window) {}
+        memory(p, deadlock_window) {}
   swirl::AgentParams params;
   std::uint64_t incarnation;
   ReadyListener listener;  // outlives the readers: the node is destroyed first (see AgentHost)
   dds::DataReader* admission_reader = nullptr;
   dds::DataReader* sensing_reader = nullptr;
   std::unique_ptr<swirl::HarmonicPlanner> planner;
-  swirl::StillnessMemory memory;  ///< which neighbours hold still, from this agent's own samples
-  swirl::Yielding yielding;       ///< when it gives way, from its own samples
+  swirl::AgentMemory memory;  ///< which neighbours hold still and when it gives way, from its own samples
   bool admitted = false;
   int exit_code = -1;  ///< >= 0 once done: 0 arrived or left, 3 rejected, 4 the run ended without it arriving
   bool waiting_for_world = false;
@@ -331,13 +329,9 @@ class AgentHost {
         say(a, "re-planned (" + std::to_string(a.planner->replans()) + ", " +
                    (a.planner->field().lastSolver() == swirl::HarmonicSolver::Multigrid ? "multigrid" : "direct") +
                    ") at step " + std::to_string(in.step));
-      const swirl::Vec3 ug = swirl::purposeVelocity(a.params, in.position, a.planner.get());
-      a.memory.observe(in.position, in.time, ug, a.params.crf.axis, in.sensing);
-      const double purpose_weight = a.yielding.observe(in.position, in.time, ug, in.sensing);
       checkStep(in);
       swirl::Command c =
-          swirl::computeCommand(a.params, in.position, in.sensing, a.planner.get(), dt_, purpose_weight);
-      a.yielding.noteCommand(c);
+          swirl::commandFromSample(a.params, in.position, in.time, in.sensing, a.planner.get(), dt_, a.memory);
       if (a.planner) c.replans = a.planner->replans();
       if (fault_ == Fault::Hung && a.answers >= 20) continue;  // the injected hang: after 20 answers, no more
       swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, in.step, c, swirl::wire::CommandKind::Move);

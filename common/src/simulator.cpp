@@ -16,8 +16,7 @@ Simulator::Simulator(const Scenario& scenario) : world_(scenario) {
 
 void Simulator::admit(const AgentParams& a, Admissions update) {
   world_.addAgent(a, nullptr, update);  // every attempt takes a slot, a refused one too
-  memories_.emplace_back(a.radius);
-  yieldings_.emplace_back(a, world_.scenario().run.deadlock_window);
+  memories_.emplace_back(a, world_.scenario().run.deadlock_window);
   const Scenario& s = world_.scenario();
   planners_.push_back(a.purpose.kind == PurposeKind::Harmonic
                           ? std::make_unique<HarmonicPlanner>(a, s.workspace_min, s.workspace_max, s.dimension,
@@ -72,9 +71,7 @@ void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector
       if (!agents[s].moving() || held(s)) continue;
       const Vec3& x = positions_by_slot ? (*positions_by_slot)[s] : agents[s].position;
       const HarmonicPlanner* planner = planners_[s].get();
-      memories_[s].mark(x, sensing[s]);
-      out[s] = computeCommand(agents[s].params, x, sensing[s], planner, world_.scenario().run.dt,
-                              yieldings_[s].weight());
+      out[s] = commandFromMemory(agents[s].params, x, sensing[s], planner, world_.scenario().run.dt, memories_[s]);
       if (planner) out[s].replans = planner->replans();
     }
   });
@@ -95,11 +92,7 @@ void Simulator::commands(std::vector<Command>& by_slot) {
       const AgentParams& p = agents[s].params;
       const Vec3& x = agents[s].position;
       if (planner) planner->observe(x, sensing[s]);
-      const Vec3 ug = purposeVelocity(p, x, planner);
-      memories_[s].observe(x, world_.time(), ug, p.crf.axis, sensing[s]);
-      const double purpose_weight = yieldings_[s].observe(x, world_.time(), ug, sensing[s]);
-      by_slot[s] = computeCommand(p, x, sensing[s], planner, world_.scenario().run.dt, purpose_weight);
-      yieldings_[s].noteCommand(by_slot[s]);
+      by_slot[s] = commandFromSample(p, x, world_.time(), sensing[s], planner, world_.scenario().run.dt, memories_[s]);
       if (planner) by_slot[s].replans = planner->replans();
     }
   });
@@ -211,8 +204,10 @@ void Simulator::confirmStalls() {
     if (cluster.size() > kLargest) continue;
     // Every memory must have settled: a neighbour not yet seen still would change the field when it is. And no
     // agent may be about to give way.
-    if (!std::all_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return memories_[c].allStill(); })) continue;
-    if (std::any_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return yieldings_[c].mayGiveWay(); })) continue;
+    if (!std::all_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return memories_[c].stillness.allStill(); }))
+      continue;
+    if (std::any_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return memories_[c].yielding.mayGiveWay(); }))
+      continue;
     const double growth = stepGrowth(cluster);
     if (!(growth < 1.0 - 1e-6)) continue;
     // The equilibrium itself is within |v| dt / (1 - growth) of here: it must lie within the progress that counts.

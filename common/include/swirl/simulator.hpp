@@ -4,8 +4,7 @@
 #include "swirl/faults.hpp"
 #include "swirl/parallel.hpp"
 #include "swirl/planner.hpp"
-#include "swirl/stillness.hpp"
-#include "swirl/yielding.hpp"
+#include "swirl/agent_memory.hpp"
 #include "swirl/world_model.hpp"
 
 #include <memory>
@@ -71,8 +70,7 @@ class Simulator {
 
   WorldModel world_;
   std::vector<std::unique_ptr<HarmonicPlanner>> planners_;  ///< by slot; null for the other PRF kinds
-  std::vector<StillnessMemory> memories_;  ///< by slot: what each agent remembers of its neighbours
-  std::vector<Yielding> yieldings_;        ///< by slot: when each agent gives way
+  std::vector<AgentMemory> memories_;  ///< by slot: what each agent keeps from its own samples
   std::vector<Sensing> sensing_;                ///< by slot, kept for its storage: a warm step allocates little
   mutable std::vector<Sensing> stage_sensing_;  ///< the same for RK4's stages
   std::vector<ScheduledFault> pending_;  ///< by time
