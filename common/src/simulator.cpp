@@ -65,10 +65,13 @@ void Simulator::evaluate(const std::vector<Vec3>* positions_by_slot, std::vector
   std::vector<Sensing>& sensing = stage_sensing_;
   world_.senseAll(sensing, positions_by_slot);
   const auto& agents = world_.agents();
-  out.assign(agents.size(), Command{});
+  out.resize(agents.size());
   parallel_(agents.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t s = begin; s < end; ++s) {
-      if (!agents[s].moving() || held(s)) continue;
+      if (!agents[s].moving() || held(s)) {
+        out[s] = Command{};
+        continue;
+      }
       const Vec3& x = positions_by_slot ? (*positions_by_slot)[s] : agents[s].position;
       const HarmonicPlanner* planner = planners_[s].get();
       out[s] = commandFromMemory(agents[s].params, x, sensing[s], planner, world_.scenario().run.dt, memories_[s]);
@@ -202,12 +205,8 @@ void Simulator::confirmStalls() {
     const std::vector<std::size_t> cluster = clusterOf(s);
     for (std::size_t c : cluster) seen[c] = 1;
     if (cluster.size() > kLargest) continue;
-    // Every memory must have settled: a neighbour not yet seen still would change the field when it is. And no
-    // agent may be about to give way.
-    if (!std::all_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return memories_[c].stillness.allStill(); }))
-      continue;
-    if (std::any_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return memories_[c].yielding.mayGiveWay(); }))
-      continue;
+    // Every memory must have settled: a neighbour not yet seen still, or a give-way to come, would change the field.
+    if (!std::all_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return memories_[c].settled(); })) continue;
     const double growth = stepGrowth(cluster);
     if (!(growth < 1.0 - 1e-6)) continue;
     // The equilibrium itself is within |v| dt / (1 - growth) of here: it must lie within the progress that counts.

@@ -257,9 +257,7 @@ void WorldModel::evaluateContacts() {
 }
 
 double WorldModel::distanceToGoal(const AgentRecord& a) const {
-  const Vec3 flow = finishDirection(a.params);
-  if (flow != Vec3::Zero()) return std::max(0.0, (a.params.goal - a.position).dot(flow));  // to the finish plane
-  return (a.params.goal - a.position).norm();
+  return goalDistance(a.params.goal, finishDirection(a.params), a.position);
 }
 
 std::string WorldModel::goalCovered(const AgentRecord& a) const {

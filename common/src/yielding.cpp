@@ -47,8 +47,7 @@ double Yielding::observe(const Vec3& x, double time, const Vec3& ug, const Sensi
   }
   // Within its target zone T_i (eq. 3) it settles at its goal, and a non-cooperative agent never gives way.
   blocked_ = false;
-  const double to_goal = flow_ != Vec3::Zero() ? (goal_ - x).dot(flow_) : (goal_ - x).norm();
-  if (!cooperative_ || !wedged_ || speed <= 0.0 || to_goal <= target_radius_) return 1.0;
+  if (!cooperative_ || !wedged_ || speed <= 0.0 || goalDistance(goal_, flow_, x) <= target_radius_) return 1.0;
   for (const NeighbourObservation& n : sensing.neighbours)
     blocked_ = blocked_ ||
                (n.still && n.offset.dot(ug) > 0.0 && n.offset.norm() - n.radius - radius_ <= 0.5 * radius_);

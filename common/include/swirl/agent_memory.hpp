@@ -14,6 +14,10 @@ struct AgentMemory {
       : stillness(params.radius), yielding(params, deadlock_window) {}
   StillnessMemory stillness;  ///< which neighbours hold still, and on which side to pass each
   Yielding yielding;          ///< when it gives way
+
+  /// True when, while its neighbours stay put, nothing this memory says will change: every neighbour is seen
+  /// still, and the agent will not give way.
+  bool settled() const { return stillness.allStill() && !yielding.mayGiveWay(); }
 };
 
 /// u_i of eq. 18 for one sample at `time` [s] from position `x`: the memory takes the sample in (marking the still

@@ -4,6 +4,7 @@
 
 #include "swirl/fields.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -35,6 +36,13 @@ struct AgentParams {
 /// normal to it.
 inline Vec3 finishDirection(const AgentParams& p) {
   return p.purpose.kind == PurposeKind::Constant ? Vec3(p.purpose.velocity.normalized()) : Vec3(Vec3::Zero());
+}
+
+/// How far `x` is from a goal [m]: from the finish plane through `goal` normal to `flow` (0 past it), or, for a
+/// zero `flow`, from the point `goal`.
+inline double goalDistance(const Vec3& goal, const Vec3& flow, const Vec3& x) {
+  if (flow != Vec3::Zero()) return std::max(0.0, (goal - x).dot(flow));
+  return (goal - x).norm();
 }
 
 /// True for an agent that maps what its ring sees (harmonic PRF, unknown map): it needs boundary samples.
