@@ -331,7 +331,8 @@ class AgentHost {
                    ") at step " + std::to_string(in.step));
       checkStep(in);
       swirl::Command c =
-          swirl::commandFromSample(a.params, in.position, in.time, in.sensing, a.planner.get(), dt_, a.memory);
+          swirl::commandFromSample(a.params, in.position, swirl::MotionState{}, in.time, in.sensing, a.planner.get(),
+                                  dt_, a.memory);
       if (a.planner) c.replans = a.planner->replans();
       if (fault_ == Fault::Hung && a.answers >= 20) continue;  // the injected hang: after 20 answers, no more
       swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, in.step, c, swirl::wire::CommandKind::Move);
@@ -484,12 +485,18 @@ int main(int argc, char** argv) {
   swirl::Scenario scenario;  // without --scenario: the default workspace, no obstacles
   try {
     app.parse(argc, argv);
-    if (!run.scenario_path.empty()) scenario = swirl::loadScenario(run.scenario_path);
+    if (!run.scenario_path.empty()) {
+      scenario = swirl::loadScenario(run.scenario_path);
+      swirl::requireSingleIntegrators(scenario, "swirl_agent");
+    }
     else scenario.dimension = run.dimension;
     flags.has_scenario = !run.scenario_path.empty();
     for (const char* other : {"--id", "--spec", "--start", "--goal", "--secure"})
       if (app.count(other)) flags.one_agent_flags.push_back(other);
     agents = swirl::agentsFromFlags(flags, scenario);
+    for (const swirl::AgentParams& a : agents)
+      if (swirl::hasInertia(a)) throw swirl::FlagError("--spec", "agent " + std::to_string(a.id) +
+                                                                      ": swirl_agent runs single_integrator agents only");
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kSuccess : kBadInput;
   } catch (const swirl::FlagError& e) {

@@ -12,6 +12,7 @@ add_library(swirl_core
   src/faults.cpp
   src/stillness.cpp
   src/yielding.cpp
+  src/dynamics.cpp
   src/agent_memory.cpp
   src/campaign.cpp
   src/scenario.cpp

@@ -9,6 +9,7 @@ add_executable(swirl_unit_tests
   unit/test_safety.cpp
   unit/test_stillness.cpp
   unit/test_yielding.cpp
+  unit/test_dynamics.cpp
   unit/test_sensing.cpp
   unit/test_scenario.cpp
   unit/test_agent_flags.cpp
@@ -42,6 +43,15 @@ foreach(case IN LISTS SWIRL_PAPER_CASES)
       --sim $<TARGET_FILE:swirl_sim> --scenarios ${PROJECT_SOURCE_DIR}/scenarios/paper
       --work ${CMAKE_CURRENT_BINARY_DIR}/paper-runs)
   set_tests_properties(paper.${case} PROPERTIES LABELS paper TIMEOUT 300)
+endforeach()
+
+# Robots (scenarios/robots/): every agent arrives, nothing overlaps, every command keeps its model's limits.
+foreach(scene double-integrators-3d unicycle-room unicycle-circle-64)
+  add_test(NAME robots.${scene}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/robots/check_robot_scene.py
+      ${PROJECT_SOURCE_DIR}/scenarios/robots/${scene}.yaml --sim $<TARGET_FILE:swirl_sim>
+      --work ${CMAKE_CURRENT_BINARY_DIR}/robot-runs)
+  set_tests_properties(robots.${scene} PROPERTIES LABELS robots TIMEOUT 300)
 endforeach()
 
 # Bad input through the command line: message and exit status 2.

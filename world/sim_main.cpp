@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
     swirl::checkFaults(faults, scenario);
     if (record_every > 0) scenario.run.record.every = record_every;
     if (no_trajectories) scenario.run.record.trajectories = false;
-    swirl::RunRecorder recorder(out_dir);
+    swirl::RunRecorder recorder(out_dir, false, swirl::hasRobots(scenario));
     recorder.copyScenario(scenario_path);
     recorder.setRecording(scenario.run.record);
     swirl::Simulator sim(scenario);

@@ -38,6 +38,11 @@ wire::NodeOptions nodeOptions(const WorldOptions& o) {
   return n;
 }
 
+Scenario singleIntegratorScene(Scenario s) {
+  requireSingleIntegrators(s, "swirl_world");
+  return s;
+}
+
 /// The world process: it steps the ground truth, and each step sends every agent its sensing and waits for its
 /// command. Its roles each have a class: Admission, Liveness, CommandInbox and Observers; AgentLinks holds what
 /// they share about each agent.
@@ -46,7 +51,7 @@ class World {
   World(const WorldOptions& o, const std::atomic<bool>& stop)
       : options_(o),
         stop_(stop),
-        scenario_(loadScenario(o.scenario_path)),
+        scenario_(singleIntegratorScene(loadScenario(o.scenario_path))),
         proximity_(scenario_.obstacles),
         model_(scenario_, &proximity_),
         recorder_(o.out_dir, o.resume),

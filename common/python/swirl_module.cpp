@@ -78,7 +78,7 @@ RunResult simulate(const Scenario& scenario, const std::optional<std::string>& o
   RunResult result;
   std::unique_ptr<RunRecorder> recorder;
   if (out) {
-    recorder = std::make_unique<RunRecorder>(*out);
+    recorder = std::make_unique<RunRecorder>(*out, false, hasRobots(s));
     if (!s.source.empty() && s.source.front() != '(' && s.source.front() != '<') recorder->copyScenario(s.source);
     result.directory = *out;
   }

@@ -21,7 +21,9 @@ const std::vector<VelocityBound>& boundsBelow(const AgentParams& params, const S
   };
   if (params.cooperative)
     for (const NeighbourObservation& n : sensing.neighbours)
-      keep(neighbourBound(n.offset, params.radius + n.radius, dt));
+      // A neighbour that cannot stop at once may still cover its stopping path toward us: half of what that
+      // leaves of the gap is ours (docs/design.md, "Robots"). It is 0 for a single integrator.
+      keep(neighbourBound(n.offset, params.radius + n.radius + n.stopping_distance, dt));
   if (obstacles)
     for (const BoundaryObservation& b : sensing.boundary)
       keep(boundaryBound(b.normal, -b.offset.dot(b.normal) - params.radius, dt));

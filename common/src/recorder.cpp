@@ -46,12 +46,19 @@ nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json
 
 }  // namespace
 
-RunRecorder::RunRecorder(const std::string& directory, bool append) : directory_(directory) {
+bool hasRobots(const Scenario& scenario) {
+  return std::any_of(scenario.agents.begin(), scenario.agents.end(), [](const AgentParams& a) { return hasInertia(a); });
+}
+
+RunRecorder::RunRecorder(const std::string& directory, bool append, bool robot_columns)
+    : directory_(directory), robot_columns_(robot_columns) {
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
   if (ec) throw std::runtime_error(directory + ": cannot be created: " + ec.message());
-  trajectories_ = openFile(directory + "/trajectories.csv",
-                           "step,time,id,status,x,y,z,vx,vy,vz,ugx,ugy,ugz,ucrx,ucry,ucrz,uctx,ucty,uctz,uox,uoy,uoz,usx,usy,usz\n", append);
+  const std::string header =
+      std::string("step,time,id,status,x,y,z,vx,vy,vz,ugx,ugy,ugz,ucrx,ucry,ucrz,uctx,ucty,uctz,uox,uoy,uoz,usx,usy,usz") +
+      (robot_columns ? ",theta,v,omega,ax,ay,az\n" : "\n");
+  trajectories_ = openFile(directory + "/trajectories.csv", header.c_str(), append);
   events_ = openFile(directory + "/events.csv", "step,time,id,event,detail\n", append);
 }
 
@@ -82,6 +89,14 @@ void RunRecorder::onStep(const WorldModel& world, const std::vector<Command>& co
     put(line_, world.time());
     line_ += "," + std::to_string(a.params.id) + "," + toString(a.status);
     for (const Vec3* v : {&a.position, &c.u, &c.ug, &c.ucr, &c.uct, &c.uo, &c.us}) put(line_, *v);
+    if (robot_columns_) {
+      // The heading now, and the command of this row's step: (v, omega) for a unicycle, a for a double integrator.
+      const bool unicycle = a.params.dynamics.kind == DynamicsKind::Unicycle;
+      const bool accelerates = a.params.dynamics.kind == DynamicsKind::DoubleIntegrator;
+      put(line_, Vec3(unicycle ? a.motion.heading : 0.0, unicycle ? c.actuation.x() : 0.0,
+                      unicycle ? c.actuation.y() : 0.0));
+      put(line_, accelerates ? c.actuation : Vec3(Vec3::Zero()));
+    }
     line_.push_back('\n');
     std::fwrite(line_.data(), 1, line_.size(), trajectories_);
   }

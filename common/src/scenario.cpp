@@ -39,7 +39,37 @@ namespace {
 
 const std::initializer_list<const char*> kAgentKeys = {
     "id",    "radius", "delta",       "beta",      "sensing_range", "target_radius", "start", "goal", "profile",
-    "contact_weight", "crf", "prf", "guard", "cooperative", "circulation", "max_speed", "safety"};
+    "contact_weight", "crf", "prf", "guard", "cooperative", "circulation", "max_speed", "safety", "dynamics"};
+
+/// The `dynamics` mapping on top of `d`. A `model` starts from that model's defaults; every other key must be one
+/// the model has (a double integrator has no turn rate).
+void readDynamics(const Reader& r, const YAML::Node& node, const std::string& field, DynamicsParams& d) {
+  if (!node.IsMap()) r.fail(node, field, "must be a mapping");
+  const auto f = [&](const char* key) { return Reader::join(field, key); };
+  if (node["model"]) {
+    const std::string m =
+        r.word(node["model"], f("model"), {"single_integrator", "unicycle", "double_integrator"});
+    d = DynamicsParams{};
+    d.kind = m == "unicycle"            ? DynamicsKind::Unicycle
+             : m == "double_integrator" ? DynamicsKind::DoubleIntegrator
+                                        : DynamicsKind::SingleIntegrator;
+  }
+  static const char* const kModels[] = {"single_integrator", "unicycle", "double_integrator"};
+  const char* model = kModels[static_cast<int>(d.kind)];
+  for (const char* key : {"max_acceleration", "max_turn_rate", "max_angular_acceleration", "reverse", "heading"}) {
+    const bool has = d.kind == DynamicsKind::Unicycle ||
+                     (d.kind == DynamicsKind::DoubleIntegrator && std::string(key) == "max_acceleration");
+    if (node[key] && !has) r.fail(node[key], f(key), std::string("the ") + model + " model has no " + key);
+  }
+  r.requireMap(node, field,
+               {"model", "max_acceleration", "max_turn_rate", "max_angular_acceleration", "reverse", "heading"});
+  if (node["max_acceleration"]) d.max_acceleration = r.limit(node["max_acceleration"], f("max_acceleration"));
+  if (node["max_turn_rate"]) d.max_turn_rate = r.limit(node["max_turn_rate"], f("max_turn_rate"));
+  if (node["max_angular_acceleration"])
+    d.max_angular_acceleration = r.limit(node["max_angular_acceleration"], f("max_angular_acceleration"));
+  if (node["reverse"]) d.reverse = r.boolean(node["reverse"], f("reverse"));
+  if (node["heading"]) d.heading = r.number(node["heading"], f("heading"));
+}
 
 /// Whose keys a mapping holds: one agent's (with id, start and goal) or agent_defaults'.
 enum class KeysOf { Agent, Defaults };
@@ -52,7 +82,7 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
   } else {
     r.requireMap(node, field,
                  {"radius", "delta", "beta", "sensing_range", "target_radius", "profile", "contact_weight", "crf",
-                  "prf", "guard", "cooperative", "circulation", "max_speed", "safety"});
+                  "prf", "guard", "cooperative", "circulation", "max_speed", "safety", "dynamics"});
   }
   const auto f = [&](const char* key) { return Reader::join(field, key); };
   if (node["id"]) a.id = r.integer(node["id"], f("id"));
@@ -120,6 +150,7 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
   if (node["circulation"]) a.circulation = r.boolean(node["circulation"], f("circulation"));
   if (node["max_speed"]) a.max_speed = r.limit(node["max_speed"], f("max_speed"));
   if (node["safety"]) a.safety = r.boolean(node["safety"], f("safety"));
+  if (const YAML::Node dynamics = node["dynamics"]) readDynamics(r, dynamics, f("dynamics"), a.dynamics);
 }
 
 Obstacle readObstacle(const Reader& r, const YAML::Node& node, const std::string& field) {
@@ -336,6 +367,14 @@ Scenario parseScenarioUnguarded(const std::string& text, const std::string& sour
   return s;
 }
 }  // namespace
+
+void requireSingleIntegrators(const Scenario& scenario, const std::string& program) {
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i)
+    if (scenario.agents[i].dynamics.kind != DynamicsKind::SingleIntegrator)
+      throw ScenarioError(scenario.source, 0, "agents[" + std::to_string(i) + "].dynamics.model",
+                          scenario.agents[i].dynamics.kind == DynamicsKind::Unicycle ? "unicycle" : "double_integrator",
+                          program + " runs single_integrator agents only; swirl_sim runs this scene");
+}
 
 void completeAgent(AgentParams& a, const GivenKeys& given) {
   if (!given.sensing_range) a.sensing_range = a.weight.delta;        // rho'_i = rho_i + delta_i by default

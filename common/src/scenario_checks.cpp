@@ -121,6 +121,14 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
                           showNumber(a.target_radius),
                           "the target zone T_i must contain the ring D'_i (eq. 3): needs >= radius + sensing_range = " +
                               showNumber(ring));
+    if (a.dynamics.kind == DynamicsKind::Unicycle && dim != 2)
+      throw ScenarioError(r.source(), agentLine(agents, i, "dynamics"), field + ".dynamics.model", "unicycle",
+                          "a unicycle moves in the plane: it needs dimension 2");
+    if (a.dynamics.kind != DynamicsKind::SingleIntegrator && s.run.integrator == Integrator::RK4)
+      throw ScenarioError(r.source(), agentLine(agents, i, "dynamics"), field + ".dynamics.model",
+                          a.dynamics.kind == DynamicsKind::Unicycle ? "unicycle" : "double_integrator",
+                          "run.integrator rk4 integrates single integrators only; a robot's held command is "
+                          "integrated exactly with run.integrator euler");
     checkAgainstObstacles(r, agents, i, s);
     checkAgainstEarlierAgents(r, agents, i, s);
     // A step of v*dt must stay well below delta/10 or discs stride over the interaction shell (docs/design.md).
@@ -135,6 +143,19 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
     }
   }
   if (!striding.empty()) s.warnings.push_back(strideWarning(r, s.run.dt, striding, longest_step, tightest));
+  // A body with inertia cannot keep clear of one that does not see it: the braking guarantee needs mutual sensing.
+  double narrowest = std::numeric_limits<double>::infinity(), widest = 0.0;
+  bool inertia = false;
+  for (const AgentParams& a : s.agents) {
+    narrowest = std::min(narrowest, a.sensing_range);
+    widest = std::max(widest, a.sensing_range);
+    inertia = inertia || a.dynamics.kind != DynamicsKind::SingleIntegrator;
+  }
+  if (inertia && narrowest < widest)
+    s.warnings.push_back(r.source() + ": agents with dynamics and sensing_range from " + showNumber(narrowest) +
+                         " to " + showNumber(widest) +
+                         " m: a pair that only one of them senses is not covered by the braking guarantee "
+                         "(docs/design.md, \"Robots\")");
 }
 
 

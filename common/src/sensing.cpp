@@ -286,7 +286,7 @@ void senseFromCandidates(const std::vector<Body>& bodies, const ProximityAnswer&
       const Body& self = bodies[k];
       for (std::uint32_t c = start[k]; c < start[k + 1]; ++c) {
         const Body& other = bodies[candidate[c]];
-        if (inRing(self, other)) s.neighbours.push_back({other.position - self.position, other.radius});
+        if (inRing(self, other)) s.neighbours.push_back({other.position - self.position, other.radius, 1, false, other.stopping_distance});
       }
       if (self.sensing_range <= 0.0) continue;
       for (int o : candidates.obstacles[k]) {

@@ -95,7 +95,8 @@ void Simulator::commands(std::vector<Command>& by_slot) {
       const AgentParams& p = agents[s].params;
       const Vec3& x = agents[s].position;
       if (planner) planner->observe(x, sensing[s]);
-      by_slot[s] = commandFromSample(p, x, world_.time(), sensing[s], planner, world_.scenario().run.dt, memories_[s]);
+      by_slot[s] = commandFromSample(p, x, agents[s].motion, world_.time(), sensing[s], planner,
+                                     world_.scenario().run.dt, memories_[s]);
       if (planner) by_slot[s].replans = planner->replans();
     }
   });
@@ -114,7 +115,7 @@ void Simulator::step(const std::vector<Command>* first_stage) {
   std::vector<Vec3>& velocity = next_velocity_;
   velocity.resize(n);
   if (run.integrator == Integrator::Euler) {
-    for (std::size_t s = 0; s < n; ++s) velocity[s] = k1[s].u;
+    for (std::size_t s = 0; s < n; ++s) velocity[s] = k1[s].actuation;
   } else {
     // Classic RK4 on x' = u(X), every stage re-sensed at its own positions.
     std::vector<Vec3> x(n);
@@ -130,10 +131,13 @@ void Simulator::step(const std::vector<Command>* first_stage) {
   }
   // A held agent or a fault still to come will change the run: until then a repeat proves nothing.
   bool someone_held = false;
-  for (std::size_t s = 0; s < n; ++s) someone_held = someone_held || held(s);
+  for (std::size_t s = 0; s < n; ++s)
+    if (held(s)) {
+      someone_held = true;
+      world_.holdStill(static_cast<int>(s));
+    }
   world_.setRepeatable(!someone_held && pending_.empty());
   world_.step(velocity, dt);
-  last_velocity_.swap(velocity);
 }
 
 std::vector<std::size_t> Simulator::clusterOf(std::size_t slot) const {
@@ -198,20 +202,24 @@ void Simulator::confirmStalls() {
     if (held(s)) return;
   // An equilibrium of the whole run: no body that is driven moves, so nothing can come to free the cluster.
   for (std::size_t s = 0; s < agents.size(); ++s)
-    if (agents[s].moving() && s < last_velocity_.size() && last_velocity_[s].norm() > kRest) return;
+    if (agents[s].moving() && (agents[s].motion.velocity.norm() > kRest || std::abs(agents[s].motion.turn_rate) > kRest))
+      return;
   std::vector<char> seen(agents.size(), 0);
   for (std::size_t s = 0; s < agents.size(); ++s) {
     if (!stalled(s) || seen[s]) continue;
     const std::vector<std::size_t> cluster = clusterOf(s);
     for (std::size_t c : cluster) seen[c] = 1;
     if (cluster.size() > kLargest) continue;
+    // The test below linearises positions alone: a body with inertia has more state than that.
+    if (std::any_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return hasInertia(agents[c].params); }))
+      continue;
     // Every memory must have settled: a neighbour not yet seen still, or a give-way to come, would change the field.
     if (!std::all_of(cluster.begin(), cluster.end(), [&](std::size_t c) { return memories_[c].settled(); })) continue;
     const double growth = stepGrowth(cluster);
     if (!(growth < 1.0 - 1e-6)) continue;
     // The equilibrium itself is within |v| dt / (1 - growth) of here: it must lie within the progress that counts.
     double fastest = 0.0;
-    for (std::size_t c : cluster) fastest = std::max(fastest, last_velocity_[c].norm());
+    for (std::size_t c : cluster) fastest = std::max(fastest, agents[c].motion.velocity.norm());
     if (fastest * run.dt / (1.0 - growth) >= run.deadlock_min_progress) continue;
     for (std::size_t c : cluster) {
       if (!stalled(c)) continue;

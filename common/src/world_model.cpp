@@ -116,6 +116,7 @@ int WorldModel::addAgent(const AgentParams& params, std::string* reason, Admissi
   AgentRecord rec;
   rec.params = params;
   rec.position = params.start;
+  rec.motion = initialMotion(params);
   if (!why.empty()) {
     rec.status = AgentStatus::Rejected;
     agents_.push_back(rec);
@@ -149,7 +150,8 @@ void WorldModel::bodies(std::vector<Body>& out, std::vector<int>& slots,
       // Agents that map what they see (harmonic PRF, unknown map) also get samples of the boundary in their ring.
       const bool maps = a.moving() && mapsWhatItSenses(a.params);
       out[k] = {positions_by_slot ? (*positions_by_slot)[s] : a.position, a.params.radius,
-                a.moving() ? a.params.sensing_range : 0.0, maps ? 0.5 * a.params.purpose.cell : 0.0};
+                a.moving() ? a.params.sensing_range : 0.0, maps ? 0.5 * a.params.purpose.cell : 0.0,
+                a.moving() ? stoppingDistance(a.params, a.motion, scenario_.run.dt) : 0.0};
     }
   });
 }
@@ -173,13 +175,20 @@ void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>
   senseFromCandidates(c.bodies, c.answer, scenario_.obstacles, by_slot, scenario_.dimension, parallel_, &c.slots);
 }
 
-void WorldModel::step(const std::vector<Vec3>& velocity_by_slot, double dt) {
+void WorldModel::holdStill(int slot) {
+  AgentRecord& a = agents_.at(slot);
+  const double heading = a.motion.heading;
+  a.motion = MotionState{};
+  a.motion.heading = heading;
+}
+
+void WorldModel::step(const std::vector<Vec3>& command_by_slot, double dt) {
   const double min_speed = scenario_.run.curvature_min_speed;
   parallelIfMany(parallel_, agents_.size(), kManyLightItems, [&](std::size_t begin, std::size_t end) {
     for (std::size_t s = begin; s < end; ++s) {
       AgentRecord& a = agents_[s];
-      if (!a.moving() || s >= velocity_by_slot.size()) continue;
-      const Vec3 dx = velocity_by_slot[s] * dt;
+      if (!a.moving() || s >= command_by_slot.size()) continue;
+      const Vec3 dx = advance(a.params, command_by_slot[s], dt, a.position, a.motion);
       const double len = dx.norm();
       // Curvature kappa = |d tau / ds| (Case 2): the turn between two steps over the arc between their midpoints.
       if (a.has_last_step) {
@@ -192,7 +201,6 @@ void WorldModel::step(const std::vector<Vec3>& velocity_by_slot, double dt) {
       a.last_step = dx;
       a.has_last_step = true;
       a.path_length += len;
-      a.position += dx;
     }
   });
   ++step_;
@@ -457,6 +465,7 @@ int WorldModel::restoreAgent(const AgentParams& params, const Vec3& position, Ag
   AgentRecord rec;
   rec.params = params;
   rec.position = position;
+  rec.motion = initialMotion(params);
   rec.status = status;
   rec.frozen = frozen;
   rec.arrival_time = arrival_time;
@@ -483,6 +492,7 @@ void WorldModel::markFailed(int slot, bool freeze, const std::string& detail) {
   AgentRecord& a = agents_.at(slot);
   a.status = AgentStatus::Failed;
   a.frozen = freeze;
+  holdStill(slot);
   emit(a.params.id, EventKind::Fail, detail);
 }
 

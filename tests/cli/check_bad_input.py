@@ -49,6 +49,13 @@ CASES = [
     ("add-malformed", GOOD, ["--add", "7:1,2@3"], ["--add", "7:1,2@3"]),
     ("add-existing-id", GOOD, ["--add", "2:0,5:0,-5@3"], ["--add", "agent 2 is already in the run"]),
     ("leave-not-a-time", GOOD, ["--leave", "1@soon"], ["--leave", "'soon'"]),
+    ("dynamics-unknown-model", GOOD.replace("{id: 2,", "{id: 2, dynamics: {model: tank},"), [],
+     [":7:", "agents[1].dynamics.model", "tank"]),
+    ("dynamics-limit-zero", GOOD.replace("{id: 2,", "{id: 2, dynamics: {model: unicycle, max_turn_rate: 0},"), [],
+     [":7:", "agents[1].dynamics.max_turn_rate", "'0'"]),
+    ("dynamics-limit-of-another-model",
+     GOOD.replace("{id: 2,", "{id: 2, dynamics: {model: double_integrator, max_turn_rate: 2},"), [],
+     [":7:", "agents[1].dynamics.max_turn_rate", "double_integrator model has no max_turn_rate"]),
 ]
 
 

@@ -4,6 +4,8 @@
 #include "swirl/safety.hpp"
 #include "swirl/world_model.hpp"
 
+#include "crowds.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,12 +13,8 @@
 
 namespace swirl {
 namespace {
-
-Vec3 randomDirection(std::mt19937& rng, int dimension) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  Vec3 v(g(rng), g(rng), dimension == 3 ? g(rng) : 0.0);
-  return v.norm() > 1e-9 ? Vec3(v.normalized()) : Vec3(Vec3::UnitX());
-}
+using testing::crowd;
+using testing::randomDirection;
 
 /// Dykstra's alternating projections onto the ball and each half-space: converges to the same projection,
 /// by a different road.
@@ -100,58 +98,6 @@ TEST(Safety, AStepNeverOutrunsTheRing) {
   const Command c = computeCommand(a, Vec3::Zero(), Sensing{}, nullptr, 0.25);
   EXPECT_LE(c.u.norm() * 0.25, 0.5 * a.sensing_range);
   EXPECT_GT(c.u.norm() * 0.25, 0.49 * a.sensing_range);
-}
-
-/// Random bodies in a box, some of them exactly touching, none overlapping, around a few convex obstacles.
-Scenario crowd(std::mt19937& rng, int dimension, int n, double dt) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Scenario s;
-  s.dimension = dimension;
-  const double side = 2.0 + 1.5 * std::sqrt(static_cast<double>(n));
-  s.workspace_min = Vec3::Constant(-side - 10);
-  s.workspace_max = Vec3::Constant(side + 10);
-  if (dimension == 2) s.workspace_min.z() = s.workspace_max.z() = 0.0;
-  s.run.dt = dt;
-  s.obstacles.push_back(Sphere{Vec3(0.3 * side, 0, 0), 0.5 + unit(rng)});
-  Box box;
-  box.min = Vec3(-0.6 * side, -0.5 * side, dimension == 3 ? -1.0 : -1.0);
-  box.max = box.min + Vec3(1.0 + unit(rng), 1.0 + unit(rng), 2.0);
-  s.obstacles.push_back(box);
-  s.obstacles.push_back(HalfSpace{Vec3(0, -side, 0), Vec3::UnitY()});
-  std::vector<AgentParams> placed;
-  const auto clear = [&](const Vec3& x, double r) {
-    for (const Obstacle& o : s.obstacles)
-      if (ballHitsObstacle(o, x, r)) return false;
-    for (const AgentParams& p : placed)
-      if ((p.start - x).norm() < p.radius + r) return false;
-    return true;
-  };
-  for (int tries = 0; static_cast<int>(placed.size()) < n && tries < 100 * n; ++tries) {
-    AgentParams a;
-    a.id = static_cast<int>(placed.size());
-    a.radius = 0.2 + 0.8 * unit(rng);
-    a.sensing_range = 0.3 + 2.0 * unit(rng);
-    a.target_radius = a.radius + a.sensing_range;
-    a.weight.delta = a.sensing_range;
-    a.crf.kr = 5.0 * unit(rng);
-    a.crf.kt = 5.0 * unit(rng);
-    a.cooperative = true;
-    a.purpose.kg = 5.0 * unit(rng);
-    a.purpose.max_speed = 0.1 + 20.0 * unit(rng);  // up to many ring widths per step: the cap must hold
-    a.guard.gain = 50.0 * unit(rng);
-    if (!placed.empty() && unit(rng) < 0.4) {  // exactly touching a body placed before
-      const AgentParams& other = placed[static_cast<std::size_t>(unit(rng) * static_cast<double>(placed.size()))];
-      a.start = other.start + (other.radius + a.radius) * randomDirection(rng, dimension);
-    } else {
-      a.start = side * Vec3(2 * unit(rng) - 1, 2 * unit(rng) - 1, dimension == 3 ? 2 * unit(rng) - 1 : 0.0);
-    }
-    a.goal = 3.0 * side * randomDirection(rng, dimension);
-    if (dimension == 3) a.crf.axis = randomDirection(rng, 3);
-    if (!clear(a.start, a.radius)) continue;
-    placed.push_back(a);
-  }
-  s.agents = placed;
-  return s;
 }
 
 /// Every pair's and every obstacle's gap after one step, against the gap before: never below zero, except by

@@ -3,6 +3,7 @@
 // the in-process simulator both call these, so that lockstep reproduces the simulator to the last bit.
 
 #include "swirl/controller.hpp"
+#include "swirl/dynamics.hpp"
 #include "swirl/stillness.hpp"
 #include "swirl/yielding.hpp"
 
@@ -22,9 +23,10 @@ struct AgentMemory {
 
 /// u_i of eq. 18 for one sample at `time` [s] from position `x`: the memory takes the sample in (marking the still
 /// neighbours in `sensing`), computeCommand runs with its give-way weight, and the memory notes what the safety
-/// filter did. `purpose` and `dt` as in computeCommand.
-Command commandFromSample(const AgentParams& params, const Vec3& x, double time, Sensing& sensing,
-                          const PurposeField* purpose, double dt, AgentMemory& memory);
+/// filter did. Then the body's model tracks u from `motion`, its own state (Command::actuation, dynamics.hpp).
+/// `purpose` and `dt` as in computeCommand.
+Command commandFromSample(const AgentParams& params, const Vec3& x, const MotionState& motion, double time,
+                          Sensing& sensing, const PurposeField* purpose, double dt, AgentMemory& memory);
 
 /// The command at an intermediate state (RK4's stages), from what the memory holds, without taking anything in.
 Command commandFromMemory(const AgentParams& params, const Vec3& x, Sensing& sensing, const PurposeField* purpose,

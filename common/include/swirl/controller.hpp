@@ -12,6 +12,23 @@ namespace swirl {
 
 inline constexpr double kUnlimited = std::numeric_limits<double>::infinity();
 
+/// How a body moves under its command (docs/design.md, "Robots").
+enum class DynamicsKind {
+  SingleIntegrator,  ///< x' = u: the command is the velocity (the paper's eq. 7)
+  Unicycle,          ///< a pose (x, y, theta); the command is (v, omega): speed along the heading, turn rate
+  DoubleIntegrator,  ///< x'' = a: the velocity is state, the command is the acceleration
+};
+
+/// The motion model of one agent and its limits (SI units, radians).
+struct DynamicsParams {
+  DynamicsKind kind = DynamicsKind::SingleIntegrator;
+  double max_acceleration = kUnlimited;          ///< |dv/dt| (unicycle) or |a| (double integrator) [m/s^2]
+  double max_turn_rate = kUnlimited;             ///< |omega|, unicycle [rad/s]
+  double max_angular_acceleration = kUnlimited;  ///< |d omega/dt|, unicycle [rad/s^2]
+  bool reverse = false;                          ///< unicycle: v < 0 allowed
+  double heading = 0.0;                          ///< unicycle: theta at the start, from +x toward +y [rad]
+};
+
 /// Everything that defines one agent. Lengths in metres, speeds in metres per second.
 struct AgentParams {
   int id = 0;
@@ -30,6 +47,7 @@ struct AgentParams {
   /// true: u is filtered so that no Euler step of dt can make an overlap (safety.hpp, docs/design.md);
   /// false: the paper's own behaviour, with only the contact projection of the barrier weight.
   bool safety = true;
+  DynamicsParams dynamics;      ///< the default: a single integrator, as in the paper
 };
 
 /// Zero for a point goal; for a constant PRF, the unit flow direction: its goal is the finish plane through C
@@ -62,6 +80,9 @@ struct NeighbourObservation {
   /// body's surface, where the circulation is strongest, and around it. The circulation is weighted by how hard ug
   /// still pulls (|ug| over its cap), so it fades as the agent reaches a goal that lies beside the body.
   bool still = false;
+  /// How far the neighbour would still travel if it braked now, as hard as it can [m]: 0 for a single integrator
+  /// or a body at rest (dynamics.hpp). An agent keeps its own stopping path clear of it.
+  double stopping_distance = 0.0;
 };
 
 /// An obstacle boundary point seen in the ring (S_i intersect Gamma, eq. 4).
@@ -88,6 +109,9 @@ struct Command {
   Vec3 uct = Vec3::Zero();  ///< tangential CRF, eq. 16
   Vec3 uo = Vec3::Zero();   ///< obstacle guard, eq. 28
   Vec3 us = Vec3::Zero();   ///< what the safety filter removed (the speed caps included); zero with safety off
+  /// The command the body's motion model takes (dynamics.hpp): the velocity u itself for a single integrator, the
+  /// acceleration [m/s^2] for a double integrator, (v [m/s], omega [rad/s], 0) for a unicycle.
+  Vec3 actuation = Vec3::Zero();
   int replans = 0;          ///< how often the agent's purpose field has been solved so far (EHPC, Q_i = 1)
 };
 

@@ -38,8 +38,9 @@ RecordedRun prepareResume(const std::string& directory);
 class RunRecorder : public StepObserver {
  public:
   /// Creates `directory` if needed and opens its files (appends to them when `append`, for --resume); throws
-  /// std::runtime_error naming the path.
-  explicit RunRecorder(const std::string& directory, bool append = false);
+  /// std::runtime_error naming the path. `robot_columns`: trajectories.csv also has each row's heading and model
+  /// command (theta, v, omega, ax, ay, az; docs/recording.md), for scenes with robots (dynamics.hpp).
+  explicit RunRecorder(const std::string& directory, bool append = false, bool robot_columns = false);
   ~RunRecorder() override;
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
@@ -71,6 +72,10 @@ class RunRecorder : public StepObserver {
   std::map<std::string, long> counters_;
   std::string line_;            ///< one row of trajectories.csv, reused
   RecordSettings record_;
+  bool robot_columns_ = false;
 };
+
+/// True when some agent of the scenario has a motion model other than the single integrator.
+bool hasRobots(const Scenario& scenario);
 
 }  // namespace swirl

@@ -85,6 +85,10 @@ AgentParams agentFromDefaults(const Scenario& scenario, int id, const Vec3& star
 /// scenario's agent_defaults; checked against the workspace and obstacles. Throws ScenarioError naming `source`.
 AgentParams parseAgentSpec(const Scenario& scenario, const std::string& text, const std::string& source);
 
+/// Throws ScenarioError naming the first agent whose motion model is not the single integrator: `program` (the
+/// world process, an agent process) runs single integrators only.
+void requireSingleIntegrators(const Scenario& scenario, const std::string& program);
+
 /// Fills what depends on other keys: sensing_range defaults to delta, target_radius to radius + sensing_range,
 /// and the exponential cut-off is the ring width.
 void completeAgent(AgentParams& agent, const GivenKeys& given);

@@ -18,6 +18,7 @@ struct Body {
   double radius;         ///< rho [m]
   double sensing_range;  ///< ring width beyond the body [m]; 0 for a body that senses nothing
   double surface_spacing = 0.0;  ///< > 0: also sample the obstacle boundary in the ring at about this spacing [m]
+  double stopping_distance = 0.0;  ///< how far it would still travel braking now [m] (dynamics.hpp); 0 for a single integrator
 };
 
 /// Samples of the boundary of `obstacle` inside the ring of `body` (within radius + sensing_range of its centre),

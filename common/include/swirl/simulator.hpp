@@ -75,7 +75,6 @@ class Simulator {
   mutable std::vector<Sensing> stage_sensing_;  ///< the same for RK4's stages
   std::vector<ScheduledFault> pending_;  ///< by time
   std::vector<double> held_until_;       ///< by slot: a frozen agent holds still until then [s]
-  std::vector<Vec3> last_velocity_;      ///< by slot: the velocity of the last step [m/s]
   std::vector<Vec3> next_velocity_;      ///< the step's, kept for its storage
   std::vector<Command> own_first_stage_;  ///< step()'s commands when it is given none, kept for their storage
   double next_check_ = 0.0;              ///< when confirmStalls() looks again [s]

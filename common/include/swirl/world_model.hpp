@@ -3,6 +3,7 @@
 // per-agent measures. swirl_sim and swirl_world share it, which is why a lockstep run can match the
 // in-process run step for step. Time is passed in; nothing here reads a clock.
 
+#include "swirl/dynamics.hpp"
 #include "swirl/scenario.hpp"
 #include "swirl/sensing.hpp"
 
@@ -58,6 +59,7 @@ struct Event {
 struct AgentRecord {
   AgentParams params;
   Vec3 position = Vec3::Zero();
+  MotionState motion;  ///< velocity, heading and turn rate, for the models that carry them (dynamics.hpp)
   AgentStatus status = AgentStatus::Active;
   bool frozen = false;  ///< a failed body left in place: it is sensed and collided with, but never moves
   double arrival_time = std::numeric_limits<double>::quiet_NaN();  ///< when it last entered its goal zone [s]
@@ -113,9 +115,12 @@ class WorldModel {
     parallel_ = std::move(parallel);
   }
 
-  /// Advances by dt with the given velocity per slot (eq. 7, x += v dt; ignored for non-moving agents), then
-  /// updates contacts, statuses and measures, and time.
-  void step(const std::vector<Vec3>& velocity_by_slot, double dt);
+  /// Advances by dt with the given command per slot (Command::actuation: for a single integrator the velocity,
+  /// x += u dt as in eq. 7; ignored for non-moving agents), then updates contacts, statuses and measures, and time.
+  void step(const std::vector<Vec3>& command_by_slot, double dt);
+
+  /// Brings an agent's velocity and turn rate to zero at once (a body held still, or killed); its heading stays.
+  void holdStill(int slot);
 
   /// Puts back an agent as a resumed run recorded it: at `position`, with its status and measures, and without the
   /// admission checks (it was admitted before). Returns its slot.

@@ -1,0 +1,205 @@
+#include "swirl/dynamics.hpp"
+
+#include "swirl/safety.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace swirl {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double wrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
+
+/// The path still covered by commands held dt each that fall by `decrement` [m/s] a step from `speed`, the first
+/// of them one decrement below it: dt * sum over m >= 1 of (speed - m decrement)+ [m].
+double pathWhileSlowing(double speed, double decrement, double dt) {
+  if (!(decrement < kUnlimited) || speed <= 0.0) return 0.0;
+  const double n = std::floor(speed / decrement);
+  return dt * (n * speed - decrement * n * (n + 1.0) / 2.0);
+}
+
+/// A unicycle at speed s: the arc of a command held dt covers s dt, then it slows by max_acceleration dt a step.
+double unicycleStop(double speed, double accel, double dt) { return pathWhileSlowing(speed, accel * dt, dt); }
+
+/// A double integrator at speed s braking straight: each step covers the mean of its two end speeds times dt.
+double doubleIntegratorStop(double speed, double accel, double dt) {
+  return 0.5 * speed * dt + pathWhileSlowing(speed, accel * dt, dt);
+}
+
+/// Where a body may go in one step of dt and still stop within its share of each gap it senses (docs/design.md,
+/// "Robots"), for a step d [m] followed by a stopping path of length r [m]: |d| + r <= cap (half the ring's width)
+/// and, for each bound, normal . d + r <= bound. Toward a neighbour the bound is half of what the two stopping
+/// paths leave of the gap, plus its own stopping path; toward an obstacle, the whole gap.
+struct TravelLimits {
+  struct Bound {
+    Vec3 normal;
+    double bound;  ///< [m]
+  };
+  double cap = kUnlimited;
+  std::vector<Bound> bounds;
+
+  bool allow(const Vec3& step, double stop) const {
+    if (step.norm() + stop > cap) return false;
+    for (const Bound& b : bounds)
+      if (b.normal.dot(step) + stop > b.bound) return false;
+    return true;
+  }
+};
+
+/// The limits for agent `p` whose stopping path is `own_stop` now [m]; none with safety off. Kept for its
+/// storage.
+const TravelLimits& travelLimits(const AgentParams& p, double own_stop, const Sensing& sensing) {
+  thread_local TravelLimits limits;
+  limits.bounds.clear();
+  limits.cap = p.safety ? 0.5 * std::max(0.0, p.sensing_range - kSafetyMargin) : kUnlimited;
+  if (!p.safety) return limits;
+  if (p.cooperative)  // a non-cooperative agent gives way to nobody, as a non-cooperative single integrator
+    for (const NeighbourObservation& n : sensing.neighbours) {
+      const double distance = n.offset.norm();
+      const double gap = distance - p.radius - n.radius;
+      const Vec3 towards = distance > 0.0 ? Vec3(n.offset / distance) : Vec3(Vec3::UnitX());
+      limits.bounds.push_back({towards, 0.5 * (gap - kSafetyMargin + own_stop - n.stopping_distance)});
+    }
+  for (const BoundaryObservation& b : sensing.boundary)
+    limits.bounds.push_back({-b.normal, -b.offset.dot(b.normal) - p.radius - kSafetyMargin});
+  return limits;
+}
+
+/// The largest t in [0, 1] with feasible(t), given feasible(0): bisection, which keeps a feasible end (convex sets,
+/// so the feasible t form an interval).
+template <typename Feasible>
+double largestFeasible(const Feasible& feasible) {
+  if (feasible(1.0)) return 1.0;
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (feasible(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+Vec3 actuateUnicycle(const AgentParams& p, const MotionState& s, const Vec3& desired, const Sensing& sensing,
+                     double dt) {
+  const DynamicsParams& d = p.dynamics;
+  // Tracking (docs/design.md): v = |u| cos(e), omega turns the heading error e away as fast as the turn rate and
+  // the angular braking allow.
+  const double desired_speed = std::hypot(desired.x(), desired.y());
+  double error = desired_speed > 0.0 ? wrapAngle(std::atan2(desired.y(), desired.x()) - s.heading) : 0.0;
+  double v = desired_speed * std::cos(error);
+  if (v < 0.0 && d.reverse) error = wrapAngle(error + kPi);  // the back faces u
+  if (v < 0.0 && !d.reverse) v = 0.0;                        // turn in place
+  const double turn = std::min({d.max_turn_rate, std::abs(error) / dt,
+                                std::sqrt(2.0 * d.max_angular_acceleration * std::abs(error))});
+  double omega = std::copysign(turn, error);
+  const double dw = d.max_angular_acceleration * dt;
+  if (dw < kUnlimited) omega = std::clamp(omega, s.turn_rate - dw, s.turn_rate + dw);
+  omega = std::clamp(omega, -d.max_turn_rate, d.max_turn_rate);
+
+  // Limits on v, then the braking form of the safety filter: of the speeds between braking and the tracked one,
+  // the furthest from braking whose arc, and the stopping path after it, keep every share.
+  const double dv = d.max_acceleration * dt;
+  double lo = d.reverse ? -p.max_speed : 0.0, hi = p.max_speed;
+  if (dv < kUnlimited) {
+    lo = std::max(lo, s.speed - dv);
+    hi = std::min(hi, s.speed + dv);
+  }
+  v = std::clamp(v, lo, hi);
+  const double braking = std::copysign(std::max(0.0, std::abs(s.speed) - dv), s.speed);
+  const TravelLimits& limits = travelLimits(p, unicycleStop(std::abs(s.speed), d.max_acceleration, dt), sensing);
+  const auto feasible = [&](double t) {
+    const double speed = braking + t * (v - braking);
+    MotionState probe = s;
+    Vec3 at = Vec3::Zero();
+    const Vec3 step = advance(p, Vec3(speed, omega, 0.0), dt, at, probe);
+    return limits.allow(step, unicycleStop(std::abs(speed), d.max_acceleration, dt));
+  };
+  return Vec3(braking + largestFeasible(feasible) * (v - braking), omega, 0.0);
+}
+
+Vec3 actuateDoubleIntegrator(const AgentParams& p, const MotionState& s, const Vec3& desired,
+                             const Sensing& sensing, double dt) {
+  const DynamicsParams& d = p.dynamics;
+  // Tracking (docs/design.md): the acceleration that reaches u in one step, saturated at max_acceleration.
+  Vec3 accel = (desired - s.velocity) / dt;
+  if (accel.norm() > d.max_acceleration) accel *= d.max_acceleration / accel.norm();
+  const Vec3 nominal = s.velocity + accel * dt;  // the velocity at the end of the step
+  const double speed = s.velocity.norm();
+  const double dv = std::min(speed, d.max_acceleration * dt);
+  const Vec3 braking = speed > 0.0 ? Vec3(s.velocity * (1.0 - dv / speed)) : Vec3(Vec3::Zero());
+  const TravelLimits& limits =
+      travelLimits(p, doubleIntegratorStop(speed, d.max_acceleration, dt), sensing);
+  // Along the segment from braking (feasible: its step and stopping path stay within the present stopping path)
+  // toward the nominal end velocity w, the furthest w whose step, dt (v + w) / 2, and stopping path keep every share.
+  const auto feasible = [&](double t) {
+    const Vec3 w = braking + t * (nominal - braking);
+    return w.norm() <= p.max_speed && (w - s.velocity).norm() <= d.max_acceleration * dt &&
+           limits.allow(0.5 * dt * (s.velocity + w), doubleIntegratorStop(w.norm(), d.max_acceleration, dt));
+  };
+  const Vec3 w = braking + largestFeasible(feasible) * (nominal - braking);
+  Vec3 command = (w - s.velocity) / dt;
+  while (command.norm() > d.max_acceleration) command *= std::nextafter(1.0, 0.0);  // rounding, a ulp or two
+  return command;
+}
+
+}  // namespace
+
+MotionState initialMotion(const AgentParams& params) {
+  MotionState s;
+  s.heading = wrapAngle(params.dynamics.heading);
+  return s;
+}
+
+double stoppingDistance(const AgentParams& params, const MotionState& state, double dt) {
+  switch (params.dynamics.kind) {
+    case DynamicsKind::SingleIntegrator: return 0.0;
+    case DynamicsKind::Unicycle: return unicycleStop(std::abs(state.speed), params.dynamics.max_acceleration, dt);
+    case DynamicsKind::DoubleIntegrator:
+      return doubleIntegratorStop(state.velocity.norm(), params.dynamics.max_acceleration, dt);
+  }
+  return 0.0;
+}
+
+Vec3 actuate(const AgentParams& params, const MotionState& state, const Vec3& desired, const Sensing& sensing,
+             double dt) {
+  switch (params.dynamics.kind) {
+    case DynamicsKind::SingleIntegrator: return desired;
+    case DynamicsKind::Unicycle: return actuateUnicycle(params, state, desired, sensing, dt);
+    case DynamicsKind::DoubleIntegrator: return actuateDoubleIntegrator(params, state, desired, sensing, dt);
+  }
+  return desired;
+}
+
+Vec3 advance(const AgentParams& params, const Vec3& command, double dt, Vec3& position, MotionState& state) {
+  Vec3 dx = Vec3::Zero();
+  switch (params.dynamics.kind) {
+    case DynamicsKind::SingleIntegrator:
+      dx = command * dt;
+      state.velocity = command;
+      break;
+    case DynamicsKind::Unicycle: {
+      const double v = command.x(), omega = command.y(), theta = state.heading, turned = theta + omega * dt;
+      // The arc of a held (v, omega); nearly straight, the chord along the mean heading (error O(omega^2 dt^3)).
+      if (std::abs(omega * dt) > 1e-9)
+        dx = Vec3(v / omega * (std::sin(turned) - std::sin(theta)), -v / omega * (std::cos(turned) - std::cos(theta)), 0.0);
+      else
+        dx = Vec3(v * dt * std::cos(theta + 0.5 * omega * dt), v * dt * std::sin(theta + 0.5 * omega * dt), 0.0);
+      state.speed = v;
+      state.turn_rate = omega;
+      state.heading = wrapAngle(turned);
+      state.velocity = Vec3(v * std::cos(state.heading), v * std::sin(state.heading), 0.0);
+      break;
+    }
+    case DynamicsKind::DoubleIntegrator:
+      dx = (state.velocity + 0.5 * dt * command) * dt;
+      state.velocity += dt * command;
+      break;
+  }
+  position += dx;
+  return dx;
+}
+
+}  // namespace swirl

@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""Runs a scene of robots (scenarios/robots/) through swirl_sim and checks, from the run directory as a user would:
+every agent arrives, no two bodies overlap and no body enters an obstacle, and at every recorded step every
+command keeps its model's limits: |a| <= max_acceleration; for a unicycle |v| <= max_speed, |omega| <=
+max_turn_rate, v >= 0 without reverse, the changes of v and omega within the accelerations, and no sideways slip
+(each step runs along the heading).
+
+Usage: check_robot_scene.py SCENE.yaml --sim SWIRL_SIM --work DIR
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+import yaml
+
+FAILURES = []
+UNLIMITED = float("inf")
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message)
+    if not condition:
+        FAILURES.append(message)
+
+
+def limits_of(scene):
+    """Each agent's model and limits, as the loader reads them: an agent's `model` starts from that model's defaults."""
+    defaults = (scene.get("agent_defaults") or {})
+    out = {}
+    for a in scene["agents"]:
+        d = dict(defaults.get("dynamics") or {})
+        own = a.get("dynamics") or {}
+        if "model" in own:
+            d = {}
+        d.update(own)
+        d.setdefault("model", "single_integrator")
+        d["max_speed"] = a.get("max_speed", defaults.get("max_speed", UNLIMITED))
+        out[str(a["id"])] = d
+    return out
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("scene")
+    p.add_argument("--sim", required=True)
+    p.add_argument("--work", required=True)
+    args = p.parse_args()
+    name = os.path.splitext(os.path.basename(args.scene))[0]
+    out = os.path.join(args.work, name)
+    proc = subprocess.run([args.sim, args.scene, "--out", out, "-q"], capture_output=True, text=True, timeout=600)
+    sys.stdout.write(proc.stdout + proc.stderr)
+    check(proc.returncode == 0, f"swirl_sim exited {proc.returncode}")
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    with open(args.scene) as f:
+        scene = yaml.safe_load(f)
+    dt = scene["run"]["dt"]
+    statuses = [a["status"] for a in summary["agents"]]
+    check(statuses.count("arrived") == len(statuses), f"{statuses.count('arrived')} of {len(statuses)} arrived")
+    check(summary["overlaps"] == 0, f"{summary['overlaps']} overlap pair-steps (min separation "
+                                    f"{summary['min_separation']:.4f} m)")
+    check(summary["obstacle_overlaps"] == 0, f"{summary['obstacle_overlaps']} obstacle overlaps")
+
+    limits = limits_of(scene)
+    worst = {"a": 0.0, "v": 0.0, "omega": 0.0, "dv": 0.0, "domega": 0.0, "backwards": 0, "slip": 0.0}
+    last = {}
+    rows = 0
+    with open(os.path.join(out, "trajectories.csv")) as f:
+        for r in csv.DictReader(f):
+            rows += 1
+            d = limits[r["id"]]
+            model = d["model"]
+            amax = d.get("max_acceleration", UNLIMITED)
+            if model == "double_integrator":
+                a = math.sqrt(sum(float(r[k]) ** 2 for k in ("ax", "ay", "az")))
+                worst["a"] = max(worst["a"], a / amax)
+            if model != "unicycle":
+                continue
+            v, omega, theta = float(r["v"]), float(r["omega"]), float(r["theta"])
+            x, y = float(r["x"]), float(r["y"])
+            worst["v"] = max(worst["v"], abs(v) / d["max_speed"])
+            worst["omega"] = max(worst["omega"], abs(omega) / d.get("max_turn_rate", UNLIMITED))
+            if v < 0 and not d.get("reverse", False):
+                worst["backwards"] += 1
+            if r["id"] in last and r["status"] == "active":
+                pv, pomega, ptheta, px, py = last[r["id"]]
+                worst["dv"] = max(worst["dv"], abs(v - pv) / (amax * dt))
+                worst["domega"] = max(worst["domega"], abs(omega - pomega) / (d.get("max_angular_acceleration", UNLIMITED) * dt))
+                step = math.hypot(x - px, y - py)
+                if step > 1e-9:  # the chord of an arc runs along the mean heading
+                    mean = ptheta + 0.5 * pomega * dt
+                    worst["slip"] = max(worst["slip"], abs(math.sin(math.atan2(y - py, x - px) - mean)))
+            last[r["id"]] = (v, omega, theta, x, y)
+    check(rows > 0, f"{rows} trajectory rows")
+    tolerance = 1 + 1e-9  # a change of v or omega is a difference of two rounded numbers
+    check(worst["a"] <= 1.0, f"|a| / max_acceleration at most {worst['a']:.12f}")
+    check(worst["v"] <= 1.0, f"|v| / max_speed at most {worst['v']:.12f}")
+    check(worst["omega"] <= 1.0, f"|omega| / max_turn_rate at most {worst['omega']:.12f}")
+    check(worst["dv"] <= tolerance, f"|dv/dt| / max_acceleration at most {worst['dv']:.12f}")
+    check(worst["domega"] <= tolerance, f"|d omega/dt| / max_angular_acceleration at most {worst['domega']:.12f}")
+    check(worst["backwards"] == 0, f"{worst['backwards']} rows in reverse without reverse: true")
+    check(worst["slip"] <= 1e-6, f"sideways slip (sine of the step against the heading) at most {worst['slip']:.2e}")
+    if FAILURES:
+        print(f"{len(FAILURES)} check(s) failed")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,271 @@
+// Robots: the unicycle and the double integrator. Their limits hold at every step, their stopping distance is the
+// path they really cover braking, they track a desired velocity, and, the property the braking filter exists for,
+// a crowd of them with any commands never overlaps, step after step.
+#include "swirl/dynamics.hpp"
+#include "swirl/scenario.hpp"
+#include "swirl/world_model.hpp"
+
+#include "crowds.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace swirl {
+namespace {
+
+using testing::crowd;
+using testing::randomDirection;
+
+AgentParams unicycle(double accel, double turn, double angular_accel, bool reverse = false) {
+  AgentParams a;
+  a.dynamics.kind = DynamicsKind::Unicycle;
+  a.dynamics.max_acceleration = accel;
+  a.dynamics.max_turn_rate = turn;
+  a.dynamics.max_angular_acceleration = angular_accel;
+  a.dynamics.reverse = reverse;
+  return a;
+}
+
+AgentParams doubleIntegrator(double accel) {
+  AgentParams a;
+  a.dynamics.kind = DynamicsKind::DoubleIntegrator;
+  a.dynamics.max_acceleration = accel;
+  return a;
+}
+
+/// Brakes from `state` with the model's own command toward zero velocity, in free space, and returns the path.
+double brakingPath(const AgentParams& a, MotionState state, double dt) {
+  Vec3 x = Vec3::Zero();
+  double path = 0.0;
+  for (int k = 0; k < 100000 && (state.velocity.norm() > 0.0 || state.speed != 0.0); ++k)
+    path += advance(a, actuate(a, state, Vec3::Zero(), Sensing{}, dt), dt, x, state).norm();
+  return path;
+}
+
+TEST(Dynamics, TheStoppingDistanceIsThePathCoveredBraking) {
+  for (double dt : {0.01, 0.05, 0.25})
+    for (double speed : {0.0, 0.03, 0.7, 2.0}) {
+      const AgentParams u = unicycle(1.5, 2.0, 4.0);
+      MotionState s = initialMotion(u);
+      s.speed = speed;
+      s.velocity = Vec3(speed, 0, 0);
+      EXPECT_NEAR(stoppingDistance(u, s, dt), brakingPath(u, s, dt), 1e-9) << "unicycle, dt " << dt;
+      const AgentParams d = doubleIntegrator(1.5);
+      MotionState v;
+      v.velocity = speed * Vec3(0.6, 0.8, 0);
+      EXPECT_NEAR(stoppingDistance(d, v, dt), brakingPath(d, v, dt), 1e-9) << "double integrator, dt " << dt;
+    }
+  EXPECT_EQ(stoppingDistance(AgentParams{}, MotionState{}, 0.1), 0.0);
+}
+
+TEST(Dynamics, AUnicycleTurnsToTheDesiredVelocityAndTracksIt) {
+  const double dt = 0.05;
+  const AgentParams a = unicycle(1.0, 2.0, 4.0);
+  MotionState s = initialMotion(a);  // facing +x
+  const Vec3 desired(-0.3, 0.8, 0);  // behind it, to the left
+  Vec3 x = Vec3::Zero();
+  for (int k = 0; k < 400; ++k) {
+    const Vec3 c = actuate(a, s, desired, Sensing{}, dt);
+    EXPECT_GE(c.x(), 0.0) << "reverse is off";
+    advance(a, c, dt, x, s);
+  }
+  EXPECT_NEAR(s.heading, std::atan2(0.8, -0.3), 1e-6);
+  EXPECT_NEAR(s.speed, desired.norm(), 1e-6);
+}
+
+TEST(Dynamics, AUnicycleThatMayReverseBacksTowardAGoalBehindIt) {
+  const double dt = 0.05;
+  const AgentParams a = unicycle(1.0, 2.0, 4.0, true);
+  MotionState s = initialMotion(a);
+  Vec3 x = Vec3::Zero();
+  for (int k = 0; k < 200; ++k) advance(a, actuate(a, s, Vec3(-0.5, 0.05, 0), Sensing{}, dt), dt, x, s);
+  EXPECT_LT(s.speed, -0.4);
+  EXPECT_NEAR(std::cos(s.heading), 1.0, 0.01);  // still facing +x, driving backwards
+}
+
+TEST(Dynamics, ADoubleIntegratorReachesTheDesiredVelocityAsFastAsItMay) {
+  const double dt = 0.1;
+  AgentParams a = doubleIntegrator(0.5);
+  a.sensing_range = 10.0;  // so that the ring, half of which its stopping path may take, does not bound it here
+  MotionState s;
+  Vec3 x = Vec3::Zero();
+  const Vec3 desired(1.0, -1.0, 0.5);
+  int steps = 0;
+  while ((s.velocity - desired).norm() > 1e-9 && steps < 1000) {
+    const Vec3 c = actuate(a, s, desired, Sensing{}, dt);
+    EXPECT_LE(c.norm(), 0.5);
+    advance(a, c, dt, x, s);
+    ++steps;
+  }
+  EXPECT_EQ(steps, static_cast<int>(std::ceil(desired.norm() / (0.5 * dt))));
+}
+
+/// A random motion model with random limits for agent `a` (unicycles in 2-D only).
+void randomModel(AgentParams& a, int dimension, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int pick = static_cast<int>(unit(rng) * 3.0);
+  a.max_speed = 0.2 + 5.0 * unit(rng);
+  if (pick == 0) return;  // a single integrator among them
+  if (pick == 1 && dimension == 2) {
+    a.dynamics = unicycle(0.1 + 5.0 * unit(rng), 0.5 + 5.0 * unit(rng), 1.0 + 20.0 * unit(rng), unit(rng) < 0.5).dynamics;
+    a.dynamics.heading = 6.3 * unit(rng);
+  } else {
+    a.dynamics = doubleIntegrator(0.1 + 5.0 * unit(rng)).dynamics;
+  }
+}
+
+/// One ring width for the whole crowd: the braking guarantee needs every pair to sense each other (docs/design.md,
+/// "Robots": a body with inertia cannot keep clear of one that does not see it).
+void mutualSensing(AgentParams& a, double range) {
+  a.sensing_range = range;
+  a.weight.delta = range;
+  a.target_radius = a.radius + range;
+}
+
+/// Mixed crowds of single integrators, unicycles and double integrators, driven for many steps by random desired
+/// velocities (held for a random while, some of them many ring widths a step): no two bodies ever overlap, no
+/// body enters an obstacle, and every command keeps its model's limits.
+void sweepRobotCrowds(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 120; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const int dimension = trial % 3 == 2 ? 3 : 2;
+    const double dt = std::pow(10.0, -2.0 + 1.7 * unit(rng));
+    Scenario s = crowd(rng, dimension, 2 + trial % 30, dt);
+    for (AgentParams& a : s.agents) {
+      randomModel(a, dimension, rng);
+      mutualSensing(a, s.agents.front().sensing_range);
+    }
+    WorldModel world(s);
+    for (const AgentParams& a : s.agents) ASSERT_GE(world.addAgent(a), 0);
+    const auto& agents = world.agents();
+    std::vector<Vec3> desired(agents.size(), Vec3::Zero()), command(agents.size()), last(agents.size());
+    std::vector<Sensing> sensing;
+    for (int step = 0; step < 80; ++step) {
+      world.senseAll(sensing);
+      for (std::size_t k = 0; k < agents.size(); ++k) {
+        if (unit(rng) < 0.2) desired[k] = 10.0 * unit(rng) * randomDirection(rng, dimension);
+        const AgentParams& p = agents[k].params;
+        last[k] = Vec3(agents[k].motion.speed, agents[k].motion.turn_rate, 0.0);
+        command[k] = hasInertia(p) ? actuate(p, agents[k].motion, desired[k], sensing[k], dt)
+                                   : safeVelocity(p, desired[k], sensing[k], dt);
+        const DynamicsParams& d = p.dynamics;
+        if (d.kind == DynamicsKind::DoubleIntegrator) EXPECT_LE(command[k].norm(), d.max_acceleration);
+        if (d.kind == DynamicsKind::Unicycle) {
+          if (!d.reverse) EXPECT_GE(command[k].x(), 0.0);
+          EXPECT_LE(std::abs(command[k].x()), p.max_speed);
+          EXPECT_LE(std::abs(command[k].y()), d.max_turn_rate);
+          EXPECT_LE(std::abs(command[k].x() - last[k].x()), d.max_acceleration * dt * (1 + 1e-9));
+          EXPECT_LE(std::abs(command[k].y() - last[k].y()), d.max_angular_acceleration * dt * (1 + 1e-9));
+        }
+      }
+      world.step(command, dt);
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        for (std::size_t j = i + 1; j < agents.size(); ++j) {
+          const double gap = (agents[i].position - agents[j].position).norm() - agents[i].params.radius -
+                             agents[j].params.radius;
+          ASSERT_GE(gap, -1e-12) << "step " << step << ", agents " << i << " and " << j;
+        }
+        for (std::size_t o = 0; o < s.obstacles.size(); ++o)
+          ASSERT_GE(nearestBoundary(s.obstacles[o], agents[i].position).signed_distance - agents[i].params.radius,
+                    -1e-12)
+              << "step " << step << ", agent " << i << " and obstacle " << o;
+      }
+    }
+  }
+}
+
+TEST(Dynamics, NoStepOfAMixedCrowdMakesAnOverlap) { sweepRobotCrowds(21); }
+
+TEST(Dynamics, NoStepOfAnotherMixedCrowdMakesAnOverlap) { sweepRobotCrowds(22); }
+
+TEST(Dynamics, WithoutTheFilterACrowdCanOverlap) {
+  // The check above can fail: the same crowds with safety off collide.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  bool overlapped = false;
+  for (int trial = 0; trial < 30 && !overlapped; ++trial) {
+    Scenario s = crowd(rng, 2, 20, 0.1);
+    for (AgentParams& a : s.agents) {
+      randomModel(a, 2, rng);
+      a.safety = false;
+    }
+    WorldModel world(s);
+    for (const AgentParams& a : s.agents) world.addAgent(a);
+    std::vector<Sensing> sensing;
+    std::vector<Vec3> command(world.agents().size());
+    for (int step = 0; step < 80; ++step) {
+      world.senseAll(sensing);
+      for (std::size_t k = 0; k < command.size(); ++k) {
+        const AgentRecord& a = world.agents()[k];
+        const Vec3 toward = (s.agents[(k + 1) % command.size()].start - a.position).normalized();
+        command[k] = hasInertia(a.params) ? actuate(a.params, a.motion, 3.0 * toward, sensing[k], 0.1) : 3.0 * toward;
+      }
+      world.step(command, 0.1);
+    }
+    overlapped = world.overlaps() > 0;
+  }
+  EXPECT_TRUE(overlapped);
+}
+
+int lineOf(const std::string& text) {
+  try {
+    parseScenario(text, "robots.yaml");
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.file(), "robots.yaml");
+    return e.line();
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return -1;
+}
+
+std::string fieldOf(const std::string& text) {
+  try {
+    parseScenario(text, "robots.yaml");
+  } catch (const ScenarioError& e) {
+    return e.field() + " = " + e.value();
+  }
+  return "no error";
+}
+
+std::string scene(const std::string& dynamics, int dimension = 2, const std::string& run = "{dt: 0.05}") {
+  return "dimension: " + std::to_string(dimension) + "\nrun: " + run +
+         "\nagents:\n  - {id: 1, start: [0, 0" + (dimension == 3 ? ", 0" : "") + "], goal: [5, 0" +
+         (dimension == 3 ? ", 0" : "") + "],\n     dynamics: " + dynamics + "}\n";
+}
+
+TEST(Dynamics, BadDynamicsNameTheFileTheLineAndTheField) {
+  EXPECT_EQ(fieldOf(scene("{model: tank}")), "agents[0].dynamics.model = 'tank'");
+  EXPECT_EQ(fieldOf(scene("{model: unicycle, max_turn_rate: 0}")), "agents[0].dynamics.max_turn_rate = '0'");
+  EXPECT_EQ(fieldOf(scene("{model: double_integrator, max_acceleration: -1}")),
+            "agents[0].dynamics.max_acceleration = '-1'");
+  EXPECT_EQ(fieldOf(scene("{model: double_integrator, max_turn_rate: 2}")),
+            "agents[0].dynamics.max_turn_rate = '2'");
+  EXPECT_EQ(fieldOf(scene("{model: single_integrator, max_acceleration: 2}")),
+            "agents[0].dynamics.max_acceleration = '2'");
+  EXPECT_EQ(fieldOf(scene("{model: unicycle, reverse: maybe}")), "agents[0].dynamics.reverse = 'maybe'");
+  EXPECT_EQ(fieldOf(scene("{model: unicycle}", 3)), "agents[0].dynamics.model = unicycle");
+  EXPECT_EQ(fieldOf(scene("{model: double_integrator}", 2, "{dt: 0.05, integrator: rk4}")),
+            "agents[0].dynamics.model = double_integrator");
+  EXPECT_EQ(lineOf(scene("{model: double_integrator, max_turn_rate: 2}")), 5);
+}
+
+TEST(Dynamics, AnAgentOverridesTheDefaultModelsKeys) {
+  const Scenario s = parseScenario(
+      "run: {dt: 0.05}\nagent_defaults:\n  dynamics: {model: unicycle, max_turn_rate: 2}\n"
+      "agents:\n  - {id: 1, start: [0, 0], goal: [5, 0], dynamics: {heading: 1.5}}\n"
+      "  - {id: 2, start: [0, 5], goal: [5, 5], dynamics: {model: double_integrator, max_acceleration: 3}}\n",
+      "robots.yaml");
+  EXPECT_EQ(s.agents[0].dynamics.kind, DynamicsKind::Unicycle);
+  EXPECT_EQ(s.agents[0].dynamics.max_turn_rate, 2.0);
+  EXPECT_EQ(s.agents[0].dynamics.heading, 1.5);
+  EXPECT_EQ(s.agents[1].dynamics.kind, DynamicsKind::DoubleIntegrator);
+  EXPECT_EQ(s.agents[1].dynamics.max_turn_rate, kUnlimited);  // a new model starts from its own defaults
+  EXPECT_EQ(s.agents[1].dynamics.max_acceleration, 3.0);
+}
+
+}  // namespace
+}  // namespace swirl
