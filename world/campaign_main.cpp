@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -52,6 +53,7 @@ nlohmann::json rowOf(const swirl::SceneOutcome& o) {
   nlohmann::json faults = nlohmann::json::array();
   for (const auto& [kind, text] : o.scene.faults) faults.push_back(std::string(swirl::flagOf(kind)) + " " + text);
   return {{"index", o.scene.index},     {"kind", g.kind},
+          {"model", g.model},
           {"agents_drawn", g.agents},   {"seed", g.seed},
           {"radius", g.radius},         {"delta", g.delta},
           {"dt", g.dt},                 {"faults", faults},
@@ -70,7 +72,7 @@ nlohmann::json rowOf(const swirl::SceneOutcome& o) {
 
 void writeCsv(const std::string& path, const std::vector<swirl::SceneOutcome>& outcomes) {
   std::ofstream f(path);
-  f << "index,kind,agents_drawn,seed,radius,delta,dt,faults,error,agents,steps,time,agent_overlap_pair_steps,"
+  f << "index,kind,model,agents_drawn,seed,radius,delta,dt,faults,error,agents,steps,time,agent_overlap_pair_steps,"
        "obstacle_overlap_agent_steps,survivors,survivors_arrived,survivors_blocked,survivors_unfinished,"
        "deadlock_verdicts,false_deadlock_verdicts,longest_stall_s,seconds\n";
   for (const swirl::SceneOutcome& o : outcomes) {
@@ -79,7 +81,8 @@ void writeCsv(const std::string& path, const std::vector<swirl::SceneOutcome>& o
     for (const auto& t : r["faults"]) faults += (faults.empty() ? "" : " ") + t.get<std::string>();
     for (char& c : error)
       if (c == '"' || c == '\n') c = '\'';
-    f << o.scene.index << ',' << o.scene.generator.kind << ',' << o.scene.generator.agents << ',' << o.scene.seed << ','
+    f << o.scene.index << ',' << o.scene.generator.kind << ',' << o.scene.generator.model << ','
+      << o.scene.generator.agents << ',' << o.scene.seed << ','
       << o.scene.generator.radius << ',' << o.scene.generator.delta << ',' << o.scene.generator.dt << ",\"" << faults
       << "\",\"" << error << "\"," << o.agents << ',' << o.steps << ',' << o.time << ',' << o.agent_overlap_pair_steps
       << ',' << o.obstacle_overlap_agent_steps << ',' << o.survivors << ',' << o.survivors_arrived << ','
@@ -95,11 +98,12 @@ struct CampaignFlags {
   std::string out_dir;
   bool quiet = false;
   int export_index = -1;
+  std::vector<std::string> models = swirl::motionModels();
 };
 
 /// Writes scene `index` as DIR/scene-INDEX.yaml and prints the swirl_sim command that runs it with its faults.
 void exportScene(const CampaignFlags& f) {
-  const swirl::CampaignScene scene = swirl::drawScene(f.seed, f.export_index, f.max_agents);
+  const swirl::CampaignScene scene = swirl::drawScene(f.seed, f.export_index, f.max_agents, f.models);
   const std::string path = f.out_dir + "/scene-" + std::to_string(f.export_index) + ".yaml";
   std::ofstream file(path);
   file << swirl::generateScenario(scene.generator);
@@ -119,7 +123,7 @@ std::vector<swirl::SceneOutcome> runScenes(const CampaignFlags& f) {
   const auto worker = [&] {
     for (int k; (k = next++) < f.scenes;) {
       const auto began = std::chrono::steady_clock::now();
-      swirl::SceneOutcome o = swirl::runScene(swirl::drawScene(f.seed, f.first + k, f.max_agents));
+      swirl::SceneOutcome o = swirl::runScene(swirl::drawScene(f.seed, f.first + k, f.max_agents, f.models));
       o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
       outcomes[static_cast<std::size_t>(k)] = std::move(o);
       const int finished = ++done;
@@ -138,8 +142,26 @@ std::vector<swirl::SceneOutcome> runScenes(const CampaignFlags& f) {
   return outcomes;
 }
 
-nlohmann::json summaryOf(const CampaignFlags& f, const Totals& totals, nlohmann::json rows) {
+nlohmann::json byModelOf(const std::map<std::string, Totals>& by_model) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [model, t] : by_model)
+    out[model] = {{"scenes", t.scenes},
+                  {"agent_overlap_pair_steps", t.agent_overlaps},
+                  {"obstacle_overlap_agent_steps", t.obstacle_overlaps},
+                  {"survivors", t.survivors},
+                  {"survivors_arrived", t.arrived},
+                  {"survivors_blocked", t.blocked},
+                  {"survivor_arrival_rate_where_a_way_exists", t.arrivalRate()},
+                  {"deadlock_verdicts", t.verdicts},
+                  {"false_deadlock_verdicts", t.false_verdicts}};
+  return out;
+}
+
+nlohmann::json summaryOf(const CampaignFlags& f, const Totals& totals, const std::map<std::string, Totals>& by_model,
+                         nlohmann::json rows) {
   return {{"seed", f.seed},
+          {"models", f.models},
+          {"by_model", byModelOf(by_model)},
           {"first", f.first},
           {"max_agents", f.max_agents},
           {"scenes", totals.scenes},
@@ -158,7 +180,7 @@ nlohmann::json summaryOf(const CampaignFlags& f, const Totals& totals, nlohmann:
           {"rows", std::move(rows)}};
 }
 
-void printTotals(const CampaignFlags& f, const Totals& totals) {
+void printTotals(const CampaignFlags& f, const Totals& totals, const std::map<std::string, Totals>& by_model) {
   std::printf("swirl_campaign: %d scenes (seed %u, N up to %d), %.0f scene-seconds\n", totals.scenes, f.seed,
               f.max_agents, totals.seconds);
   std::printf("  overlaps            %ld agent pair-steps, %ld obstacle agent-steps\n", totals.agent_overlaps,
@@ -169,6 +191,11 @@ void printTotals(const CampaignFlags& f, const Totals& totals) {
   std::printf("  deadlock verdicts   %ld, false %ld (freed when run on with a tenfold window)\n", totals.verdicts,
               totals.false_verdicts);
   std::printf("  longest stall       %.1f s before an arrival\n", totals.longest_stall);
+  if (by_model.size() > 1)
+    for (const auto& [model, t] : by_model)
+      std::printf("  %-19s %d scenes, %ld overlaps, %.2f %% of %ld survivors arrived, %ld false verdicts\n",
+                  model.c_str(), t.scenes, t.agent_overlaps + t.obstacle_overlaps, 100.0 * t.arrivalRate(),
+                  t.survivors - t.blocked, t.false_verdicts);
   if (totals.errors) std::printf("  scene errors        %d (see campaign.csv)\n", totals.errors);
   std::printf("wrote %s/campaign.json and campaign.csv\n", f.out_dir.c_str());
 }
@@ -187,6 +214,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_option("--out,-o", f.out_dir, "directory for campaign.json and campaign.csv")->required();
   app.add_flag("--quiet,-q", f.quiet, "print nothing but errors");
+  app.add_option("--models", f.models,
+                 "the motion models drawn, one per scene (default all: single_integrator, unicycle, "
+                 "double_integrator)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(swirl::motionModels()));
   app.add_option("--export", f.export_index,
                  "write scene INDEX of the campaign as DIR/scene-INDEX.yaml, print the swirl_sim command that runs it "
                  "with its faults, and run nothing")
@@ -203,14 +235,16 @@ int main(int argc, char** argv) {
     }
     const std::vector<swirl::SceneOutcome> outcomes = runScenes(f);
     Totals totals;
+    std::map<std::string, Totals> by_model;
     nlohmann::json rows = nlohmann::json::array();
     for (const swirl::SceneOutcome& o : outcomes) {
       totals.add(o);
+      by_model[o.scene.generator.model].add(o);
       rows.push_back(rowOf(o));
     }
-    std::ofstream(f.out_dir + "/campaign.json") << summaryOf(f, totals, std::move(rows)).dump(1) << "\n";
+    std::ofstream(f.out_dir + "/campaign.json") << summaryOf(f, totals, by_model, std::move(rows)).dump(1) << "\n";
     writeCsv(f.out_dir + "/campaign.csv", outcomes);
-    if (!f.quiet) printTotals(f, totals);
+    if (!f.quiet) printTotals(f, totals, by_model);
     return totals.held() ? 0 : 3;
   });
 }

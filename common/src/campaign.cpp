@@ -62,7 +62,7 @@ Run prepare(const CampaignScene& scene) {
 
 }  // namespace
 
-CampaignScene drawScene(unsigned seed, int index, int max_agents) {
+CampaignScene drawScene(unsigned seed, int index, int max_agents, const std::vector<std::string>& models) {
   std::seed_seq mix{seed, static_cast<unsigned>(index), 0x5317u};
   std::mt19937 rng(mix);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -92,6 +92,16 @@ CampaignScene drawScene(unsigned seed, int index, int max_agents) {
     std::snprintf(text, sizeof text, "%d@%.3f:%.3f", 1 + static_cast<int>(rng() % g.agents), 30.0 * unit(rng),
                   1.0 + 9.0 * unit(rng));
     scene.faults.emplace_back(FaultKind::Freeze, text);
+  }
+  // Drawn last, so that every draw above is what it was before robots.
+  if (models.size() > 1 || (models.size() == 1 && models.front() != "single_integrator")) {
+    g.model = models[rng() % models.size()];
+    if (g.model != "single_integrator") g.max_acceleration = 0.5 + 2.5 * unit(rng);
+    if (g.model == "unicycle") {
+      g.max_turn_rate = 1.0 + 3.0 * unit(rng);
+      g.max_angular_acceleration = 2.0 + 18.0 * unit(rng);
+      g.reverse = rng() % 2 == 1;
+    }
   }
   return scene;
 }

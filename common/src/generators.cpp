@@ -64,6 +64,20 @@ std::string emit(const GeneratorOptions& o, const Scene& scene) {
   if (scene.prf == "harmonic")
     out << YAML::Key << "prf" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "kind" << YAML::Value
         << "harmonic" << YAML::Key << "cell" << YAML::Value << std::min(0.25, o.radius / 2.0) << YAML::EndMap;
+  if (o.model != "single_integrator") {
+    out << YAML::Key << "dynamics" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "model"
+        << YAML::Value << o.model;
+    const auto limit = [&](const char* key, double v) {
+      if (v > 0.0) out << YAML::Key << key << YAML::Value << v;
+    };
+    limit("max_acceleration", o.max_acceleration);
+    if (o.model == "unicycle") {
+      limit("max_turn_rate", o.max_turn_rate);
+      limit("max_angular_acceleration", o.max_angular_acceleration);
+      out << YAML::Key << "reverse" << YAML::Value << o.reverse;
+    }
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
   if (!scene.obstacles.empty()) {
     out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
@@ -100,6 +114,11 @@ std::string emit(const GeneratorOptions& o, const Scene& scene) {
           << YAML::Value << "constant" << YAML::Key << "velocity" << YAML::Value;
       emitPoint(out, a.velocity);
       out << YAML::EndMap;
+    }
+    if (o.model == "unicycle") {  // facing its goal (or its flow)
+      const Vec3 toward = a.velocity != Vec3::Zero() ? a.velocity : Vec3(a.goal - a.start);
+      out << YAML::Key << "dynamics" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "heading"
+          << YAML::Value << round6(std::atan2(toward.y(), toward.x())) << YAML::EndMap;
     }
     out << YAML::EndMap;
   }
@@ -366,7 +385,16 @@ std::string generatorHelp() {
          "  rooms     a grid of rooms with doors; groups in opposite corner rooms trade places (harmonic PRF)\n";
 }
 
+const std::vector<std::string>& motionModels() {
+  static const std::vector<std::string> models{"single_integrator", "unicycle", "double_integrator"};
+  return models;
+}
+
 std::string generateScenario(const GeneratorOptions& o) {
+  const auto& models = motionModels();
+  if (std::find(models.begin(), models.end(), o.model) == models.end())
+    throw GeneratorError("model: unknown motion model '" + o.model +
+                         "'; one of single_integrator, unicycle, double_integrator");
   const auto& kinds = generatorKinds();
   if (std::find(kinds.begin(), kinds.end(), o.kind) == kinds.end())
     throw GeneratorError("kind: unknown scene '" + o.kind + "'; one of circle, swaps, crossing, corridor, lanes, maze, rooms");

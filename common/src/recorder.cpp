@@ -46,6 +46,15 @@ nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json
 
 }  // namespace
 
+const char* modelName(DynamicsKind kind) {
+  switch (kind) {
+    case DynamicsKind::Unicycle: return "unicycle";
+    case DynamicsKind::DoubleIntegrator: return "double_integrator";
+    case DynamicsKind::SingleIntegrator: break;
+  }
+  return "single_integrator";
+}
+
 bool hasRobots(const Scenario& scenario) {
   return std::any_of(scenario.agents.begin(), scenario.agents.end(), [](const AgentParams& a) { return hasInertia(a); });
 }
@@ -119,6 +128,7 @@ void RunRecorder::writeSummary(const WorldModel& world, bool complete) {
     agents.push_back({{"id", a.params.id},
                       {"status", toString(a.status)},
                       {"radius", a.params.radius},
+                      {"model", modelName(a.params.dynamics.kind)},
                       {"sensing_range", a.params.sensing_range},
                       {"target_radius", a.params.target_radius},
                       {"start", triple(a.params.start)},

@@ -86,10 +86,15 @@ def draw_goal(ax, info, i, a, b):
         ax.add_patch(Circle((g[a], g[b]), info["target_radius"], fill=False, ls="--", lw=0.6, color=colour(i), zorder=2))
 
 
-def draw_disc(ax, info, i, x, y, failed):
-    """The disc, its sensing ring and its id; a failed agent crossed out."""
+def draw_disc(ax, info, i, x, y, failed, heading=None):
+    """The disc, its sensing ring and its id; a unicycle's heading as a notch from the centre to the rim; a failed
+    agent crossed out."""
     ax.add_patch(Circle((x, y), info["radius"] + info["sensing_range"], color=colour(i), alpha=0.12, lw=0, zorder=3))
     ax.add_patch(Circle((x, y), info["radius"], color=colour(i), zorder=4))
+    if heading is not None:
+        r = info["radius"]
+        ax.plot([x, x + r * math.cos(heading)], [y, y + r * math.sin(heading)], color="white", lw=1.2, zorder=5,
+                solid_capstyle="butt")
     ax.text(x, y + info["radius"] * 1.05, str(i), fontsize=6, ha="center", va="bottom", zorder=6, clip_on=True)
     if failed:
         s = info["radius"] * 0.8
@@ -151,7 +156,8 @@ class Frames:
             time_label = float(r["time"])
             x, y = float(r["xyz"[a]]), float(r["xyz"[b]])
             failed = i in self.failed_at and step >= self.failed_at[i]
-            draw_disc(ax, info, i, x, y, failed)
+            heading = float(r["theta"]) if info.get("model") == "unicycle" and "theta" in r and a + b == 1 else None
+            draw_disc(ax, info, i, x, y, failed, heading)
             self.marks.append({"frame": k, "view": "xyz"[a] + "xyz"[b], "id": i, "step": step, "x": x, "y": y,
                                "colour": colour(i), "ax": ax, "failed": failed})
         if time_label is not None:

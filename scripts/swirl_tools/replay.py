@@ -40,9 +40,10 @@ def obstacles_of(scenario):
     return out
 
 
-def frames_of(path, ids, max_frames):
+def frames_of(path, ids, max_frames, unicycles=()):
     """(times, frames): the steps, in order, keeping every k-th so that at most max_frames remain, and always the
-    last. A frame has, per agent id, [x, y, status code, speed] or None where the agent is not in the run."""
+    last. A frame has, per agent id, [x, y, status code, speed], with the heading [rad] after them for the ids in
+    `unicycles`, or None where the agent is not in the run."""
     slot = {i: k for k, i in enumerate(ids)}
     header, body = complete_trajectory_text(path)
     steps = {}
@@ -63,6 +64,8 @@ def frames_of(path, ids, max_frames):
             speed = math.sqrt(float(r["vx"]) ** 2 + float(r["vy"]) ** 2 + float(r["vz"]) ** 2)
             frame[k] = [round(float(r["x"]), 4), round(float(r["y"]), 4), STATUS_CODES.get(r["status"], 0),
                         round(speed, 4)]
+            if int(r["id"]) in unicycles and "theta" in r:
+                frame[k].append(round(float(r["theta"]), 4))
         times.append(float(steps[s][0]["time"]))
         frames.append(frame)
     return times, frames
@@ -104,7 +107,8 @@ def main():
         fail(f"--max-frames {args.max_frames}: must be >= 2")
     agents = run.summary["agents"]
     ids = [a["id"] for a in agents]
-    times, frames = frames_of(os.path.join(run.path, "trajectories.csv"), ids, args.max_frames)
+    unicycles = {a["id"] for a in agents if a.get("model") == "unicycle"}
+    times, frames = frames_of(os.path.join(run.path, "trajectories.csv"), ids, args.max_frames, unicycles)
     events = timeline(run.events)
     ws = run.scenario.get("workspace") or {}
     payload = {

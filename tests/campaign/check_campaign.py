@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """A slice of the campaign, as a user would run it: swirl_campaign over seeded scenes of every kind, with kills and
-freezes, in-process on both cores; then its campaign.json must show no overlap of any kind, no scene that failed
-to run, no deadlock verdict that a tenfold window disproves, and at least 98 % of the survivors arriving among
+freezes, in-process on both cores, with the motion models of --models; then its campaign.json must show no overlap
+of any kind, no scene that failed to run, no deadlock verdict that a tenfold window disproves, every model drawn
+with its own arrival rate, and, for single integrators, at least --min-arrival of the survivors arriving among
 those for whom a way exists (the goal is 99.5 %; docs/guarantees.md has where it stands). campaign.csv has a row
 per scene. A scene exported with --export and run with the swirl_sim command it prints gives the same counts."""
 import argparse
@@ -19,10 +20,14 @@ def main():
     p.add_argument("--work", required=True)
     p.add_argument("--scenes", type=int, default=200)
     p.add_argument("--max-agents", type=int, default=120)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--models", default="single_integrator")
+    p.add_argument("--min-arrival", type=float, default=0.98, help="for single integrators")
     a = p.parse_args()
-    out = os.path.join(a.work, "campaign")
-    proc = subprocess.run([a.campaign, "--scenes", str(a.scenes), "--seed", "1", "--max-agents", str(a.max_agents),
-                           "--out", out], capture_output=True, text=True, timeout=900)
+    out = os.path.join(a.work, "campaign-" + a.models.replace(",", "-"))
+    campaign = [a.campaign, "--seed", str(a.seed), "--max-agents", str(a.max_agents), "--models", a.models]
+    proc = subprocess.run(campaign + ["--scenes", str(a.scenes), "--out", out], capture_output=True, text=True,
+                          timeout=900)
     print(proc.stdout, proc.stderr[-2000:], sep="\n")
     failures = 0
 
@@ -42,9 +47,19 @@ def main():
           f"no overlap: {c['agent_overlap_pair_steps']} agent pair-steps, {c['obstacle_overlap_agent_steps']} obstacle")
     check(c["false_deadlock_verdicts"] == 0,
           f"no false deadlock verdict ({c['false_deadlock_verdicts']} of {c['deadlock_verdicts']})")
-    rate = c["survivor_arrival_rate_where_a_way_exists"]
-    check(rate >= 0.98, f"{100 * rate:.2f} % (at least 98 %) of the survivors for whom a way exists arrived "
-                         f"({c['survivors_arrived']} of {c['survivors'] - c['survivors_blocked']})")
+    models = a.models.split(",")
+    check(sorted(c["by_model"]) == sorted(models) and sorted({r["model"] for r in c["rows"]}) == sorted(models),
+          f"every model drawn, each with its own totals: {sorted(c['by_model'])}")
+    for model, t in sorted(c["by_model"].items()):
+        rate = t["survivor_arrival_rate_where_a_way_exists"]
+        print(f"     {model}: {t['scenes']} scenes, {100 * rate:.2f} % of {t['survivors'] - t['survivors_blocked']} "
+              f"survivors arrived")
+    if "single_integrator" in c["by_model"]:
+        t = c["by_model"]["single_integrator"]
+        rate = t["survivor_arrival_rate_where_a_way_exists"]
+        check(rate >= a.min_arrival, f"{100 * rate:.2f} % (at least {100 * a.min_arrival:.0f} %) of the single "
+                                     f"integrators for whom a way exists arrived ({t['survivors_arrived']} of "
+                                     f"{t['survivors'] - t['survivors_blocked']})")
     with open(os.path.join(out, "campaign.csv")) as f:
         rows = list(csv.DictReader(f))
     check(len(rows) == a.scenes and sum(int(r["survivors_arrived"]) for r in rows) == c["survivors_arrived"],
@@ -52,8 +67,7 @@ def main():
 
     # The scene with faults that ran fastest, exported and run again by hand, as a user looking into it would.
     row = min((r for r in c["rows"] if r["faults"] and not r["error"]), key=lambda r: r["seconds"])
-    export = subprocess.run([a.campaign, "--seed", "1", "--max-agents", str(a.max_agents), "--export",
-                             str(row["index"]), "--out", os.path.join(a.work, "export")],
+    export = subprocess.run(campaign + ["--export", str(row["index"]), "--out", os.path.join(a.work, "export")],
                             capture_output=True, text=True, timeout=60)
     command = export.stdout.split()
     check(export.returncode == 0 and command[:1] == ["swirl_sim"],

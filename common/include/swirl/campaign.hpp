@@ -44,8 +44,11 @@ struct SceneOutcome {
 /// The scene with this index in the campaign of `seed`: the kind uniform over generatorKinds(); N log-uniform from
 /// 4 to `max_agents` (4 to 8 for the kinds with a harmonic field, which solve a map per agent); radius 0.3 to
 /// 1 m; delta 0.5 to 1.5 m; dt log-uniform from 0.01 to 0.25 s; kills of 0 to 3 agents and, in 3 scenes of 10, a
-/// freeze, at times in the first 30 s. The same seed and index give the same scene.
-CampaignScene drawScene(unsigned seed, int index, int max_agents);
+/// freeze, at times in the first 30 s. The motion model is drawn uniformly from `models` (of motionModels()), with
+/// random limits for a robot (docs/guarantees.md); with the single integrator alone nothing more is drawn, so the
+/// scene is the one it was before robots. The same seed, index and models give the same scene.
+CampaignScene drawScene(unsigned seed, int index, int max_agents,
+                        const std::vector<std::string>& models = {"single_integrator"});
 
 /// Makes the scene and runs it; for every deadlock verdict, runs it on again with the window ten times as long.
 SceneOutcome runScene(const CampaignScene& scene);

@@ -19,7 +19,17 @@ struct GeneratorOptions {
   double passage_scale = 1.2;   ///< corridor, doors and maze cells: width / (2 (rho'_1 + rho'_2)); < 1 breaks eq. 23
   double dt = 0.0;              ///< > 0: run.dt [s]; 0: the scene's own (0.01 s, finer for lanes)
   std::string name;             ///< scenario name; default "<kind>-<agents>-seed<seed>"
+  /// Every agent's motion model (docs/scenarios.md, `dynamics`): single_integrator, unicycle (each facing its
+  /// goal at the start) or double_integrator, with these limits; 0 for `none`.
+  std::string model = "single_integrator";
+  double max_acceleration = 0.0;          ///< [m/s^2]
+  double max_turn_rate = 0.0;             ///< unicycle [rad/s]
+  double max_angular_acceleration = 0.0;  ///< unicycle [rad/s^2]
+  bool reverse = false;                   ///< unicycle
 };
+
+/// single_integrator, unicycle, double_integrator.
+const std::vector<std::string>& motionModels();
 
 /// Bad generator options: what() names the option and the value.
 class GeneratorError : public std::invalid_argument {
