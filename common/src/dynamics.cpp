@@ -92,8 +92,9 @@ Vec3 actuateUnicycle(const AgentParams& p, const MotionState& s, const Vec3& des
   double v = desired_speed * std::cos(error);
   if (v < 0.0 && d.reverse) error = wrapAngle(error + kPi);  // the back faces u
   if (v < 0.0 && !d.reverse) v = 0.0;                        // turn in place
-  const double turn = std::min({d.max_turn_rate, std::abs(error) / dt,
-                                std::sqrt(2.0 * d.max_angular_acceleration * std::abs(error))});
+  double turn = std::min(d.max_turn_rate, std::abs(error) / dt);
+  if (d.max_angular_acceleration < kUnlimited)
+    turn = std::min(turn, std::sqrt(2.0 * d.max_angular_acceleration * std::abs(error)));
   double omega = std::copysign(turn, error);
   const double dw = d.max_angular_acceleration * dt;
   if (dw < kUnlimited) omega = std::clamp(omega, s.turn_rate - dw, s.turn_rate + dw);
