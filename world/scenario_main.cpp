@@ -31,6 +31,16 @@ int main(int argc, char** argv) {
       ->check(swirl::cli::positive());
   generate->add_option("--dt", g.dt, "run.dt [s] (default: the scene's own)")->check(swirl::cli::positive());
   generate->add_option("--name", g.name, "scenario name");
+  generate->add_option("--model", g.model, "every agent's motion model (default single_integrator)")
+      ->check(CLI::IsMember(swirl::motionModels()));
+  generate->add_option("--max-acceleration", g.max_acceleration, "a robot's acceleration limit [m/s^2]")
+      ->check(swirl::cli::positive());
+  generate->add_option("--max-turn-rate", g.max_turn_rate, "a unicycle's turn-rate limit [rad/s]")
+      ->check(swirl::cli::positive());
+  generate->add_option("--max-angular-acceleration", g.max_angular_acceleration,
+                       "a unicycle's angular acceleration limit [rad/s^2]")
+      ->check(swirl::cli::positive());
+  generate->add_flag("--reverse", g.reverse, "unicycles may drive backwards");
   generate->add_option("--out,-o", out, "file to write (default: standard output)");
 
   std::vector<std::string> files;

@@ -395,6 +395,13 @@ std::string generateScenario(const GeneratorOptions& o) {
   if (std::find(models.begin(), models.end(), o.model) == models.end())
     throw GeneratorError("model: unknown motion model '" + o.model +
                          "'; one of single_integrator, unicycle, double_integrator");
+  if (o.model != "unicycle" && (o.max_turn_rate > 0.0 || o.max_angular_acceleration > 0.0 || o.reverse))
+    throw GeneratorError(std::string(o.max_turn_rate > 0.0 ? "max-turn-rate"
+                                     : o.reverse           ? "reverse"
+                                                           : "max-angular-acceleration") +
+                         ": the " + o.model + " model has no turn rate; only unicycles do");
+  if (o.model == "single_integrator" && o.max_acceleration > 0.0)
+    throw GeneratorError("max-acceleration: the single_integrator model has no acceleration limit; give --model");
   const auto& kinds = generatorKinds();
   if (std::find(kinds.begin(), kinds.end(), o.kind) == kinds.end())
     throw GeneratorError("kind: unknown scene '" + o.kind + "'; one of circle, swaps, crossing, corridor, lanes, maze, rooms");

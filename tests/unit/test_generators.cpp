@@ -115,6 +115,33 @@ TEST(Validation, GeneratedPassagesNarrowerThanEquation23AreWarnedAbout) {
   }
 }
 
+TEST(Generators, RobotsFaceTheirGoalsWithTheLimitsAsked) {
+  GeneratorOptions o;
+  o.kind = "crossing";
+  o.agents = 6;
+  o.model = "unicycle";
+  o.max_acceleration = 1.5;
+  o.max_turn_rate = 2.0;
+  o.reverse = true;
+  const Scenario s = parseScenario(generateScenario(o), "robots.yaml");
+  for (const AgentParams& a : s.agents) {
+    EXPECT_EQ(a.dynamics.kind, DynamicsKind::Unicycle);
+    EXPECT_EQ(a.dynamics.max_acceleration, 1.5);
+    EXPECT_EQ(a.dynamics.max_turn_rate, 2.0);
+    EXPECT_EQ(a.dynamics.max_angular_acceleration, kUnlimited);
+    EXPECT_TRUE(a.dynamics.reverse);
+    const Vec3 toward = a.goal - a.start;
+    EXPECT_NEAR(a.dynamics.heading, std::atan2(toward.y(), toward.x()), 1e-6);
+  }
+  o.model = "double_integrator";
+  EXPECT_THROW(generateScenario(o), GeneratorError);  // a turn rate it does not have
+  o.max_turn_rate = 0.0;
+  o.reverse = false;
+  EXPECT_EQ(parseScenario(generateScenario(o), "robots.yaml").agents[0].dynamics.kind, DynamicsKind::DoubleIntegrator);
+  o.model = "tank";
+  EXPECT_THROW(generateScenario(o), GeneratorError);
+}
+
 TEST(Validation, TheNeededWidthUsesTheTwoLargestExpandedRadii) {
   Scenario s;
   AgentParams a;
