@@ -22,18 +22,24 @@ double pathWhileSlowing(double speed, double decrement, double dt) {
   return dt * (n * speed - decrement * n * (n + 1.0) / 2.0);
 }
 
-/// A unicycle at speed s: the arc of a command held dt covers s dt, then it slows by max_acceleration dt a step.
-double unicycleStop(double speed, double accel, double dt) { return pathWhileSlowing(speed, accel * dt, dt); }
-
-/// A double integrator at speed s braking straight: each step covers the mean of its two end speeds times dt.
-double doubleIntegratorStop(double speed, double accel, double dt) {
-  return 0.5 * speed * dt + pathWhileSlowing(speed, accel * dt, dt);
+/// The stopping distance from `speed` (stoppingDistance()): a unicycle's speed falls by max_acceleration dt a step;
+/// a double integrator braking straight covers in each step the mean of its two end speeds times dt.
+double stopFrom(const AgentParams& p, double speed, double dt) {
+  const double slowing = pathWhileSlowing(speed, p.dynamics.max_acceleration * dt, dt);
+  switch (p.dynamics.kind) {
+    case DynamicsKind::SingleIntegrator: return 0.0;
+    case DynamicsKind::Unicycle: return slowing;
+    case DynamicsKind::DoubleIntegrator: return 0.5 * speed * dt + slowing;
+  }
+  return 0.0;
 }
 
 /// Where a body may go in one step of dt and still stop within its share of each gap it senses (docs/design.md,
-/// "Robots"), for a step d [m] followed by a stopping path of length r [m]: |d| + r <= cap (half the ring's width)
-/// and, for each bound, normal . d + r <= bound. Toward a neighbour the bound is half of what the two stopping
-/// paths leave of the gap, plus its own stopping path; toward an obstacle, the whole gap.
+/// "Robots"), for a step d [m] along a path of length l (|d| for a straight step, the arc for a unicycle) followed
+/// by a stopping path of length r [m]: l + r <= cap (half the ring's width) and, for each bound b,
+/// normal . d + r <= b (the end, and its stopping path) and (normal . d + l) / 2 <= b (every point of the path on
+/// the way). Toward a neighbour the bound is half of what the two stopping paths leave of the gap, plus its own
+/// stopping path; toward an obstacle, the whole gap.
 struct TravelLimits {
   struct Bound {
     Vec3 normal;
@@ -42,10 +48,12 @@ struct TravelLimits {
   double cap = kUnlimited;
   std::vector<Bound> bounds;
 
-  bool allow(const Vec3& step, double stop) const {
-    if (step.norm() + stop > cap) return false;
-    for (const Bound& b : bounds)
-      if (b.normal.dot(step) + stop > b.bound) return false;
+  bool allow(const Vec3& step, double path, double stop) const {
+    if (path + stop > cap) return false;
+    for (const Bound& b : bounds) {
+      const double along = b.normal.dot(step);
+      if (along + stop > b.bound || along + path > 2.0 * b.bound) return false;
+    }
     return true;
   }
 };
@@ -110,15 +118,16 @@ Vec3 actuateUnicycle(const AgentParams& p, const MotionState& s, const Vec3& des
   }
   v = std::clamp(v, lo, hi);
   const double braking = std::copysign(std::max(0.0, std::abs(s.speed) - dv), s.speed);
-  const TravelLimits& limits = travelLimits(p, unicycleStop(std::abs(s.speed), d.max_acceleration, dt), sensing);
+  const TravelLimits& limits = travelLimits(p, stopFrom(p, std::abs(s.speed), dt), sensing);
   const auto feasible = [&](double t) {
     const double speed = braking + t * (v - braking);
     MotionState probe = s;
     Vec3 at = Vec3::Zero();
     const Vec3 step = advance(p, Vec3(speed, omega, 0.0), dt, at, probe);
-    return limits.allow(step, unicycleStop(std::abs(speed), d.max_acceleration, dt));
+    return limits.allow(step, std::abs(speed) * dt, stopFrom(p, std::abs(speed), dt));
   };
-  return Vec3(braking + largestFeasible(feasible) * (v - braking), omega, 0.0);
+  const double speed = braking + largestFeasible(feasible) * (v - braking);
+  return Vec3(std::clamp(speed, std::min(braking, v), std::max(braking, v)), omega, 0.0);  // no ulp past either end
 }
 
 Vec3 actuateDoubleIntegrator(const AgentParams& p, const MotionState& s, const Vec3& desired,
@@ -131,22 +140,43 @@ Vec3 actuateDoubleIntegrator(const AgentParams& p, const MotionState& s, const V
   const double speed = s.velocity.norm();
   const double dv = std::min(speed, d.max_acceleration * dt);
   const Vec3 braking = speed > 0.0 ? Vec3(s.velocity * (1.0 - dv / speed)) : Vec3(Vec3::Zero());
-  const TravelLimits& limits =
-      travelLimits(p, doubleIntegratorStop(speed, d.max_acceleration, dt), sensing);
+  const TravelLimits& limits = travelLimits(p, stopFrom(p, speed, dt), sensing);
   // Along the segment from braking (feasible: its step and stopping path stay within the present stopping path)
   // toward the nominal end velocity w, the furthest w whose step, dt (v + w) / 2, and stopping path keep every share.
+  // Braking and a saturated nominal lie on the sphere |w - v| = a_max dt: a tolerance keeps rounding off it.
+  const double reach = d.max_acceleration * dt * (1.0 + 1e-12);
   const auto feasible = [&](double t) {
     const Vec3 w = braking + t * (nominal - braking);
-    return w.norm() <= p.max_speed && (w - s.velocity).norm() <= d.max_acceleration * dt &&
-           limits.allow(0.5 * dt * (s.velocity + w), doubleIntegratorStop(w.norm(), d.max_acceleration, dt));
+    const Vec3 step = 0.5 * dt * (s.velocity + w);
+    return w.norm() <= p.max_speed && (w - s.velocity).norm() <= reach &&
+           limits.allow(step, step.norm(), stopFrom(p, w.norm(), dt));
   };
   const Vec3 w = braking + largestFeasible(feasible) * (nominal - braking);
   Vec3 command = (w - s.velocity) / dt;
-  while (command.norm() > d.max_acceleration) command *= std::nextafter(1.0, 0.0);  // rounding, a ulp or two
+  if (command.norm() > d.max_acceleration) command *= d.max_acceleration / command.norm();
+  while (command.norm() > d.max_acceleration) command *= std::nextafter(1.0, 0.0);  // a last ulp or two
   return command;
 }
 
 }  // namespace
+
+const char* modelName(DynamicsKind kind) {
+  switch (kind) {
+    case DynamicsKind::Unicycle: return "unicycle";
+    case DynamicsKind::DoubleIntegrator: return "double_integrator";
+    case DynamicsKind::SingleIntegrator: break;
+  }
+  return "single_integrator";
+}
+
+bool modelNamed(const std::string& name, DynamicsKind& kind) {
+  for (DynamicsKind k : {DynamicsKind::SingleIntegrator, DynamicsKind::Unicycle, DynamicsKind::DoubleIntegrator})
+    if (name == modelName(k)) {
+      kind = k;
+      return true;
+    }
+  return false;
+}
 
 MotionState initialMotion(const AgentParams& params) {
   MotionState s;
@@ -155,13 +185,8 @@ MotionState initialMotion(const AgentParams& params) {
 }
 
 double stoppingDistance(const AgentParams& params, const MotionState& state, double dt) {
-  switch (params.dynamics.kind) {
-    case DynamicsKind::SingleIntegrator: return 0.0;
-    case DynamicsKind::Unicycle: return unicycleStop(std::abs(state.speed), params.dynamics.max_acceleration, dt);
-    case DynamicsKind::DoubleIntegrator:
-      return doubleIntegratorStop(state.velocity.norm(), params.dynamics.max_acceleration, dt);
-  }
-  return 0.0;
+  return stopFrom(params,
+                  params.dynamics.kind == DynamicsKind::Unicycle ? std::abs(state.speed) : state.velocity.norm(), dt);
 }
 
 Vec3 actuate(const AgentParams& params, const MotionState& state, const Vec3& desired, const Sensing& sensing,
@@ -183,11 +208,11 @@ Vec3 advance(const AgentParams& params, const Vec3& command, double dt, Vec3& po
       break;
     case DynamicsKind::Unicycle: {
       const double v = command.x(), omega = command.y(), theta = state.heading, turned = theta + omega * dt;
-      // The arc of a held (v, omega); nearly straight, the chord along the mean heading (error O(omega^2 dt^3)).
-      if (std::abs(omega * dt) > 1e-9)
-        dx = Vec3(v / omega * (std::sin(turned) - std::sin(theta)), -v / omega * (std::cos(turned) - std::cos(theta)), 0.0);
-      else
-        dx = Vec3(v * dt * std::cos(theta + 0.5 * omega * dt), v * dt * std::sin(theta + 0.5 * omega * dt), 0.0);
+      // The chord of the arc of a held (v, omega): along the mean heading, v dt sinc(omega dt / 2) long (exact, and
+      // stable as omega goes to 0).
+      const double half = 0.5 * omega * dt;
+      const double sinc = std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
+      dx = Vec3(v * dt * sinc * std::cos(theta + half), v * dt * sinc * std::sin(theta + half), 0.0);
       state.speed = v;
       state.turn_rate = omega;
       state.heading = wrapAngle(turned);

@@ -1,5 +1,6 @@
 #include "swirl/generators.hpp"
 
+#include "swirl/dynamics.hpp"
 #include "swirl/geometry.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -386,7 +387,9 @@ std::string generatorHelp() {
 }
 
 const std::vector<std::string>& motionModels() {
-  static const std::vector<std::string> models{"single_integrator", "unicycle", "double_integrator"};
+  static const std::vector<std::string> models{modelName(DynamicsKind::SingleIntegrator),
+                                               modelName(DynamicsKind::Unicycle),
+                                               modelName(DynamicsKind::DoubleIntegrator)};
   return models;
 }
 

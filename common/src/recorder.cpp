@@ -46,15 +46,6 @@ nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json
 
 }  // namespace
 
-const char* modelName(DynamicsKind kind) {
-  switch (kind) {
-    case DynamicsKind::Unicycle: return "unicycle";
-    case DynamicsKind::DoubleIntegrator: return "double_integrator";
-    case DynamicsKind::SingleIntegrator: break;
-  }
-  return "single_integrator";
-}
-
 bool hasRobots(const Scenario& scenario) {
   return std::any_of(scenario.agents.begin(), scenario.agents.end(), [](const AgentParams& a) { return hasInertia(a); });
 }

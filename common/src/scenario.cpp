@@ -1,5 +1,7 @@
 #include "swirl/scenario.hpp"
 
+#include "swirl/dynamics.hpp"
+
 #include "scenario_reader.hpp"
 
 #include "swirl/stillness.hpp"
@@ -50,12 +52,9 @@ void readDynamics(const Reader& r, const YAML::Node& node, const std::string& fi
     const std::string m =
         r.word(node["model"], f("model"), {"single_integrator", "unicycle", "double_integrator"});
     d = DynamicsParams{};
-    d.kind = m == "unicycle"            ? DynamicsKind::Unicycle
-             : m == "double_integrator" ? DynamicsKind::DoubleIntegrator
-                                        : DynamicsKind::SingleIntegrator;
+    modelNamed(m, d.kind);
   }
-  static const char* const kModels[] = {"single_integrator", "unicycle", "double_integrator"};
-  const char* model = kModels[static_cast<int>(d.kind)];
+  const char* model = modelName(d.kind);
   for (const char* key : {"max_acceleration", "max_turn_rate", "max_angular_acceleration", "reverse", "heading"}) {
     const bool has = d.kind == DynamicsKind::Unicycle ||
                      (d.kind == DynamicsKind::DoubleIntegrator && std::string(key) == "max_acceleration");
@@ -372,7 +371,7 @@ void requireSingleIntegrators(const Scenario& scenario, const std::string& progr
   for (std::size_t i = 0; i < scenario.agents.size(); ++i)
     if (scenario.agents[i].dynamics.kind != DynamicsKind::SingleIntegrator)
       throw ScenarioError(scenario.source, 0, "agents[" + std::to_string(i) + "].dynamics.model",
-                          scenario.agents[i].dynamics.kind == DynamicsKind::Unicycle ? "unicycle" : "double_integrator",
+                          modelName(scenario.agents[i].dynamics.kind),
                           program + " runs single_integrator agents only; swirl_sim runs this scene");
 }
 

@@ -1,6 +1,8 @@
 #include "scenario_reader.hpp"
 
+#include "swirl/dynamics.hpp"
 #include "swirl/geometry.hpp"
+#include "swirl/safety.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -30,6 +32,10 @@ void checkAgainstObstacles(const Reader& r, const YAML::Node& agents, std::size_
     if (ballHitsObstacle(ob, a.start, a.radius))
       throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
                           "the agent's disc at its start overlaps obstacles[" + std::to_string(o) + "]");
+    if (hasInertia(a) && ballHitsObstacle(ob, a.start, a.radius + kSafetyMargin))
+      throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
+                          std::string("a ") + modelName(a.dynamics.kind) + " must start more than the safety margin "
+                          "(1e-6 m) from obstacles[" + std::to_string(o) + "]: closer, it could never move");
     if (point_goal) {
       if (ballHitsObstacle(ob, a.goal, a.radius))
         throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
@@ -55,6 +61,10 @@ void checkAgainstEarlierAgents(const Reader& r, const YAML::Node& agents, std::s
     if (gap < 0.0)
       throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
                           "the disc overlaps agent " + std::to_string(b.id) + "'s start by " + showNumber(-gap));
+    if ((hasInertia(a) || hasInertia(b)) && gap <= kSafetyMargin)
+      throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
+                          "within the safety margin (1e-6 m) of agent " + std::to_string(b.id) +
+                              "'s start, with a robot among the two: it could never move");
     if (point_goal && b.purpose.kind != PurposeKind::Constant) {
       const double zone_gap = (a.goal - b.goal).norm() - a.target_radius - b.target_radius;
       if (zone_gap < 0.0)
@@ -126,7 +136,7 @@ void validate(const Reader& r, const YAML::Node& root, Scenario& s) {
                           "a unicycle moves in the plane: it needs dimension 2");
     if (a.dynamics.kind != DynamicsKind::SingleIntegrator && s.run.integrator == Integrator::RK4)
       throw ScenarioError(r.source(), agentLine(agents, i, "dynamics"), field + ".dynamics.model",
-                          a.dynamics.kind == DynamicsKind::Unicycle ? "unicycle" : "double_integrator",
+                          modelName(a.dynamics.kind),
                           "run.integrator rk4 integrates single integrators only; a robot's held command is "
                           "integrated exactly with run.integrator euler");
     checkAgainstObstacles(r, agents, i, s);

@@ -112,10 +112,10 @@ void Simulator::step(const std::vector<Command>* first_stage) {
   const std::vector<Command>& k1 = *first_stage;
   const auto& agents = world_.agents();
   const std::size_t n = agents.size();
-  std::vector<Vec3>& velocity = next_velocity_;
-  velocity.resize(n);
+  std::vector<Vec3>& actuation = next_actuation_;  // velocities for single integrators
+  actuation.resize(n);
   if (run.integrator == Integrator::Euler) {
-    for (std::size_t s = 0; s < n; ++s) velocity[s] = k1[s].actuation;
+    for (std::size_t s = 0; s < n; ++s) actuation[s] = k1[s].actuation;
   } else {
     // Classic RK4 on x' = u(X), every stage re-sensed at its own positions.
     std::vector<Vec3> x(n);
@@ -127,7 +127,7 @@ void Simulator::step(const std::vector<Command>* first_stage) {
     stage(k1, 0.5 * dt, k2);
     stage(k2, 0.5 * dt, k3);
     stage(k3, dt, k4);
-    for (std::size_t s = 0; s < n; ++s) velocity[s] = (k1[s].u + 2.0 * k2[s].u + 2.0 * k3[s].u + k4[s].u) / 6.0;
+    for (std::size_t s = 0; s < n; ++s) actuation[s] = (k1[s].u + 2.0 * k2[s].u + 2.0 * k3[s].u + k4[s].u) / 6.0;
   }
   // A held agent or a fault still to come will change the run: until then a repeat proves nothing.
   bool someone_held = false;
@@ -137,7 +137,7 @@ void Simulator::step(const std::vector<Command>* first_stage) {
       world_.holdStill(static_cast<int>(s));
     }
   world_.setRepeatable(!someone_held && pending_.empty());
-  world_.step(velocity, dt);
+  world_.step(actuation, dt);
 }
 
 std::vector<std::size_t> Simulator::clusterOf(std::size_t slot) const {

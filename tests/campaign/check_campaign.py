@@ -2,9 +2,9 @@
 """A slice of the campaign, as a user would run it: swirl_campaign over seeded scenes of every kind, with kills and
 freezes, in-process on both cores, with the motion models of --models; then its campaign.json must show no overlap
 of any kind, no scene that failed to run, no deadlock verdict that a tenfold window disproves, every model drawn
-with its own arrival rate, and, for single integrators, at least --min-arrival of the survivors arriving among
-those for whom a way exists (the goal is 99.5 %; docs/guarantees.md has where it stands). campaign.csv has a row
-per scene. A scene exported with --export and run with the swirl_sim command it prints gives the same counts."""
+with its own arrival rate (at least --min-robot-arrival for each robot model), and, for single integrators, at
+least --min-arrival of the survivors arriving among those for whom a way exists (the goal is 99.5 %;
+docs/guarantees.md has where it stands). campaign.csv has a row per scene. A scene exported with --export and run with the swirl_sim command it prints gives the same counts."""
 import argparse
 import csv
 import json
@@ -23,6 +23,7 @@ def main():
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--models", default="single_integrator")
     p.add_argument("--min-arrival", type=float, default=0.98, help="for single integrators")
+    p.add_argument("--min-robot-arrival", type=float, default=0.0, help="for each robot model")
     a = p.parse_args()
     out = os.path.join(a.work, "campaign-" + a.models.replace(",", "-"))
     campaign = [a.campaign, "--seed", str(a.seed), "--max-agents", str(a.max_agents), "--models", a.models]
@@ -54,6 +55,11 @@ def main():
         rate = t["survivor_arrival_rate_where_a_way_exists"]
         print(f"     {model}: {t['scenes']} scenes, {100 * rate:.2f} % of {t['survivors'] - t['survivors_blocked']} "
               f"survivors arrived")
+    for model, t in sorted(c["by_model"].items()):
+        if model != "single_integrator" and a.min_robot_arrival > 0:
+            rate = t["survivor_arrival_rate_where_a_way_exists"]
+            check(rate >= a.min_robot_arrival, f"{model}: {100 * rate:.2f} % arrived (at least "
+                                               f"{100 * a.min_robot_arrival:.0f} %)")
     if "single_integrator" in c["by_model"]:
         t = c["by_model"]["single_integrator"]
         rate = t["survivor_arrival_rate_where_a_way_exists"]

@@ -27,19 +27,22 @@ def check(condition, message):
         FAILURES.append(message)
 
 
-def limits_of(scene):
-    """Each agent's model and limits, as the loader reads them: an agent's `model` starts from that model's defaults."""
-    defaults = (scene.get("agent_defaults") or {})
+def limit(value):
+    return UNLIMITED if value in (None, "none") else float(value)
+
+
+def limits_of(scene, summary):
+    """Each agent's model (from summary.json) and limits (the scene's, `none` for unlimited)."""
+    defaults = scene.get("agent_defaults") or {}
+    models = {str(a["id"]): a["model"] for a in summary["agents"]}
     out = {}
     for a in scene["agents"]:
-        d = dict(defaults.get("dynamics") or {})
         own = a.get("dynamics") or {}
-        if "model" in own:
-            d = {}
-        d.update(own)
-        d.setdefault("model", "single_integrator")
-        d["max_speed"] = a.get("max_speed", defaults.get("max_speed", UNLIMITED))
-        out[str(a["id"])] = d
+        d = dict(own) if "model" in own else {**(defaults.get("dynamics") or {}), **own}
+        out[str(a["id"])] = {"model": models[str(a["id"])], "reverse": d.get("reverse", False),
+                             "max_speed": limit(a.get("max_speed", defaults.get("max_speed"))),
+                             **{k: limit(d.get(k)) for k in ("max_acceleration", "max_turn_rate",
+                                                             "max_angular_acceleration")}}
     return out
 
 
@@ -65,39 +68,44 @@ def main():
                                     f"{summary['min_separation']:.4f} m)")
     check(summary["obstacle_overlaps"] == 0, f"{summary['obstacle_overlaps']} obstacle overlaps")
 
-    limits = limits_of(scene)
-    worst = {"a": 0.0, "v": 0.0, "omega": 0.0, "dv": 0.0, "domega": 0.0, "backwards": 0, "slip": 0.0}
-    last = {}
+    limits = limits_of(scene, summary)
+    worst = {"a": 0.0, "v": 0.0, "omega": 0.0, "dv": 0.0, "domega": 0.0, "backwards": 0, "slip": 0.0, "mean": 0.0}
+    last = {}  # a unicycle's last (v, omega, theta, x, y); a double integrator's last position
     rows = 0
     with open(os.path.join(out, "trajectories.csv")) as f:
         for r in csv.DictReader(f):
             rows += 1
             d = limits[r["id"]]
             model = d["model"]
-            amax = d.get("max_acceleration", UNLIMITED)
+            amax = d["max_acceleration"]
+            x, y, z = float(r["x"]), float(r["y"]), float(r["z"])
             if model == "double_integrator":
                 a = math.sqrt(sum(float(r[k]) ** 2 for k in ("ax", "ay", "az")))
                 worst["a"] = max(worst["a"], a / amax)
+                if r["id"] in last:  # the mean velocity of a step, (v + w) / 2, is within max_speed as v and w are
+                    px, py, pz = last[r["id"]]
+                    worst["mean"] = max(worst["mean"], math.dist((x, y, z), (px, py, pz)) / dt / d["max_speed"])
+                last[r["id"]] = (x, y, z)
             if model != "unicycle":
                 continue
             v, omega, theta = float(r["v"]), float(r["omega"]), float(r["theta"])
-            x, y = float(r["x"]), float(r["y"])
             worst["v"] = max(worst["v"], abs(v) / d["max_speed"])
-            worst["omega"] = max(worst["omega"], abs(omega) / d.get("max_turn_rate", UNLIMITED))
-            if v < 0 and not d.get("reverse", False):
+            worst["omega"] = max(worst["omega"], abs(omega) / d["max_turn_rate"])
+            if v < 0 and not d["reverse"]:
                 worst["backwards"] += 1
-            if r["id"] in last and r["status"] == "active":
-                pv, pomega, ptheta, px, py = last[r["id"]]
-                worst["dv"] = max(worst["dv"], abs(v - pv) / (amax * dt))
-                worst["domega"] = max(worst["domega"], abs(omega - pomega) / (d.get("max_angular_acceleration", UNLIMITED) * dt))
-                step = math.hypot(x - px, y - py)
-                if step > 1e-9:  # the chord of an arc runs along the mean heading
-                    mean = ptheta + 0.5 * pomega * dt
-                    worst["slip"] = max(worst["slip"], abs(math.sin(math.atan2(y - py, x - px) - mean)))
+            # Every robot starts at rest: its first command is checked against (0, 0).
+            pv, pomega, ptheta, px, py = last.get(r["id"], (0.0, 0.0, theta, x, y))
+            worst["dv"] = max(worst["dv"], abs(v - pv) / (amax * dt))
+            worst["domega"] = max(worst["domega"], abs(omega - pomega) / (d["max_angular_acceleration"] * dt))
+            step = math.hypot(x - px, y - py)
+            if step > 1e-9:  # the chord of an arc runs along the mean heading
+                mean = ptheta + 0.5 * pomega * dt
+                worst["slip"] = max(worst["slip"], abs(math.sin(math.atan2(y - py, x - px) - mean)))
             last[r["id"]] = (v, omega, theta, x, y)
     check(rows > 0, f"{rows} trajectory rows")
     tolerance = 1 + 1e-9  # a change of v or omega is a difference of two rounded numbers
     check(worst["a"] <= 1.0, f"|a| / max_acceleration at most {worst['a']:.12f}")
+    check(worst["mean"] <= tolerance, f"a double integrator's mean speed over a step / max_speed at most {worst['mean']:.12f}")
     check(worst["v"] <= 1.0, f"|v| / max_speed at most {worst['v']:.12f}")
     check(worst["omega"] <= 1.0, f"|omega| / max_turn_rate at most {worst['omega']:.12f}")
     check(worst["dv"] <= tolerance, f"|dv/dt| / max_acceleration at most {worst['dv']:.12f}")

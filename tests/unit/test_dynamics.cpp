@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 namespace swirl {
 namespace {
@@ -125,13 +126,15 @@ void mutualSensing(AgentParams& a, double range) {
 }
 
 /// Mixed crowds of single integrators, unicycles and double integrators, driven for many steps by random desired
-/// velocities (held for a random while, some of them many ring widths a step): no two bodies ever overlap, no
-/// body enters an obstacle, and every command keeps its model's limits.
-void sweepRobotCrowds(unsigned seed) {
+/// velocities (held for a random while, some of them many ring widths a step), every command checked against its
+/// model's limits. Returns the number of steps at which two bodies overlapped or a body entered an obstacle, with
+/// the first in `first`. `blind`: each agent is told that its neighbours stop at once (a stopping distance of 0), as
+/// if the braking rule did not look at them.
+int overlappingSteps(unsigned seed, bool blind, std::string& first) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int overlapping = 0;
   for (int trial = 0; trial < 120; ++trial) {
-    SCOPED_TRACE("trial " + std::to_string(trial));
     const int dimension = trial % 3 == 2 ? 3 : 2;
     const double dt = std::pow(10.0, -2.0 + 1.7 * unit(rng));
     Scenario s = crowd(rng, dimension, 2 + trial % 30, dt);
@@ -140,13 +143,15 @@ void sweepRobotCrowds(unsigned seed) {
       mutualSensing(a, s.agents.front().sensing_range);
     }
     WorldModel world(s);
-    for (const AgentParams& a : s.agents) ASSERT_GE(world.addAgent(a), 0);
+    for (const AgentParams& a : s.agents) EXPECT_GE(world.addAgent(a), 0);
     const auto& agents = world.agents();
     std::vector<Vec3> desired(agents.size(), Vec3::Zero()), command(agents.size()), last(agents.size());
     std::vector<Sensing> sensing;
     for (int step = 0; step < 80; ++step) {
       world.senseAll(sensing);
       for (std::size_t k = 0; k < agents.size(); ++k) {
+        if (blind)
+          for (NeighbourObservation& n : sensing[k].neighbours) n.stopping_distance = 0.0;
         if (unit(rng) < 0.2) desired[k] = 10.0 * unit(rng) * randomDirection(rng, dimension);
         const AgentParams& p = agents[k].params;
         last[k] = Vec3(agents[k].motion.speed, agents[k].motion.turn_rate, 0.0);
@@ -162,28 +167,56 @@ void sweepRobotCrowds(unsigned seed) {
           EXPECT_LE(std::abs(command[k].y() - last[k].y()), d.max_angular_acceleration * dt * (1 + 1e-9));
         }
       }
+      // On the way, too: every body where its held command has it at a quarter, half and three quarters of the step.
+      bool overlap = false;
+      for (double part : {0.25, 0.5, 0.75}) {
+        std::vector<Vec3> at(agents.size());
+        for (std::size_t k = 0; k < agents.size(); ++k) {
+          at[k] = agents[k].position;
+          MotionState state = agents[k].motion;
+          if (agents[k].moving()) advance(agents[k].params, command[k], part * dt, at[k], state);
+        }
+        for (std::size_t i = 0; i < agents.size(); ++i)
+          for (std::size_t j = i + 1; j < agents.size(); ++j)
+            overlap = overlap ||
+                      (at[i] - at[j]).norm() - agents[i].params.radius - agents[j].params.radius < -1e-12;
+      }
+      if (overlap && first.empty()) first = "trial " + std::to_string(trial) + ", step " + std::to_string(step) + ", on the way";
       world.step(command, dt);
       for (std::size_t i = 0; i < agents.size(); ++i) {
         for (std::size_t j = i + 1; j < agents.size(); ++j) {
           const double gap = (agents[i].position - agents[j].position).norm() - agents[i].params.radius -
                              agents[j].params.radius;
-          ASSERT_GE(gap, -1e-12) << "step " << step << ", agents " << i << " and " << j;
+          if (gap < -1e-12 && !overlap && first.empty())
+            first = "trial " + std::to_string(trial) + ", step " + std::to_string(step) + ": agents " +
+                    std::to_string(i) + " and " + std::to_string(j) + " overlap by " + std::to_string(-gap);
+          overlap = overlap || gap < -1e-12;
         }
-        for (std::size_t o = 0; o < s.obstacles.size(); ++o)
-          ASSERT_GE(nearestBoundary(s.obstacles[o], agents[i].position).signed_distance - agents[i].params.radius,
-                    -1e-12)
-              << "step " << step << ", agent " << i << " and obstacle " << o;
+        for (const Obstacle& o : s.obstacles)
+          overlap = overlap || nearestBoundary(o, agents[i].position).signed_distance - agents[i].params.radius < -1e-12;
       }
+      overlapping += overlap;
     }
+  }
+  return overlapping;
+}
+
+TEST(Dynamics, NoStepOfAMixedCrowdMakesAnOverlap) {
+  for (unsigned seed : {21u, 22u}) {
+    std::string first;
+    EXPECT_EQ(overlappingSteps(seed, false, first), 0) << "seed " << seed << ": " << first;
   }
 }
 
-TEST(Dynamics, NoStepOfAMixedCrowdMakesAnOverlap) { sweepRobotCrowds(21); }
-
-TEST(Dynamics, NoStepOfAnotherMixedCrowdMakesAnOverlap) { sweepRobotCrowds(22); }
+TEST(Dynamics, BlindToTheNeighboursStoppingPathsACrowdOverlaps) {
+  // The check above can fail: told that its neighbours stop at once, a robot takes half of a gap that their
+  // stopping paths already take, and bodies collide.
+  std::string first;
+  EXPECT_GT(overlappingSteps(21, true, first), 0);
+}
 
 TEST(Dynamics, WithoutTheFilterACrowdCanOverlap) {
-  // The check above can fail: the same crowds with safety off collide.
+  // The same crowds with safety off collide.
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   bool overlapped = false;

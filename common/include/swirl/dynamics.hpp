@@ -6,13 +6,21 @@
 
 #include "swirl/controller.hpp"
 
+#include <string>
+
 namespace swirl {
+
+/// The scenario's name of a model: single_integrator, unicycle or double_integrator.
+const char* modelName(DynamicsKind kind);
+
+/// The model of that name, if it is one: true, and `kind` set.
+bool modelNamed(const std::string& name, DynamicsKind& kind);
 
 /// The state a motion model carries beyond the position.
 struct MotionState {
   Vec3 velocity = Vec3::Zero();  ///< world frame [m/s]: the double integrator's state; v along theta for a unicycle
   double speed = 0.0;            ///< unicycle: v, signed (< 0 in reverse) [m/s]
-  double heading = 0.0;          ///< unicycle: theta [rad], in (-pi, pi]
+  double heading = 0.0;          ///< unicycle: theta [rad], in [-pi, pi]
   double turn_rate = 0.0;        ///< unicycle: omega [rad/s]
 };
 

@@ -75,7 +75,7 @@ class Simulator {
   mutable std::vector<Sensing> stage_sensing_;  ///< the same for RK4's stages
   std::vector<ScheduledFault> pending_;  ///< by time
   std::vector<double> held_until_;       ///< by slot: a frozen agent holds still until then [s]
-  std::vector<Vec3> next_velocity_;      ///< the step's, kept for its storage
+  std::vector<Vec3> next_actuation_;     ///< the step's commands (Command::actuation), kept for their storage
   std::vector<Command> own_first_stage_;  ///< step()'s commands when it is given none, kept for their storage
   double next_check_ = 0.0;              ///< when confirmStalls() looks again [s]
   ParallelFor parallel_ = serialFor;
