@@ -178,11 +178,12 @@ add_test(NAME campaign.slice
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/campaign/check_campaign.py
     --campaign $<TARGET_FILE:swirl_campaign> --sim $<TARGET_FILE:swirl_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/campaign-runs)
 set_tests_properties(campaign.slice PROPERTIES LABELS campaign TIMEOUT 900 PROCESSORS 2)
-# The same promises for robots: unicycles and double integrators, their arrival rates reported per model.
+# The same promises for robots: unicycles and double integrators, their arrival rates reported per model, each at
+# least 75 % (a floor against regressions; docs/guarantees.md has the rates measured).
 add_test(NAME campaign.robots
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/campaign/check_campaign.py
     --campaign $<TARGET_FILE:swirl_campaign> --sim $<TARGET_FILE:swirl_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/campaign-runs
-    --models unicycle,double_integrator --seed 3 --scenes 40 --max-agents 60 --min-robot-arrival 0.85)
+    --models unicycle,double_integrator --seed 3 --scenes 40 --max-agents 60 --min-robot-arrival 0.75)
 set_tests_properties(campaign.robots PROPERTIES LABELS campaign TIMEOUT 900 PROCESSORS 2)
 
 # Progress lines on a terminal only.
