@@ -158,9 +158,13 @@ int overlappingSteps(unsigned seed, bool blind, std::string& first) {
         command[k] = hasInertia(p) ? actuate(p, agents[k].motion, desired[k], sensing[k], dt)
                                    : safeVelocity(p, desired[k], sensing[k], dt);
         const DynamicsParams& d = p.dynamics;
-        if (d.kind == DynamicsKind::DoubleIntegrator) EXPECT_LE(command[k].norm(), d.max_acceleration);
+        if (d.kind == DynamicsKind::DoubleIntegrator) {
+          EXPECT_LE(command[k].norm(), d.max_acceleration);
+        }
         if (d.kind == DynamicsKind::Unicycle) {
-          if (!d.reverse) EXPECT_GE(command[k].x(), 0.0);
+          if (!d.reverse) {
+            EXPECT_GE(command[k].x(), 0.0);
+          }
           EXPECT_LE(std::abs(command[k].x()), p.max_speed);
           EXPECT_LE(std::abs(command[k].y()), d.max_turn_rate);
           EXPECT_LE(std::abs(command[k].x() - last[k].x()), d.max_acceleration * dt * (1 + 1e-9));
