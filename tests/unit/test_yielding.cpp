@@ -59,7 +59,9 @@ TEST(Yielding, HeldAgainstAStillBodyItGivesWayAfterTheWaitForItsDrawnTimesThenSt
   EXPECT_NEAR(at[0], 4.0, 0.011);
   for (int k = 0; k < Yielding::kAttempts; ++k) {
     EXPECT_NEAR(at[2 * k + 1] - at[2 * k], Yielding::duration(6, k), 0.011) << k;
-    if (k > 0) EXPECT_NEAR(at[2 * k] - at[2 * k - 1], 4.0, 0.011) << k;  // a fresh wait after each
+    if (k > 0) {
+      EXPECT_NEAR(at[2 * k] - at[2 * k - 1], 4.0, 0.011) << k;  // a fresh wait after each
+    }
   }
   EXPECT_EQ(y.times(), Yielding::kAttempts);
   EXPECT_FALSE(y.mayGiveWay());
