@@ -142,42 +142,34 @@ std::vector<swirl::SceneOutcome> runScenes(const CampaignFlags& f) {
   return outcomes;
 }
 
-nlohmann::json byModelOf(const std::map<std::string, Totals>& by_model) {
-  nlohmann::json out = nlohmann::json::object();
-  for (const auto& [model, t] : by_model)
-    out[model] = {{"scenes", t.scenes},
-                  {"agent_overlap_pair_steps", t.agent_overlaps},
-                  {"obstacle_overlap_agent_steps", t.obstacle_overlaps},
-                  {"survivors", t.survivors},
-                  {"survivors_arrived", t.arrived},
-                  {"survivors_blocked", t.blocked},
-                  {"survivor_arrival_rate_where_a_way_exists", t.arrivalRate()},
-                  {"deadlock_verdicts", t.verdicts},
-                  {"false_deadlock_verdicts", t.false_verdicts}};
-  return out;
+/// The totals as campaign.json names them, for the whole campaign and for each model.
+nlohmann::json totalsOf(const Totals& t) {
+  return {{"scenes", t.scenes},
+          {"scene_errors", t.errors},
+          {"agent_overlap_pair_steps", t.agent_overlaps},
+          {"obstacle_overlap_agent_steps", t.obstacle_overlaps},
+          {"survivors", t.survivors},
+          {"survivors_arrived", t.arrived},
+          {"survivors_blocked", t.blocked},
+          {"survivors_unfinished", t.unfinished},
+          {"survivor_arrival_rate_where_a_way_exists", t.arrivalRate()},
+          {"deadlock_verdicts", t.verdicts},
+          {"false_deadlock_verdicts", t.false_verdicts},
+          {"longest_stall_s", t.longest_stall},
+          {"scene_seconds", t.seconds}};
 }
 
 nlohmann::json summaryOf(const CampaignFlags& f, const Totals& totals, const std::map<std::string, Totals>& by_model,
                          nlohmann::json rows) {
-  return {{"seed", f.seed},
-          {"models", f.models},
-          {"by_model", byModelOf(by_model)},
-          {"first", f.first},
-          {"max_agents", f.max_agents},
-          {"scenes", totals.scenes},
-          {"scene_errors", totals.errors},
-          {"agent_overlap_pair_steps", totals.agent_overlaps},
-          {"obstacle_overlap_agent_steps", totals.obstacle_overlaps},
-          {"survivors", totals.survivors},
-          {"survivors_arrived", totals.arrived},
-          {"survivors_blocked", totals.blocked},
-          {"survivors_unfinished", totals.unfinished},
-          {"survivor_arrival_rate_where_a_way_exists", totals.arrivalRate()},
-          {"deadlock_verdicts", totals.verdicts},
-          {"false_deadlock_verdicts", totals.false_verdicts},
-          {"longest_stall_s", totals.longest_stall},
-          {"scene_seconds", totals.seconds},
-          {"rows", std::move(rows)}};
+  nlohmann::json summary = totalsOf(totals);
+  summary["seed"] = f.seed;
+  summary["first"] = f.first;
+  summary["max_agents"] = f.max_agents;
+  summary["models"] = f.models;
+  summary["by_model"] = nlohmann::json::object();
+  for (const auto& [model, t] : by_model) summary["by_model"][model] = totalsOf(t);
+  summary["rows"] = std::move(rows);
+  return summary;
 }
 
 void printTotals(const CampaignFlags& f, const Totals& totals, const std::map<std::string, Totals>& by_model) {

@@ -25,13 +25,9 @@ double pathWhileSlowing(double speed, double decrement, double dt) {
 /// The stopping distance from `speed` (stoppingDistance()): a unicycle's speed falls by max_acceleration dt a step;
 /// a double integrator braking straight covers in each step the mean of its two end speeds times dt.
 double stopFrom(const AgentParams& p, double speed, double dt) {
+  if (!hasInertia(p)) return 0.0;
   const double slowing = pathWhileSlowing(speed, p.dynamics.max_acceleration * dt, dt);
-  switch (p.dynamics.kind) {
-    case DynamicsKind::SingleIntegrator: return 0.0;
-    case DynamicsKind::Unicycle: return slowing;
-    case DynamicsKind::DoubleIntegrator: return 0.5 * speed * dt + slowing;
-  }
-  return 0.0;
+  return p.dynamics.kind == DynamicsKind::DoubleIntegrator ? 0.5 * speed * dt + slowing : slowing;
 }
 
 /// Where a body may go in one step of dt and still stop within its share of each gap it senses (docs/design.md,
@@ -185,6 +181,7 @@ MotionState initialMotion(const AgentParams& params) {
 }
 
 double stoppingDistance(const AgentParams& params, const MotionState& state, double dt) {
+  if (!hasInertia(params)) return 0.0;  // every body of every step asks: no norm for a single integrator
   return stopFrom(params,
                   params.dynamics.kind == DynamicsKind::Unicycle ? std::abs(state.speed) : state.velocity.norm(), dt);
 }
