@@ -103,6 +103,7 @@ struct HostedAgent {
   std::unique_ptr<swirl::HarmonicPlanner> planner;
   swirl::AgentMemory memory;  ///< which neighbours hold still and when it gives way, from its own samples
   bool admitted = false;
+  bool answered = false;  ///< the world replied to its announcement: admitted or rejected
   int exit_code = -1;  ///< >= 0 once done: 0 arrived or left, 3 rejected, 4 the run ended without it arriving
   bool waiting_for_world = false;
   Clock::time_point last_sensing = Clock::now();
@@ -112,9 +113,9 @@ struct HostedAgent {
 };
 
 /// Faults a test can inject (--fault): a stand-in for a one-sided match, a controller that hangs after its first 20
-/// answers, and a stand-in for a handshake that never completes (the first participant is on the next domain, where no
-/// world is).
-enum class Fault { None, UnmatchedCommandWriter, Hung, UnheardFirstParticipant };
+/// answers, a stand-in for a handshake that never completes (the first participant is on the next domain, where no
+/// world is), and a first announcement that waits for sensing on the agent's topic (the order a busy host can give).
+enum class Fault { None, UnmatchedCommandWriter, Hung, UnheardFirstParticipant, SensingFirst };
 
 /// The agents of one process (one, or many with --ids) on one DDS participant. Each reads only its own admission
 /// and sensing topics and runs its own controller; they share the participant, the announcement writer and the
@@ -220,7 +221,8 @@ class AgentHost {
     a.sensing_reader->get_subscription_matched_status(matched);
     const bool remade = a.admitted && a.sensing_writers_seen > 0 && matched.total_count > a.sensing_writers_seen;
     a.sensing_writers_seen = matched.total_count;
-    if (!a.admitted && now >= a.next_announce) {
+    const bool held = fault_ == Fault::SensingFirst && !a.admitted;
+    if (!a.answered && !held && now >= a.next_announce) {
       swirl::msg::Announcement m = swirl::wire::toMessage(a.params, a.incarnation);
       announce_->write(&m);
       a.next_announce = now + std::chrono::milliseconds(500);
@@ -283,10 +285,14 @@ class AgentHost {
       if (m.state() == swirl::msg::REJECTED) {
         std::fprintf(stderr, "swirl_agent %d: rejected by the world: %s\n", a.params.id, reason.c_str());
         a.exit_code = kRejected;
-      } else if (m.state() == swirl::msg::ADMITTED && !a.admitted) {
-        a.admitted = true;
-        a.last_sensing = Clock::now();
-        say(a, "admitted");
+        a.answered = true;
+      } else if (m.state() == swirl::msg::ADMITTED && !a.answered) {
+        a.answered = true;
+        if (!a.admitted) {
+          a.admitted = true;
+          a.last_sensing = Clock::now();
+          say(a, "admitted");
+        }
       } else if (m.state() == swirl::msg::RUN_FINISHED) {
         if (const auto status = swirl::statusNamed(reason);
             status == swirl::AgentStatus::Arrived || status == swirl::AgentStatus::Left) {
@@ -300,8 +306,10 @@ class AgentHost {
     }
   }
 
-  /// Only the world writes my sensing topic, and only after it admitted me: sensing that arrives before the
-  /// admission (lost and not yet repaired on a lossy network) is an admission too.
+  /// Only the world writes my sensing topic, and only after it admitted an agent with my id: sensing that arrives
+  /// before the admission (lost and not yet repaired on a lossy network) is taken as one. The agent still announces
+  /// until the world answers (sweep): that sensing may be for another process with my id, which the world refuses
+  /// this one against only once it hears the announcement.
   void readSensing(HostedAgent& a) {
     swirl::msg::SensingSample m;
     dds::SampleInfo info;
@@ -444,8 +452,8 @@ void addFlags(CLI::App& app, swirl::AgentFlags& f, RunFlags& run) {
   app.add_flag("--quiet,-q", run.quiet, "print nothing but errors");
   app.add_option("--fault", run.fault,
                  "inject a fault: a first command writer no world hears, a hang after 20 answers, or a first "
-                 "participant whose announcements no world hears")
-      ->check(CLI::IsMember({"unmatched-command-writer", "hung", "unheard-first-participant"}))
+                 "participant whose announcements no world hears, or a first announcement held until sensing comes")
+      ->check(CLI::IsMember({"unmatched-command-writer", "hung", "unheard-first-participant", "sensing-first"}))
       ->group("Testing");
   app.add_option("--secure", run.secure, "DDS Security with the files of scripts/make-security in this folder")
       ->check(CLI::ExistingDirectory);
@@ -471,6 +479,7 @@ Fault faultNamed(const std::string& name) {
   if (name == "hung") return Fault::Hung;
   if (name == "unmatched-command-writer") return Fault::UnmatchedCommandWriter;
   if (name == "unheard-first-participant") return Fault::UnheardFirstParticipant;
+  if (name == "sensing-first") return Fault::SensingFirst;
   return Fault::None;
 }
 

@@ -695,7 +695,10 @@ def test_agent_first(args, work):
 
 
 def test_rejections(args, work, duplicate):
-    # Case 6: D5 holds its place at (3, 0) until D8 comes by, long after the intruder has asked to join.
+    """A start that overlaps agent 5, or agent 5's id again, is refused. The second intruder with the duplicate id
+    announces only once sensing for id 5 has reached it (--fault sensing-first, the order a busy host can give): that
+    sensing is the admitted agent's, and the intruder must still be refused."""
+    # Case 6: D5 holds its place at (3, 0) until D8 comes by, long after the intruders have asked to join.
     out = os.path.join(work, "run")
     name = scenario(args, "case6-circulation")
     with Processes(args.bin, args.domain, work) as ps:
@@ -703,16 +706,19 @@ def test_rejections(args, work, duplicate):
         agents = [ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i)) for i in range(1, 9)]
         wait_for(lambda: sum(e["event"] == "admit" for e in events(out)) >= 8, 30, "all agents admitted")
         if duplicate:
-            extra = ps.agent("intruder", "--scenario", name, "--id", "5")
+            intruders = [("intruder", ["--id", "5"]), ("intruder-sensing-first", ["--id", "5", "--fault", "sensing-first"])]
             want = "duplicate id 5"
         else:
-            extra = ps.agent("intruder", "--scenario", name, "--id", "9", "--start", "3.5,0.5", "--goal", "9,-8")
+            intruders = [("intruder", ["--id", "9", "--start", "3.5,0.5", "--goal", "9,-8"])]
             want = "start overlaps agent 5"
-        check(exited(extra, 30), "the refused agent exits")
-        log = ps.log_of(extra)
-        check(extra.returncode == 3, f"with status 3 ({extra.returncode})")
-        check(want in log, f"and says why: {log.strip()}")
-        check(any(e["event"] == "reject" and want in e["detail"] for e in events(out)), "events.csv records the refusal")
+        for k, (label, flags) in enumerate(intruders):
+            extra = ps.agent(label, "--scenario", name, *flags)
+            check(exited(extra, 30), f"{label}: the refused agent exits")
+            log = ps.log_of(extra)
+            check(extra.returncode == 3, f"{label}: with status 3 ({extra.returncode})")
+            check(want in log, f"{label}: and says why: {log.strip()}")
+            refusals = sum(e["event"] == "reject" and want in e["detail"] for e in events(out))
+            check(refusals == k + 1, f"{label}: events.csv records the refusal ({refusals} of {k + 1})")
         check(exited(world, 120) and world.returncode == 0, "the run completes")
         check(all(exited(a, 10) and a.returncode == 0 for a in agents), "every admitted agent exited 0")
     s = summary(out)
