@@ -431,8 +431,8 @@ void addFlags(CLI::App& app, swirl::AgentFlags& f, RunFlags& run) {
                  "discover through the Fast DDS Discovery Server at IP:PORT[;IP:PORT...] (docs/deployment.md)")
       ->check(swirl::cli::fromCheck(swirl::wire::checkDiscoveryServer, "IP:PORT"));
   app.add_option("--liveliness", run.lease,
-                 "the lease [s] of this participant (announced every quarter lease) and of its command writer's "
-                 "liveliness; the world must use the same value")
+                 "the lease [s] of this participant (announced every quarter lease), which its command writer's "
+                 "liveliness offers too; the world must use the same value")
       ->check(CLI::Range(0.05, 60.0));
   app.add_option("--dimension", run.dimension, "2 or 3, without a scenario")->check(CLI::IsMember({2, 3}));
   app.add_option("--start", f.start, "start, x,y[,z] [m] (required unless the scenario lists the id)");

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """One lockstep step with N agent processes, against a raw Fast DDS round trip measured in the same run.
 
-Prints the median and p99 of both, and their ratio (the goal in docs/performance.md: a step within 5 round trips).
+Prints the median and p99 of both, and their ratio (the goal in docs/performance.md: a step within 4 round trips).
+Then the CPU a step costs, world and agents, read from /proc over a window of a longer run: on two cores a step
+cannot take less than half of it, which it prints in round trips too.
 Usage: bench/lockstep_step.py [--agents 10] [--bin build] [--domain 90]
 """
 import argparse
@@ -11,6 +13,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -26,6 +29,49 @@ def circle(n, path):
         lines.append(f"  - {{id: {i}, start: [{x:.6f}, {y:.6f}], goal: [{-x:.6f}, {-y:.6f}]}}")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
+
+
+def cpu_seconds(pid):
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def cpu_per_step(bin_dir, domain, n, work, window=3.0):
+    """World and agents started directly on a circle of radius 100 m (10,000 steps or more), measured over
+    `window` seconds once stepping: (steps, world CPU per step, each agent's CPU per step) [s]."""
+    scenario = os.path.join(work, "long.yaml")
+    lines = ["name: bench-cpu", "dimension: 2", "workspace: {min: [-110, -110], max: [110, 110]}",
+             "run: {dt: 0.01, duration: 600, integrator: euler}", "agents:"]
+    for i in range(n):
+        a = 2 * math.pi * i / n
+        x, y = 100 * math.cos(a), 100 * math.sin(a)
+        lines.append(f"  - {{id: {i}, start: [{x:.6f}, {y:.6f}], goal: [{-x:.6f}, {-y:.6f}]}}")
+    with open(scenario, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    times = os.path.join(work, "long-steps.csv")
+    world = subprocess.Popen([os.path.join(bin_dir, "world", "swirl_world"), scenario, "--out", os.path.join(work, "long"),
+                              "--domain", str(domain), "-q", "--step-times", times])
+    agents = [subprocess.Popen([os.path.join(bin_dir, "agent", "swirl_agent"), "--scenario", scenario, "--id", str(i),
+                                "--domain", str(domain), "-q"]) for i in range(n)]
+    procs = [world] + agents
+    try:
+        def steps():
+            with open(times) as f:  # the world's step-times file, flushed every few hundred steps
+                return sum(1 for _ in f)
+        deadline = time.time() + 60
+        while (not os.path.exists(times) or steps() < 500) and time.time() < deadline and world.poll() is None:
+            time.sleep(0.1)
+        s0, c0 = steps(), [cpu_seconds(p.pid) for p in procs]
+        time.sleep(window)
+        s1, c1 = steps(), [cpu_seconds(p.pid) for p in procs]
+    finally:
+        for p in procs:
+            p.kill()
+            p.wait()
+    done = max(1, s1 - s0)
+    per_step = [(b - a) / done for a, b in zip(c0, c1)]
+    return done, per_step[0], per_step[1:]
 
 
 def pingpong(bin_dir, domain, count):
@@ -72,7 +118,12 @@ def main():
           f"p99 {quantile(steps, 0.99) * 1e6:.0f} us over {len(steps)} steps ({1 / step_med:.0f} steps/s)")
     print(f"raw Fast DDS round trip (same node, QoS and types): median {trip_med * 1e6:.0f} us, "
           f"p99 {quantile(trips, 0.99) * 1e6:.0f} us over {len(trips)} trips")
-    print(f"ratio step / round trip (medians): {step_med / trip_med:.2f}  (goal: <= 5)")
+    print(f"ratio step / round trip (medians): {step_med / trip_med:.2f}  (goal: <= 4)")
+    done, world_cpu, agent_cpu = cpu_per_step(args.bin, args.domain, args.agents, work)
+    total = world_cpu + sum(agent_cpu)
+    print(f"CPU per step over {done} steps of a longer run: world {world_cpu * 1e6:.0f} us, each agent "
+          f"{statistics.median(agent_cpu) * 1e6:.0f} us (median), all {total * 1e6:.0f} us; on two cores a step takes at "
+          f"least {total / 2 * 1e6:.0f} us, {total / 2 / trip_med:.2f} round trips")
 
 
 if __name__ == "__main__":

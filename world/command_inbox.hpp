@@ -42,7 +42,8 @@ class CommandInbox {
 
  private:
   void drainCommands(std::uint64_t step);
-  bool everyoneAnswered() const;
+  /// The moving agents whose answer to this step has not come.
+  std::uint64_t awaitedAnswers() const;
   void refuse(int id, const std::string& why);
   void takeCommand(Link& link, const wire::CommandIn& c, std::uint64_t step);
 
@@ -52,6 +53,7 @@ class CommandInbox {
   AgentLinks& links_;
   Liveness& liveness_;
   wire::Wakeup& wakeup_;
+  wire::SignallingListener& listener_;
   wire::dds::TypeSupport command_type_;
   wire::dds::DataReader* reader_ = nullptr;
   std::set<std::pair<int, std::uint64_t>> gone_;  ///< (id, incarnation) of the agents that left

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
       ->check(swirl::cli::positive());
   app.add_option("--start-timeout", o.start_timeout, "wait this long for the scenario's agents [s]")
       ->check(swirl::cli::nonNegative());
-  app.add_option("--liveliness", o.liveliness_lease, "the lease [s] of this participant (announced every quarter lease) and of the command writers' liveliness; agents must use the same value")
+  app.add_option("--liveliness", o.liveliness_lease, "the lease [s] of this participant (announced every quarter lease): a dead agent is noticed this long after it dies; agents must use the same value")
       ->check(CLI::Range(0.05, 60.0));
   app.add_option("--rematch-after", o.rematch_after,
                  "an agent silent this long (and two leases) while its participant lives gets a new sensing writer; "

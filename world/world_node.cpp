@@ -56,7 +56,7 @@ class World {
         model_(scenario_, &proximity_),
         recorder_(o.out_dir, o.resume),
         announce_listener_(wakeup_),
-        command_listener_(wakeup_),
+        command_listener_(wakeup_, true),
         node_(nodeOptions(o)),
         links_(node_),
         admission_(o, scenario_, model_, node_, links_, announce_listener_, [this] { recordEvents(); }),

@@ -19,9 +19,17 @@ void SignallingListener::on_liveliness_changed(dds::DataReader*, const dds::Live
   // gone: a kill shows as a lapse, then as the writer dropped when its participant's lease ends.
   const bool lapsed = status.not_alive_count_change > 0;
   const bool gone = !lapsed && status.alive_count_change + status.not_alive_count_change < 0;
-  if (lapsed || gone) {
+  if (track_lost_writers_ && (lapsed || gone)) {
     std::lock_guard<std::mutex> lock(mutex_);
     lost_.push_back({status.last_publication_handle, gone, std::chrono::steady_clock::now()});
+  }
+  wakeup_.notify();
+}
+
+void SignallingListener::on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) {
+  if (track_lost_writers_ && status.current_count_change < 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    lost_.push_back({status.last_publication_handle, true, std::chrono::steady_clock::now()});
   }
   wakeup_.notify();
 }
@@ -298,8 +306,9 @@ dds::DataReaderQos Node::commandReaderQos() const {
   // Several samples per agent id: a burst from another writer of the same key must not overwrite the agent's own.
   dds::DataReaderQos q = stateReaderQos(Durability::Volatile, 16);
   q.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
-  q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
-  q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(options_.liveliness_lease);
+  // No liveliness lease asked of the writers: a dead process is noticed when its participant's lease ends, which
+  // unmatches its writers (on_subscription_matched). A lease here restarts a timer on every sample received, which
+  // took 30 % of the world's CPU in a lockstep step with 10 agent processes (docs/performance.md).
   return q;
 }
 
