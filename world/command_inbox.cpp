@@ -17,7 +17,6 @@ CommandInbox::CommandInbox(const WorldOptions& options, const std::atomic<bool>&
       links_(links),
       liveness_(liveness),
       wakeup_(wakeup),
-      listener_(listener),
       command_type_(new wire::Guarded<msg::CommandSamplePubSubType>()) {
   reader_ = node.reader(node.topic(wire::kCommandTopic, command_type_), node.commandReaderQos(), &listener);
 }
@@ -80,6 +79,12 @@ void CommandInbox::takeCommand(Link& link, const wire::CommandIn& c, std::uint64
   }
 }
 
+bool CommandInbox::everyoneAnswered() const {
+  for (const auto& [id, link] : links_.all())
+    if (model_.agents()[link.slot].moving() && !link.step_command) return false;
+  return true;
+}
+
 void CommandInbox::collectUntil(Clock::time_point deadline, Collect collect) {
   constexpr double kResend = 0.02;  // [s]
   const bool until_all = collect == Collect::UntilAllAnswered;
@@ -90,26 +95,16 @@ void CommandInbox::collectUntil(Clock::time_point deadline, Collect collect) {
     drainCommands(step);
     liveness_.handleLostWriters();
     liveness_.reviveSilentLinks();
-    const std::uint64_t awaited = until_all ? awaitedAnswers() : 1;
-    if (awaited == 0) break;
+    if (until_all && everyoneAnswered()) return;
     const Clock::time_point now = Clock::now();
-    if (now >= deadline) break;
+    if (now >= deadline) return;
     if (until_all && now >= resend) {
       for (auto& [id, link] : links_.all())
         if (model_.agents()[link.slot].moving() && !link.step_command) links_.resendSensing(id);
       resend = std::min(deadline, after(kResend));
     }
-    listener_.wakeAtUnread(awaited);
     wakeup_.waitFor(seen, resend);
   }
-  listener_.wakeAtUnread(1);
-}
-
-std::uint64_t CommandInbox::awaitedAnswers() const {
-  std::uint64_t awaited = 0;
-  for (const auto& [id, link] : links_.all())
-    if (model_.agents()[link.slot].moving() && !link.step_command) ++awaited;
-  return awaited;
 }
 
 void CommandInbox::chooseCommands(std::vector<Command>& out) {

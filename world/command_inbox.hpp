@@ -42,8 +42,7 @@ class CommandInbox {
 
  private:
   void drainCommands(std::uint64_t step);
-  /// The moving agents whose answer to this step has not come.
-  std::uint64_t awaitedAnswers() const;
+  bool everyoneAnswered() const;
   void refuse(int id, const std::string& why);
   void takeCommand(Link& link, const wire::CommandIn& c, std::uint64_t step);
 
@@ -53,7 +52,6 @@ class CommandInbox {
   AgentLinks& links_;
   Liveness& liveness_;
   wire::Wakeup& wakeup_;
-  wire::SignallingListener& listener_;
   wire::dds::TypeSupport command_type_;
   wire::dds::DataReader* reader_ = nullptr;
   std::set<std::pair<int, std::uint64_t>> gone_;  ///< (id, incarnation) of the agents that left

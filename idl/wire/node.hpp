@@ -13,7 +13,6 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <map>
@@ -89,13 +88,7 @@ class SignallingListener : public dds::DataReaderListener {
   /// `track_lost_writers`: keep the writers lost (takeLostWriters), for a reader whose writers' loss means a death.
   explicit SignallingListener(Wakeup& wakeup, bool track_lost_writers = false)
       : wakeup_(wakeup), track_lost_writers_(track_lost_writers) {}
-  /// Data wakes the waiting thread only once the reader holds at least `count` unread samples (1: every sample).
-  /// A lockstep world sets it to the answers it still awaits, so that one wake-up serves a whole step.
-  void wakeAtUnread(std::uint64_t count) { wake_at_unread_.store(count, std::memory_order_relaxed); }
-  void on_data_available(dds::DataReader* reader) override {
-    const std::uint64_t at = wake_at_unread_.load(std::memory_order_relaxed);
-    if (at <= 1 || reader->get_unread_count() >= at) wakeup_.notify();
-  }
+  void on_data_available(dds::DataReader*) override { wakeup_.notify(); }
   void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& status) override;
   /// A writer unmatched (deleted, or its participant's lease ran out) is a lost writer, gone.
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) override;
@@ -115,7 +108,6 @@ class SignallingListener : public dds::DataReaderListener {
  private:
   Wakeup& wakeup_;
   const bool track_lost_writers_;
-  std::atomic<std::uint64_t> wake_at_unread_{1};
   std::mutex mutex_;
   std::vector<LostWriter> lost_;
   int incompatible_ = 0;
