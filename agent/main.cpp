@@ -149,8 +149,8 @@ class AgentHost {
     while (!g_stop && open > 0) {
       const unsigned long seen = queue_.wakeup.count();
       for (std::size_t k : queue_.take()) service(*agents_[k], open);
-      // Every 100 ms: announce the agents not yet admitted and notice a silent world. Admitted agents are served
-      // only through the ready queue: every sample signals its agent's index.
+      // Every 100 ms: announce the agents the world has not answered yet and notice a silent world. Admitted agents
+      // are served only through the ready queue: every sample signals its agent's index.
       if (Clock::now() >= next_sweep) {
         bool world_remade = false;
         for (auto& a : agents_) {

@@ -2,7 +2,7 @@
 """One lockstep step with N agent processes, against a raw Fast DDS round trip measured in the same run.
 
 Prints the median and p99 of both, and their ratio (the goal in docs/performance.md: a step within 4 round trips).
-Then the CPU a step costs, world and agents, read from /proc over a window of a longer run: on two cores a step
+Then the CPU a step costs, world and agents, read from /proc over 6 s of a longer run: on two cores a step
 cannot take less than half of it, which it prints in round trips too.
 Usage: bench/lockstep_step.py [--agents 10] [--bin build] [--domain 90]
 """
@@ -18,11 +18,11 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def circle(n, path):
-    r = max(8.0, 5.0 * n / (2 * math.pi) * 1.1)
+def circle(n, path, least_radius=8.0, duration=60):
+    r = max(least_radius, 5.0 * n / (2 * math.pi) * 1.1)
     lines = [f"name: bench-circle-{n}", "dimension: 2",
              f"workspace: {{min: [{-r - 3}, {-r - 3}], max: [{r + 3}, {r + 3}]}}",
-             "run: {dt: 0.01, duration: 60, integrator: euler}", "agents:"]
+             f"run: {{dt: 0.01, duration: {duration}, integrator: euler}}", "agents:"]
     for i in range(n):
         a = 2 * math.pi * i / n
         x, y = r * math.cos(a), r * math.sin(a)
@@ -37,41 +37,41 @@ def cpu_seconds(pid):
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
-def cpu_per_step(bin_dir, domain, n, work, window=3.0):
-    """World and agents started directly on a circle of radius 100 m (10,000 steps or more), measured over
-    `window` seconds once stepping: (steps, world CPU per step, each agent's CPU per step) [s]."""
+def cpu_per_step(bin_dir, domain, n, work, window=6.0):
+    """World and agents started directly on a circle of at least 100 m radius (10,000 steps or more), measured
+    over `window` seconds of stepping: (steps, world CPU per step, each agent's CPU per step) [s]. The world's
+    step-times file is written in blocks of about 200 lines, so the step count is good to about 200."""
     scenario = os.path.join(work, "long.yaml")
-    lines = ["name: bench-cpu", "dimension: 2", "workspace: {min: [-110, -110], max: [110, 110]}",
-             "run: {dt: 0.01, duration: 600, integrator: euler}", "agents:"]
-    for i in range(n):
-        a = 2 * math.pi * i / n
-        x, y = 100 * math.cos(a), 100 * math.sin(a)
-        lines.append(f"  - {{id: {i}, start: [{x:.6f}, {y:.6f}], goal: [{-x:.6f}, {-y:.6f}]}}")
-    with open(scenario, "w") as f:
-        f.write("\n".join(lines) + "\n")
+    circle(n, scenario, least_radius=100.0, duration=600)
     times = os.path.join(work, "long-steps.csv")
-    world = subprocess.Popen([os.path.join(bin_dir, "world", "swirl_world"), scenario, "--out", os.path.join(work, "long"),
-                              "--domain", str(domain), "-q", "--step-times", times])
-    agents = [subprocess.Popen([os.path.join(bin_dir, "agent", "swirl_agent"), "--scenario", scenario, "--id", str(i),
-                                "--domain", str(domain), "-q"]) for i in range(n)]
-    procs = [world] + agents
+
+    def steps():
+        if not os.path.exists(times):
+            return 0
+        with open(times) as f:
+            return sum(1 for _ in f)
+
+    procs = []
     try:
-        def steps():
-            with open(times) as f:  # the world's step-times file, flushed every few hundred steps
-                return sum(1 for _ in f)
+        procs.append(subprocess.Popen([os.path.join(bin_dir, "world", "swirl_world"), scenario, "--out",
+                                       os.path.join(work, "long"), "--domain", str(domain), "-q", "--step-times", times]))
+        for i in range(n):
+            procs.append(subprocess.Popen([os.path.join(bin_dir, "agent", "swirl_agent"), "--scenario", scenario,
+                                           "--id", str(i), "--domain", str(domain), "-q"]))
         deadline = time.time() + 60
-        while (not os.path.exists(times) or steps() < 500) and time.time() < deadline and world.poll() is None:
+        while steps() < 500 and time.time() < deadline and procs[0].poll() is None:
             time.sleep(0.1)
         s0, c0 = steps(), [cpu_seconds(p.pid) for p in procs]
         time.sleep(window)
         s1, c1 = steps(), [cpu_seconds(p.pid) for p in procs]
+        if procs[0].poll() is not None or s0 < 500 or s1 - s0 < 1000:
+            sys.exit(f"the long run did not step steadily: {s0} steps before the window, {s1 - s0} in it")
     finally:
         for p in procs:
             p.kill()
             p.wait()
-    done = max(1, s1 - s0)
-    per_step = [(b - a) / done for a, b in zip(c0, c1)]
-    return done, per_step[0], per_step[1:]
+    per_step = [(b - a) / (s1 - s0) for a, b in zip(c0, c1)]
+    return s1 - s0, per_step[0], per_step[1:]
 
 
 def pingpong(bin_dir, domain, count):

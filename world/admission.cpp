@@ -125,7 +125,7 @@ int Admission::admitOne(const AgentParams& params, std::string& reason) {
 }
 
 /// Why a participant's lease is too long to be admitted, or empty: the world notices a dead agent when its
-/// participant's lease or its command writer's liveliness runs out, so an agent's lease must not exceed the world's
+/// participant's lease runs out, so an agent's lease must not exceed the world's
 /// --liveliness (a lease discovery has not reported is taken).
 std::string Admission::leaseTooLong(const std::string& participant) const {
   const auto it = leases_.find(participant);

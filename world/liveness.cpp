@@ -20,8 +20,7 @@ Liveness::Liveness(const WorldOptions& options, WorldModel& model, AgentLinks& l
 
 /// A lost writer fails every agent of its process (one, or all those of an agent host, swirl_agent --ids), but a
 /// loss before an agent's first answer only starts a grace: a process starved past its lease in a start-up storm
-/// runs on and is discovered again, and Fast DDS never reports a writer that has written nothing alive again. Until
-/// its first answer the world cannot tell such an agent from a dead one.
+/// runs on and is discovered again. Until its first answer the world cannot tell such an agent from a dead one.
 void Liveness::handleLostWriters() {
   for (const auto& lost : command_listener_.takeLostWriters()) {
     const std::string participant = wire::participantOf(lost.handle);
@@ -32,13 +31,13 @@ void Liveness::handleLostWriters() {
       } else if (!model_.agents()[link.slot].moving()) {
         it = links_.drop(it);  // arrived or failed already: only its writers go
       } else if (link.heard) {
-        it = failLost(it, "liveliness lost (no sign of life for " + secondsText(options_.liveliness_lease) + ")");
+        it = failLost(it, "its process is gone (its participant's " + secondsText(options_.liveliness_lease) +
+                              " lease ran out, or its command writer was deleted)");
       } else {
         if (!link.lapsed_at) {
           link.lapsed_at = lost.at;
           model_.note(it->first, EventKind::Lapse,
-                      std::string(lost.gone ? "its participant's lease ran out" : "liveliness lost") +
-                          " before its first answer: it has " + secondsText(lapseGrace()) +
+                      "its participant's lease ran out before its first answer: it has " + secondsText(lapseGrace()) +
                           " to answer before it is taken for failed");
         }
         ++it;
@@ -80,7 +79,8 @@ void Liveness::reviveSilentLinks() {
     const int id = it->first;
     const bool moving = model_.agents()[link.slot].moving();
     if (link.lapsed_at && moving && now - *link.lapsed_at > std::chrono::duration<double>(lapseGrace())) {
-      it = failLost(it, "liveliness lost before its first answer, and no answer within " + secondsText(lapseGrace()));
+      it = failLost(it, "its participant's lease ran out before its first answer, and no answer within " +
+                            secondsText(lapseGrace()));
       continue;
     }
     const double waited = link.awaited_since ? std::chrono::duration<double>(now - *link.awaited_since).count() : 0;
@@ -106,17 +106,13 @@ void Liveness::reviveSilentLinks() {
   }
 }
 
-/// A command or announcement writer that cannot match (a liveliness lease longer than ours, a data
-/// representation other than XCDR1) would look like an agent that never answers or never comes: say why, once
-/// per writer.
+/// A command or announcement writer that cannot match (a data representation other than XCDR1) would look like an
+/// agent that never answers or never comes: say why, once per writer.
 void Liveness::warnIncompatible() {
   for (auto [listener, what] : {std::pair{&command_listener_, "command"}, {&announce_listener_, "announcement"}}) {
     const auto [count, policy] = listener->takeIncompatible();
     if (count <= 0) continue;
     std::string reason = "incompatible QoS policy " + std::to_string(policy);
-    if (policy == wire::dds::LIVELINESS_QOS_POLICY_ID)
-      reason = "their liveliness lease is longer than the world's --liveliness " +
-               std::to_string(options_.liveliness_lease) + " s; give both the same value";
     if (policy == wire::dds::DATAREPRESENTATION_QOS_POLICY_ID)
       reason = "their data representation is not XCDR1; swirl's types are read as XCDR1 (XCDR_DATA_REPRESENTATION) "
                "only";

@@ -1,6 +1,6 @@
 #pragma once
-// Liveness: which admitted agents have failed. A lost command writer (its liveliness lease ran out) fails the
-// agents of its process; a silent agent whose participant lives gets new sensing writers, then fails
+// Liveness: which admitted agents have failed. A lost command writer (unmatched when its participant's lease ran
+// out) fails the agents of its process; a silent agent whose participant lives gets new sensing writers, then fails
 // (docs/reliability.md).
 
 #include "agent_links.hpp"

@@ -14,22 +14,10 @@
 
 namespace swirl::wire {
 
-void SignallingListener::on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& status) {
-  // Alive to not alive is a lapse (+1 not alive). A writer that leaves either count without joining the other is
-  // gone: a kill shows as a lapse, then as the writer dropped when its participant's lease ends.
-  const bool lapsed = status.not_alive_count_change > 0;
-  const bool gone = !lapsed && status.alive_count_change + status.not_alive_count_change < 0;
-  if (track_lost_writers_ && (lapsed || gone)) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    lost_.push_back({status.last_publication_handle, gone, std::chrono::steady_clock::now()});
-  }
-  wakeup_.notify();
-}
-
 void SignallingListener::on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) {
   if (track_lost_writers_ && status.current_count_change < 0) {
     std::lock_guard<std::mutex> lock(mutex_);
-    lost_.push_back({status.last_publication_handle, true, std::chrono::steady_clock::now()});
+    lost_.push_back({status.last_publication_handle, std::chrono::steady_clock::now()});
   }
   wakeup_.notify();
 }

@@ -82,23 +82,21 @@ class Wakeup {
   unsigned long count_ = 0;
 };
 
-/// A reader listener that signals data and records lost writers (liveliness).
+/// A reader listener that signals data and records lost writers (unmatched).
 class SignallingListener : public dds::DataReaderListener {
  public:
   /// `track_lost_writers`: keep the writers lost (takeLostWriters), for a reader whose writers' loss means a death.
   explicit SignallingListener(Wakeup& wakeup, bool track_lost_writers = false)
       : wakeup_(wakeup), track_lost_writers_(track_lost_writers) {}
   void on_data_available(dds::DataReader*) override { wakeup_.notify(); }
-  void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& status) override;
-  /// A writer unmatched (deleted, or its participant's lease ran out) is a lost writer, gone.
+  /// A writer unmatched (deleted, or its participant's lease ran out) is a lost writer.
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) override;
   /// A writer that cannot match this reader because of its QoS.
   void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& status) override;
-  /// A writer lost since the last call: its liveliness lapsed (its process may still run: a starved process
-  /// misses its lease too), or it is gone (removed, or its participant's lease ended).
+  /// A writer lost since the last call: deleted, or its participant's lease ended (its process may still run: a
+  /// starved process misses its lease too, and is discovered again when it runs).
   struct LostWriter {
     dds::InstanceHandle_t handle;
-    bool gone = false;
     std::chrono::steady_clock::time_point at;  ///< when the reader noticed
   };
   std::vector<LostWriter> takeLostWriters();

@@ -156,11 +156,12 @@ def test_case5_kills(args, work, schedules=3, seed=5):
               f"kill {victim}@{t}: every survivor arrived: {st}")
 
 
-def circle8_until(args, ps, out, t):
-    """Starts the world and the eight agents of circle-8, and waits until the run reaches time t."""
+def circle8_until(args, ps, out, t, extra=()):
+    """Starts the world and the eight agents of circle-8 (each with the flags `extra`), and waits until the run
+    reaches time t."""
     name = scenario(args, "circle-8")
-    world = ps.world(name, out)
-    agents = {i: ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i)) for i in range(8)}
+    world = ps.world(name, out, *extra)
+    agents = {i: ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i), *extra) for i in range(8)}
     if not wait_for(lambda: sim_time(out) >= t, 60, f"the run to reach t = {t} s"):
         return None, agents
     return world, agents
@@ -186,7 +187,7 @@ def test_silent_agent(args, work):
         out = os.path.join(work, fault)
         with Processes(args.bin, args.domain, os.path.join(work, fault + "-logs")) as ps:
             # A failed body is removed: the hung agent 2 never leaves its start, which is agent 1's goal.
-            # The silence that counts is rematch-after and two leases: 1 s here (the lease QoS must match).
+            # The silence that counts is rematch-after and two leases: 1 s here (world and agents use one lease).
             world = ps.world(name, out, "--start-timeout", "3", "--rematch-after", "1", "--deadline", "0.2",
                              "--failed", "remove", "--liveliness", "0.5")
             a1 = ps.agent("agent-1", "--scenario", name, "--id", "1", "--liveliness", "0.5")
@@ -230,8 +231,8 @@ def test_lapse_before_start(args, work):
             if not wait_for(lambda: any(e["event"] == "join" and e["id"] == "2" for e in events(out)), 30,
                             f"{fault}: agent 2 to join"):
                 return
-            # The world's reader tracks the liveliness of agent 2's command writer once it has heard from its
-            # participant's liveliness protocol, a few announcement periods (a quarter lease each) after the join.
+            # Only a matched writer can be lost: the world's command reader matches agent 2's command writer in the
+            # discovery that follows the join, a few announcement periods (a quarter lease each) later.
             time.sleep(1.5)
             if fault == "stopped":
                 os.killpg(a2.pid, signal.SIGSTOP)
@@ -268,27 +269,33 @@ def test_lapse_before_start(args, work):
 
 
 def test_kill(args, work):
-    out = os.path.join(work, "run")
-    with Processes(args.bin, args.domain, work) as ps:
-        world, agents = circle8_until(args, ps, out, 4.0)
-        if world is None:
-            return
-        os.killpg(agents[3].pid, signal.SIGKILL)
-        killed_at = time.monotonic()
-        noticed = wait_for(lambda: any(e["event"] == "fail" and e["id"] == "3" for e in events(out)), 10,
-                           "the world to notice the kill")
-        latency = time.monotonic() - killed_at
-        check(noticed and latency < 2.0, f"kill -9 of agent 3 noticed after {latency:.2f} s (< 2 s)")
-        the_rest_finish(world, agents, but=3)
-    s = summary(out)
-    check(statuses(s)[3] == "failed", f"agent 3 is failed ({statuses(s)[3]})")
-    everyone_arrived(s, but=(3,))
-    rows = trajectories(out)
-    fail_step = int(next(e["step"] for e in events(out) if e["event"] == "fail" and e["id"] == "3"))
-    frozen = [rows[k] for k in sorted(rows) if k[1] == 3 and k[0] >= fail_step]
-    check(len(frozen) > 10 and len({(r["x"], r["y"]) for r in frozen}) == 1,
-          f"agent 3's body stays frozen where it died for the {len(frozen)} steps after")
-    check(s["min_separation"] > 0, f"the others keep clear of it: min separation {s['min_separation']:.3f} m")
+    """kill -9 of one agent is noticed within 2 s, with simple discovery and through a Discovery Server (where the
+    world learns of the death from the server), and its body stays frozen where it died."""
+    port = 11811 + args.domain
+    for how, extra in (("simple discovery", ()), ("Discovery Server", ("--discovery-server", f"127.0.0.1:{port}"))):
+        out = os.path.join(work, "run-" + how.split()[0].lower())
+        with Processes(args.bin, args.domain, os.path.join(work, how.split()[0].lower())) as ps:
+            if extra:
+                ps.start("discovery-server", ["fast-discovery-server", "-i", "0", "-l", "127.0.0.1", "-p", str(port)])
+            world, agents = circle8_until(args, ps, out, 4.0, extra)
+            if world is None:
+                return
+            os.killpg(agents[3].pid, signal.SIGKILL)
+            killed_at = time.monotonic()
+            noticed = wait_for(lambda: any(e["event"] == "fail" and e["id"] == "3" for e in events(out)), 10,
+                               f"{how}: the world to notice the kill")
+            latency = time.monotonic() - killed_at
+            check(noticed and latency < 2.0, f"{how}: kill -9 of agent 3 noticed after {latency:.2f} s (< 2 s)")
+            the_rest_finish(world, agents, but=3)
+        s = summary(out)
+        check(statuses(s)[3] == "failed", f"{how}: agent 3 is failed ({statuses(s)[3]})")
+        everyone_arrived(s, but=(3,))
+        rows = trajectories(out)
+        fail_step = int(next(e["step"] for e in events(out) if e["event"] == "fail" and e["id"] == "3"))
+        frozen = [rows[k] for k in sorted(rows) if k[1] == 3 and k[0] >= fail_step]
+        check(len(frozen) > 10 and len({(r["x"], r["y"]) for r in frozen}) == 1,
+              f"{how}: agent 3's body stays frozen where it died for the {len(frozen)} steps after")
+        check(s["min_separation"] > 0, f"{how}: the others keep clear of it: min separation {s['min_separation']:.3f} m")
 
 
 def test_freeze(args, work):
@@ -298,7 +305,7 @@ def test_freeze(args, work):
     out = os.path.join(work, "run")
     name = scenario(args, "circle-8")
     with Processes(args.bin, args.domain, work) as ps:
-        world = ps.world(name, out, "--deadline", "0.05", "--liveliness", "5")  # the lease QoS must match
+        world = ps.world(name, out, "--deadline", "0.05", "--liveliness", "5")  # one lease on both sides
         agents = {i: ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i), "--liveliness", "5")
                   for i in range(8)}
         if not wait_for(lambda: sim_time(out) >= 2.0, 60, "the run to reach t = 2 s"):
@@ -440,8 +447,8 @@ def stalled_at_end(ev):
 def test_kills(args, work, agents=50, kills=10, seed=7):
     """kill -9 `kills` of `agents` agent processes at seeded random times: the world keeps stepping, each dead
     agent is noticed, and every survivor arrives or is reported deadlocked with the reason. Nothing hangs.
-    51 processes share two cores here, so the step is 0.05 s and the lease 3 s (on both sides: the QoS must
-    match), which keeps a starved but living agent from being taken for dead."""
+    51 processes share two cores here, so the step is 0.05 s and the lease 3 s (the same on both sides), which
+    keeps a starved but living agent from being taken for dead."""
     import random
     scene = os.path.join(work, "swaps.yaml")
     subprocess.run([os.path.join(args.bin, "world", "swirl_scenario"), "generate", "swaps", "--agents", str(agents),
@@ -711,14 +718,15 @@ def test_rejections(args, work, duplicate):
         else:
             intruders = [("intruder", ["--id", "9", "--start", "3.5,0.5", "--goal", "9,-8"])]
             want = "start overlaps agent 5"
-        for k, (label, flags) in enumerate(intruders):
-            extra = ps.agent(label, "--scenario", name, *flags)
+        # All at once, while agent 5 still moves (the world senses only agents that move).
+        started = [(label, ps.agent(label, "--scenario", name, *flags)) for label, flags in intruders]
+        for label, extra in started:
             check(exited(extra, 30), f"{label}: the refused agent exits")
             log = ps.log_of(extra)
             check(extra.returncode == 3, f"{label}: with status 3 ({extra.returncode})")
             check(want in log, f"{label}: and says why: {log.strip()}")
-            refusals = sum(e["event"] == "reject" and want in e["detail"] for e in events(out))
-            check(refusals == k + 1, f"{label}: events.csv records the refusal ({refusals} of {k + 1})")
+        refusals = sum(e["event"] == "reject" and want in e["detail"] for e in events(out))
+        check(refusals == len(intruders), f"events.csv records every refusal ({refusals} of {len(intruders)})")
         check(exited(world, 120) and world.returncode == 0, "the run completes")
         check(all(exited(a, 10) and a.returncode == 0 for a in agents), "every admitted agent exited 0")
     s = summary(out)
