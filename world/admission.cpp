@@ -125,8 +125,8 @@ int Admission::admitOne(const AgentParams& params, std::string& reason) {
 }
 
 /// Why a participant's lease is too long to be admitted, or empty: the world notices a dead agent when its
-/// participant's lease runs out, so an agent's lease must not exceed the world's
-/// --liveliness (a lease discovery has not reported is taken).
+/// participant's lease runs out, so an agent's lease must not exceed the world's --liveliness (a lease discovery
+/// has not reported is taken).
 std::string Admission::leaseTooLong(const std::string& participant) const {
   const auto it = leases_.find(participant);
   if (it == leases_.end() || it->second <= options_.liveliness_lease * (1.0 + 1e-6)) return "";
