@@ -9,6 +9,7 @@ Usage: bench/lockstep_step.py [--agents 10] [--bin build] [--domain 90]
 import argparse
 import math
 import os
+import signal
 import statistics
 import subprocess
 import sys
@@ -16,6 +17,8 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from swirl_tools import procs  # noqa: E402
 
 
 def circle(n, path, least_radius=8.0, duration=60):
@@ -31,16 +34,10 @@ def circle(n, path, least_radius=8.0, duration=60):
         f.write("\n".join(lines) + "\n")
 
 
-def cpu_seconds(pid):
-    with open(f"/proc/{pid}/stat") as f:
-        fields = f.read().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-
-
 def cpu_per_step(bin_dir, domain, n, work, window=6.0):
-    """World and agents started directly on a circle of at least 100 m radius (10,000 steps or more), measured
-    over `window` seconds of stepping: (steps, world CPU per step, each agent's CPU per step) [s]. The world's
-    step-times file is written in blocks of about 200 lines, so the step count is good to about 200."""
+    """The launcher's run of a circle of at least 100 m radius (10,000 steps or more), measured over `window`
+    seconds of stepping: (steps, world CPU per step, each agent's CPU per step) [s]. The world's step-times file is
+    written in blocks of about 200 lines, so the step count is good to about 200."""
     scenario = os.path.join(work, "long.yaml")
     circle(n, scenario, least_radius=100.0, duration=600)
     times = os.path.join(work, "long-steps.csv")
@@ -51,27 +48,34 @@ def cpu_per_step(bin_dir, domain, n, work, window=6.0):
         with open(times) as f:
             return sum(1 for _ in f)
 
-    procs = []
+    launcher = subprocess.Popen([sys.executable, os.path.join(ROOT, "scripts", "launch"), scenario, "--out",
+                                 os.path.join(work, "long"), "--domain", str(domain), "--bin", bin_dir, "--quiet",
+                                 f"--world-arg=--step-times={times}"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        procs.append(subprocess.Popen([os.path.join(bin_dir, "world", "swirl_world"), scenario, "--out",
-                                       os.path.join(work, "long"), "--domain", str(domain), "-q", "--step-times", times]))
-        for i in range(n):
-            procs.append(subprocess.Popen([os.path.join(bin_dir, "agent", "swirl_agent"), "--scenario", scenario,
-                                           "--id", str(i), "--domain", str(domain), "-q"]))
         deadline = time.time() + 60
-        while steps() < 500 and time.time() < deadline and procs[0].poll() is None:
+        while steps() < 500 and time.time() < deadline and launcher.poll() is None:
             time.sleep(0.1)
-        s0, c0 = steps(), [cpu_seconds(p.pid) for p in procs]
+        running = procs.processes(domain, names=procs.SWIRL_PROGRAMS)
+        s0, c0 = steps(), [procs.cpu_seconds(pid) for pid, _ in running]
         time.sleep(window)
-        s1, c1 = steps(), [cpu_seconds(p.pid) for p in procs]
-        if procs[0].poll() is not None or s0 < 500 or s1 - s0 < 1000:
-            sys.exit(f"the long run did not step steadily: {s0} steps before the window, {s1 - s0} in it")
+        s1, c1 = steps(), [procs.cpu_seconds(pid) for pid, _ in running]
+        names = [name for _, name in running]
+        if (launcher.poll() is not None or None in c1 or names.count("swirl_world") != 1
+                or names.count("swirl_agent") != n or s0 < 500 or s1 - s0 < 1000):
+            sys.exit(f"the long run did not step steadily: {names.count('swirl_agent')} agents, {s0} steps before "
+                     f"the window, {s1 - s0} in it")
     finally:
-        for p in procs:
-            p.kill()
-            p.wait()
-    per_step = [(b - a) / (s1 - s0) for a, b in zip(c0, c1)]
-    return s1 - s0, per_step[0], per_step[1:]
+        launcher.send_signal(signal.SIGINT)  # the launcher stops its processes and leaves nothing behind
+        try:
+            launcher.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            launcher.kill()
+            launcher.wait()
+    per_step = {name: [] for name in names}
+    for name, a, b in zip(names, c0, c1):
+        per_step[name].append((b - a) / (s1 - s0))
+    return s1 - s0, per_step["swirl_world"][0], per_step["swirl_agent"]
 
 
 def pingpong(bin_dir, domain, count):

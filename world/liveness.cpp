@@ -7,6 +7,9 @@
 #include <utility>
 
 namespace swirl {
+namespace {
+constexpr const char* kLeaseBeforeAnswer = "its participant's lease ran out before its first answer";
+}  // namespace
 
 Liveness::Liveness(const WorldOptions& options, WorldModel& model, AgentLinks& links,
                    wire::SignallingListener& command_listener, wire::SignallingListener& announce_listener,
@@ -37,7 +40,7 @@ void Liveness::handleLostWriters() {
         if (!link.lapsed_at) {
           link.lapsed_at = lost.at;
           model_.note(it->first, EventKind::Lapse,
-                      "its participant's lease ran out before its first answer: it has " + secondsText(lapseGrace()) +
+                      std::string(kLeaseBeforeAnswer) + ": it has " + secondsText(lapseGrace()) +
                           " to answer before it is taken for failed");
         }
         ++it;
@@ -79,8 +82,7 @@ void Liveness::reviveSilentLinks() {
     const int id = it->first;
     const bool moving = model_.agents()[link.slot].moving();
     if (link.lapsed_at && moving && now - *link.lapsed_at > std::chrono::duration<double>(lapseGrace())) {
-      it = failLost(it, "its participant's lease ran out before its first answer, and no answer within " +
-                            secondsText(lapseGrace()));
+      it = failLost(it, std::string(kLeaseBeforeAnswer) + ", and no answer within " + secondsText(lapseGrace()));
       continue;
     }
     const double waited = link.awaited_since ? std::chrono::duration<double>(now - *link.awaited_since).count() : 0;

@@ -273,8 +273,9 @@ def test_kill(args, work):
     world learns of the death from the server), and its body stays frozen where it died."""
     port = 11811 + args.domain
     for how, extra in (("simple discovery", ()), ("Discovery Server", ("--discovery-server", f"127.0.0.1:{port}"))):
-        out = os.path.join(work, "run-" + how.split()[0].lower())
-        with Processes(args.bin, args.domain, os.path.join(work, how.split()[0].lower())) as ps:
+        tag = how.split()[0].lower()
+        out = os.path.join(work, "run-" + tag)
+        with Processes(args.bin, args.domain, os.path.join(work, tag)) as ps:
             if extra:
                 ps.start("discovery-server", ["fast-discovery-server", "-i", "0", "-l", "127.0.0.1", "-p", str(port)])
             world, agents = circle8_until(args, ps, out, 4.0, extra)
