@@ -51,15 +51,23 @@ std::vector<NarrowPassage> narrowPassages(const Scenario& s, double needed) {
   const int n_obstacles = static_cast<int>(s.obstacles.size());
   auto label = [&](std::size_t k) { return k < s.obstacles.size() ? static_cast<int>(k) : n_obstacles - 1 - static_cast<int>(k); };
 
-  // Grid spacing: needed / 16, coarser when the workspace would need too many points.
+  // Grid spacing: needed / 16, coarser when the workspace would need too many points: at most about 4e6 boundary
+  // queries in all, so the check stays well under a second for any scenario. The volume estimate misses the one
+  // point more per axis, which counts when the workspace is thinner than h along an axis: h grows then.
   const Vec3 extent = s.workspace_max - s.workspace_min;
   double volume = 1.0;
   for (int k = 0; k < s.dimension; ++k) volume *= extent[k];
-  // At most about 2e7 boundary queries in all: the check stays well under a second for any scenario.
   const double queries_per_point = static_cast<double>(boundaries.size());
-  const double h = std::max(needed / 16.0, std::pow(volume * queries_per_point / 2e7, 1.0 / s.dimension));
+  auto pointsAlong = [&](int k, double spacing) { return std::floor(extent[k] / spacing) + 1.0; };
+  auto queries = [&](double spacing) {
+    double n = queries_per_point;
+    for (int k = 0; k < s.dimension; ++k) n *= pointsAlong(k, spacing);
+    return n;
+  };
+  double h = std::max(needed / 16.0, std::pow(volume * queries_per_point / 4e6, 1.0 / s.dimension));
+  while (queries(h) > 4e6 && queries(h) > queries_per_point) h *= 1.05;
   int count[3] = {1, 1, 1};
-  for (int k = 0; k < s.dimension; ++k) count[k] = static_cast<int>(std::floor(extent[k] / h)) + 1;
+  for (int k = 0; k < s.dimension; ++k) count[k] = static_cast<int>(pointsAlong(k, h));
 
   // For each pair of boundaries: do they touch (some point within h of both), and the narrowest medial point
   // (equidistant to within h, the two nearest boundaries of that point).

@@ -22,7 +22,7 @@ struct NarrowPassage {
 double neededPassageWidth(const Scenario& scenario);
 
 /// Passages narrower than `needed` [m] between pairs of obstacles or workspace sides that do not touch, found on a
-/// grid of spacing about `needed` / 16 (coarser when that would take more than about 2e7 boundary queries). The
+/// grid of spacing about `needed` / 16 (coarser when that would take more than about 4e6 boundary queries). The
 /// narrowest place of each such pair is reported, narrowest pair first.
 std::vector<NarrowPassage> narrowPassages(const Scenario& scenario, double needed);
 
