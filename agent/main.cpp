@@ -114,8 +114,9 @@ struct HostedAgent {
 
 /// Faults a test can inject (--fault): a stand-in for a one-sided match, a controller that hangs after its first 20
 /// answers, a stand-in for a handshake that never completes (the first participant is on the next domain, where no
-/// world is), and a first announcement that waits for sensing on the agent's topic (the order a busy host can give).
-enum class Fault { None, UnmatchedCommandWriter, Hung, UnheardFirstParticipant, SensingFirst };
+/// world is), a first announcement that waits for sensing on the agent's topic (the order a busy host can give), and
+/// commands beyond the robot's limits for five steps.
+enum class Fault { None, UnmatchedCommandWriter, Hung, UnheardFirstParticipant, SensingFirst, OverLimit };
 
 /// The agents of one process (one, or many with --ids) on one DDS participant. Each reads only its own admission
 /// and sensing topics and runs its own controller; they share the participant, the announcement writer and the
@@ -124,11 +125,12 @@ class AgentHost {
  public:
   AgentHost(const std::vector<swirl::AgentParams>& agents, const swirl::Scenario& scenario,
             const swirl::wire::NodeOptions& node_options, bool quiet, Fault fault)
-      : quiet_(quiet), fault_(fault), dt_(scenario.run.dt), queue_(agents.size()), node_options_(node_options) {
+      : quiet_(quiet), fault_(fault), robots_(swirl::onRobotWire(scenario)), dt_(scenario.run.dt), queue_(agents.size()),
+        node_options_(node_options) {
     announce_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AnnouncementPubSubType>());
     admission_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::AdmissionPubSubType>());
-    sensing_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::SensingSamplePubSubType>());
-    command_type_ = dds::TypeSupport(new swirl::wire::Guarded<swirl::msg::CommandSamplePubSubType>());
+    sensing_type_ = swirl::wire::sensingType(robots_);
+    command_type_ = swirl::wire::commandType(robots_);
     for (std::size_t k = 0; k < agents.size(); ++k) {
       auto a = std::make_unique<HostedAgent>(agents[k], scenario.run.deadlock_window, queue_, k);
       if (a->params.purpose.kind == swirl::PurposeKind::Harmonic)
@@ -183,14 +185,15 @@ class AgentHost {
     // The injected one-sided match: the first command writer is on a topic no world reads, so the world hears
     // nothing while this agent hears the world.
     command_ = node_->writer(node_->topic(fault_ == Fault::UnmatchedCommandWriter ? "swirl/fault/unmatched_commands"
-                                                                                  : swirl::wire::kCommandTopic,
+                                                                                  : swirl::wire::commandTopic(robots_),
                                           command_type_),
                              node_->commandWriterQos());
     for (auto& a : agents_) {
       a->admission_reader = node_->reader(node_->topic(swirl::wire::admissionTopic(a->params.id), admission_type_),
-                                          node_->stateReaderQos(swirl::wire::Durability::TransientLocal, 1),
+                                          node_->stateReaderQos(swirl::wire::Durability::TransientLocal,
+                                                                swirl::wire::kAdmissionDepth),
                                           &a->listener);
-      a->sensing_reader = node_->reader(node_->topic(swirl::wire::sensingTopic(a->params.id), sensing_type_),
+      a->sensing_reader = node_->reader(node_->topic(swirl::wire::sensingTopic(a->params.id, robots_), sensing_type_),
                                         node_->stepReaderQos(), &a->listener);
       a->sensing_writers_seen = 0;
       a->next_announce = Clock::now();
@@ -270,7 +273,7 @@ class AgentHost {
     if (fault_ == Fault::Hung || Clock::now() < next_remake_) return;
     next_remake_ = Clock::now() + std::chrono::seconds(1);
     retired_.push_back(command_);
-    command_ = node_->writer(node_->topic(swirl::wire::kCommandTopic, command_type_), node_->commandWriterQos());
+    command_ = node_->writer(node_->topic(swirl::wire::commandTopic(robots_), command_type_), node_->commandWriterQos());
     const std::string what = "the world does not hear us (it re-made a sensing writer): command writer re-made";
     if (agents_.size() == 1) say(*agents_[0], what);
     else sayHost(what);
@@ -287,6 +290,15 @@ class AgentHost {
         a.exit_code = kRejected;
         a.answered = true;
       } else if (m.state() == swirl::msg::ADMITTED && !a.answered) {
+        if ((reason == swirl::wire::kRobotWireAdmission) != robots_) {
+          std::fprintf(stderr,
+                       "swirl_agent %d: the world's scene %s robots or shapes and this agent's %s: start it with the "
+                       "world's scenario (--scenario)\n",
+                       a.params.id, robots_ ? "has no" : "has", robots_ ? "has" : "has none");
+          a.exit_code = kRejected;
+          a.answered = true;
+          continue;
+        }
         a.answered = true;
         if (!a.admitted) {
           a.admitted = true;
@@ -311,7 +323,13 @@ class AgentHost {
   /// until the world answers (sweep): that sensing may be for another process with my id, which the world refuses
   /// this one against only once it hears the announcement.
   void readSensing(HostedAgent& a) {
-    swirl::msg::SensingSample m;
+    if (robots_) readSensingOf<swirl::msg::RobotSensingSample>(a);
+    else readSensingOf<swirl::msg::SensingSample>(a);
+  }
+
+  template <class Sample>
+  void readSensingOf(HostedAgent& a) {
+    Sample m;
     dds::SampleInfo info;
     while (a.sensing_reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
@@ -320,16 +338,16 @@ class AgentHost {
         say(a, "admitted (its sensing came before the admission)");
       }
       a.last_sensing = Clock::now();
-      if (a.waiting_for_world) {
-        a.waiting_for_world = false;
-        say(a, "the world is back (step " + std::to_string(m.step()) + ")");
-      }
       swirl::wire::SensingIn in;
       try {
         in = swirl::wire::fromMessage(m);
       } catch (const swirl::wire::InvalidSample& e) {
         std::fprintf(stderr, "swirl_agent %d: ignored a sensing sample: %s\n", a.params.id, e.what());
         continue;
+      }
+      if (a.waiting_for_world) {
+        a.waiting_for_world = false;
+        say(a, "the world is back (step " + std::to_string(in.step) + ")");
       }
       if (in.id != a.params.id) continue;
       // The EHPC: what the ring sees joins the map first, and a discovery re-plans (Q_i = 1).
@@ -338,14 +356,26 @@ class AgentHost {
                    (a.planner->field().lastSolver() == swirl::HarmonicSolver::Multigrid ? "multigrid" : "direct") +
                    ") at step " + std::to_string(in.step));
       checkStep(in);
-      swirl::Command c =
-          swirl::commandFromSample(a.params, in.position, swirl::MotionState{}, in.time, in.sensing, a.planner.get(),
-                                  dt_, a.memory);
+      swirl::Command c = swirl::commandFromSample(a.params, in.position, in.motion, in.time, in.sensing,
+                                                  a.planner.get(), dt_, a.memory);
       if (a.planner) c.replans = a.planner->replans();
       if (fault_ == Fault::Hung && a.answers >= 20) continue;  // the injected hang: after 20 answers, no more
-      swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, in.step, c, swirl::wire::CommandKind::Move);
-      command_->write(&out);
+      // The injected broken limits: the answers to steps 20 to 24 add 10 to actuation.x (a unicycle's v [m/s], a
+      // double integrator's a_x [m/s^2]).
+      if (fault_ == Fault::OverLimit && in.step >= 20 && in.step < 25) c.actuation.x() += 10.0;
+      writeCommand(a, in.step, c, swirl::wire::CommandKind::Move);
       ++a.answers;
+    }
+  }
+
+  /// The command on the scene's wire: CommandSample, or RobotCommandSample in a scene with robots or shapes.
+  void writeCommand(const HostedAgent& a, std::uint64_t step, const swirl::Command& c, swirl::wire::CommandKind kind) {
+    if (robots_) {
+      swirl::msg::RobotCommandSample out = swirl::wire::toRobotMessage(a.params.id, a.incarnation, step, c, kind);
+      command_->write(&out);
+    } else {
+      swirl::msg::CommandSample out = swirl::wire::toMessage(a.params.id, a.incarnation, step, c, kind);
+      command_->write(&out);
     }
   }
 
@@ -368,10 +398,7 @@ class AgentHost {
     for (auto& a : agents_)
       if (a->exit_code < 0 && a->admitted) leaving.push_back(a.get());
     for (int round = 0; round < 5 && !leaving.empty(); ++round) {
-      for (HostedAgent* a : leaving) {
-        swirl::msg::CommandSample out = swirl::wire::toMessage(a->params.id, a->incarnation, 0, swirl::Command{}, swirl::wire::CommandKind::Leave);
-        command_->write(&out);
-      }
+      for (HostedAgent* a : leaving) writeCommand(*a, 0, swirl::Command{}, swirl::wire::CommandKind::Leave);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     int code = kSuccess, arrived = 0, rejected = 0, unfinished = 0;
@@ -394,6 +421,7 @@ class AgentHost {
 
   bool quiet_;
   Fault fault_;
+  bool robots_;  ///< a scene with robots or shapes: sensing and commands on the robot wire (docs/interface.md)
   double dt_;  ///< the world's step [s], for the safety filter
   Clock::time_point next_remake_ = Clock::now();
   ReadyQueue queue_;
@@ -452,8 +480,10 @@ void addFlags(CLI::App& app, swirl::AgentFlags& f, RunFlags& run) {
   app.add_flag("--quiet,-q", run.quiet, "print nothing but errors");
   app.add_option("--fault", run.fault,
                  "inject a fault: a first command writer no world hears, a hang after 20 answers, or a first "
-                 "participant whose announcements no world hears, or a first announcement held until sensing comes")
-      ->check(CLI::IsMember({"unmatched-command-writer", "hung", "unheard-first-participant", "sensing-first"}))
+                 "participant whose announcements no world hears, a first announcement held until sensing comes, or "
+                 "commands beyond a robot's limits for five steps")
+      ->check(CLI::IsMember({"unmatched-command-writer", "hung", "unheard-first-participant", "sensing-first",
+                             "over-limit"}))
       ->group("Testing");
   app.add_option("--secure", run.secure, "DDS Security with the files of scripts/make-security in this folder")
       ->check(CLI::ExistingDirectory);
@@ -480,6 +510,7 @@ Fault faultNamed(const std::string& name) {
   if (name == "unmatched-command-writer") return Fault::UnmatchedCommandWriter;
   if (name == "unheard-first-participant") return Fault::UnheardFirstParticipant;
   if (name == "sensing-first") return Fault::SensingFirst;
+  if (name == "over-limit") return Fault::OverLimit;
   return Fault::None;
 }
 
@@ -494,18 +525,17 @@ int main(int argc, char** argv) {
   swirl::Scenario scenario;  // without --scenario: the default workspace, no obstacles
   try {
     app.parse(argc, argv);
-    if (!run.scenario_path.empty()) {
-      scenario = swirl::loadScenario(run.scenario_path);
-      swirl::requireSingleIntegrators(scenario, "swirl_agent");
-    }
+    if (!run.scenario_path.empty()) scenario = swirl::loadScenario(run.scenario_path);
     else scenario.dimension = run.dimension;
     flags.has_scenario = !run.scenario_path.empty();
     for (const char* other : {"--id", "--spec", "--start", "--goal", "--secure"})
       if (app.count(other)) flags.one_agent_flags.push_back(other);
     agents = swirl::agentsFromFlags(flags, scenario);
+    if (run.fault == "over-limit" && !swirl::hasRobots(scenario))
+      throw swirl::FlagError("--fault", "over-limit needs a scene with robots (a single integrator's command is u)");
     for (const swirl::AgentParams& a : agents)
-      if (swirl::hasInertia(a)) throw swirl::FlagError("--spec", "agent " + std::to_string(a.id) +
-                                                                      ": swirl_agent runs single_integrator agents only");
+      if (const std::string why = swirl::unknownToTheWorld(scenario, a); !why.empty())
+        throw swirl::FlagError("--spec", "agent " + std::to_string(a.id) + ": " + why);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kSuccess : kBadInput;
   } catch (const swirl::FlagError& e) {

@@ -6,6 +6,7 @@ find_library(AMD_LIBRARY amd REQUIRED)
 find_path(LDL_INCLUDE_DIR suitesparse/ldl.h REQUIRED)
 add_library(swirl_core
   src/geometry.cpp
+  src/shape.cpp
   src/fields.cpp
   src/controller.cpp
   src/safety.cpp

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests of the pure core: milliseconds, no processes.
 add_executable(swirl_unit_tests
   unit/test_geometry.cpp
+  unit/test_shape.cpp
   unit/test_fields.cpp
   unit/test_controller.cpp
   unit/test_safety.cpp
@@ -23,6 +24,12 @@ target_link_libraries(swirl_unit_tests PRIVATE swirl_core GTest::gtest_main swir
 target_include_directories(swirl_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/common/src)  # internals under test
 target_compile_definitions(swirl_unit_tests PRIVATE SWIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swirl_unit_tests PROPERTIES LABELS unit)
+
+# The true shapes' gaps against FCL's narrowphase.
+find_package(fcl 0.7 REQUIRED)
+add_executable(swirl_fcl_shape_tests world/test_fcl_shapes.cpp)
+target_link_libraries(swirl_fcl_shape_tests PRIVATE swirl_core fcl GTest::gtest_main swirl_warnings)
+gtest_discover_tests(swirl_fcl_shape_tests PROPERTIES LABELS unit)
 
 # The wire adapter, tested without any transport.
 add_executable(swirl_adapter_tests unit/test_adapter.cpp)
@@ -46,7 +53,7 @@ foreach(case IN LISTS SWIRL_PAPER_CASES)
 endforeach()
 
 # Robots (scenarios/robots/): every agent arrives, nothing overlaps, every command keeps its model's limits.
-foreach(scene double-integrators-3d unicycle-room unicycle-circle-64)
+foreach(scene double-integrators-3d unicycle-room unicycle-circle-64 carts-road)
   add_test(NAME robots.${scene}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/robots/check_robot_scene.py
       ${PROJECT_SOURCE_DIR}/scenarios/robots/${scene}.yaml --sim $<TARGET_FILE:swirl_sim>
@@ -69,7 +76,8 @@ set(SWIRL_PROCESS_TESTS
   case1-three-processes lockstep-reproduces-sim case5-nine-processes kill-detected add-mid-run
   agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime launcher-interrupt agent-leaves case7-processes world-killed agent-frozen lossy-10 lossy-30 agents-killed world-resumed secure-case5
   agent-host multi-host silent-agent lapse-before-start case5-kills run-ends-first nobody-comes
-  secure-impersonation announced-differs secure-rejoin absent-noted secure-on-the-wire lease-too-long)
+  secure-impersonation announced-differs secure-rejoin absent-noted secure-on-the-wire lease-too-long
+  robots-reproduce-sim robot-over-limit refused-while-waiting)
 set(domain 100)
 foreach(t IN LISTS SWIRL_PROCESS_TESTS)
   add_test(NAME process.${t}
@@ -185,6 +193,14 @@ add_test(NAME campaign.robots
     --campaign $<TARGET_FILE:swirl_campaign> --sim $<TARGET_FILE:swirl_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/campaign-runs
     --models unicycle,double_integrator --seed 3 --scenes 40 --max-agents 60 --min-robot-arrival 0.75)
 set_tests_properties(campaign.robots PROPERTIES LABELS campaign TIMEOUT 900 PROCESSORS 2)
+# And for capsules and boxes, measured between the true shapes: each shape's arrival rate reported, at least 85 %
+# (a floor against regressions; docs/guarantees.md has the rates measured).
+add_test(NAME campaign.shapes
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/campaign/check_campaign.py
+    --campaign $<TARGET_FILE:swirl_campaign> --sim $<TARGET_FILE:swirl_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/campaign-runs
+    --models single_integrator,double_integrator --shapes capsule,box --seed 4 --scenes 40 --max-agents 60
+    --min-arrival 0.97 --min-robot-arrival 0.85 --min-shape-arrival 0.85)
+set_tests_properties(campaign.shapes PROPERTIES LABELS campaign TIMEOUT 900 PROCESSORS 2)
 
 # Progress lines on a terminal only.
 add_test(NAME cli.progress

@@ -117,11 +117,14 @@ int Admission::admitOne(const AgentParams& params, std::string& reason) {
     recorded_.erase(back);
     return slot;
   }
-  if (reason = differsFromScenario(params); !reason.empty()) {
-    model_.note(params.id, EventKind::Reject, reason);
-    return -1;
-  }
-  return model_.addAgent(params, &reason, Admissions::Batched);
+  // An announcement does not carry the motion model or the shape: the world moves the body as the scenario says.
+  AgentParams body = params;
+  const AgentParams motion = worldMotion(scenario_, params.id);
+  body.dynamics = motion.dynamics;
+  body.max_speed = motion.max_speed;
+  body.shape = motion.shape;
+  body.radius = boundingRadius(body.shape, body.radius);  // an unlisted agent is the shape agent_defaults gives
+  return model_.addAgent(body, &reason, Admissions::Batched);
 }
 
 /// Why a participant's lease is too long to be admitted, or empty: the world notices a dead agent when its
@@ -135,34 +138,65 @@ std::string Admission::leaseTooLong(const std::string& participant) const {
          "; give its participant a lease of at most " + secondsText(options_.liveliness_lease);
 }
 
+std::string Admission::refusal(const AgentParams& params, const std::string& participant) const {
+  if (std::string reason = leaseTooLong(participant); !reason.empty()) return reason;
+  if (node_.discovery().wroteOnWatchedTopic(participant)) return onTheOtherWire(onRobotWire(scenario_));
+  if (recorded_.count(params.id)) return "";  // a resumed agent goes back with its recorded entry
+  return differsFromScenario(params);
+}
+
+void Admission::send(const std::vector<Reply>& replies) {
+  if (replies.empty()) return;
+  record_events_();
+  for (const auto& [id, incarnation, state, reason] : replies) {
+    if (state == msg::REJECTED && !options_.quiet) std::printf("swirl_world: agent %d rejected: %s\n", id, reason.c_str());
+    links_.reply(id, incarnation, state, reason);
+  }
+}
+
+void Admission::refuseEarly() {
+  std::vector<Reply> replies;
+  pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
+                                [&](const auto& entry) {
+                                  const auto& [a, participant] = entry;
+                                  const std::string reason = refusal(a.params, participant);
+                                  if (reason.empty()) return false;
+                                  model_.note(a.params.id, EventKind::Reject, reason);
+                                  replies.push_back({a.params.id, a.incarnation, msg::REJECTED, reason});
+                                  return true;
+                                }),
+                 pending_.end());
+  for (const auto& [id, incarnation, state, reason] : replies)
+    if (std::none_of(pending_.begin(), pending_.end(), [&](const auto& p) { return p.first.params.id == id; }))
+      announced_.erase(id);  // until a right one comes, it is absent
+  send(replies);
+}
+
 void Admission::admitPending() {
-  std::vector<std::tuple<int, std::uint64_t, msg::AdmissionState, std::string>> replies;
+  refuseEarly();  // discovery may have told more since the announcement came (the other wire)
+  std::vector<Reply> replies;
   for (auto& [a, participant] : pending_) {
-    std::string reason = leaseTooLong(participant);
-    if (!reason.empty()) model_.note(a.params.id, EventKind::Reject, reason);
-    const int slot = reason.empty() ? admitOne(a.params, reason) : -1;
+    std::string reason;
+    const int slot = admitOne(a.params, reason);
     if (slot < 0) {
       replies.push_back({a.params.id, a.incarnation, msg::REJECTED, reason});
-      if (!options_.quiet) std::printf("swirl_world: agent %d rejected: %s\n", a.params.id, reason.c_str());
       continue;
     }
     links_.add(a.params.id, slot, a.incarnation, participant);
-    replies.push_back({a.params.id, a.incarnation, msg::ADMITTED, ""});
+    replies.push_back({a.params.id, a.incarnation, msg::ADMITTED, onRobotWire(scenario_) ? wire::kRobotWireAdmission : ""});
   }
   if (!pending_.empty()) model_.updateAdmissions();
   pending_.clear();
-  // Record first, then reply: an agent that is refused exits at once, and its refusal must be in events.csv by
-  // then.
-  if (!replies.empty()) record_events_();
-  for (const auto& [id, incarnation, state, reason] : replies) links_.reply(id, incarnation, state, reason);
+  send(replies);
 }
 
 void Admission::noteAbsent(double waited) {
   for (int id : expected_)
     if (!announced_.count(id) && !recorded_.count(id))
       model_.note(id, EventKind::Absent,
-                  "listed in the scenario, but no announcement of it came within " + secondsText(waited) +
-                      " (--start-timeout); the run goes on without it, and admits it if it comes later");
+                  "listed in the scenario, but no announcement of it that could be admitted came within " +
+                      secondsText(waited) + " (--start-timeout); the run goes on without it, and admits it if it "
+                      "comes later");
 }
 
 void Admission::failThoseNotBack() {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -34,7 +35,8 @@ class Admission {
 
   /// Takes the new announcements; returns how many were taken (each is noted as a join or a refusal).
   int drainAnnouncements();
-  /// Whether every expected agent has announced itself, and whether anyone has, since the last admission.
+  /// Whether every expected agent has announced itself, and whether anyone has, since the last admission; an
+  /// announcement refused at once (refuseEarly) does not count.
   bool allExpectedAnnounced() const;
   bool anyAnnounced() const { return !pending_.empty(); }
   bool awaitsResumedAgents() const { return !recorded_.empty(); }
@@ -43,6 +45,10 @@ class Admission {
   void admitAtStart();
   /// Admits the agents announced since (in the order they came).
   void admitPending();
+  /// Refuses the announced agents that no admission could take (their entry differs from the scenario, their
+  /// lease is too long, they are on the other wire). Called while the run waits for its start, so that they learn
+  /// why without waiting out --start-timeout, and first thing in admitPending().
+  void refuseEarly();
   /// Notes every expected agent that has not announced itself (an absent event each): the run goes on without it.
   void noteAbsent(double waited);
   /// A resumed run's agents that did not come back: failed bodies where the record left them.
@@ -54,7 +60,13 @@ class Admission {
   std::string differsFromScenario(const AgentParams& announced) const;
   std::size_t rank(int id) const;
   std::string leaseTooLong(const std::string& participant) const;
+  /// Why an agent announced from `participant` is refused whatever else comes, or empty.
+  std::string refusal(const AgentParams& params, const std::string& participant) const;
   int admitOne(const AgentParams& params, std::string& reason);
+  /// Sends the replies, after the events are recorded: a refused agent exits at once, and its refusal must be in
+  /// events.csv by then.
+  using Reply = std::tuple<int, std::uint64_t, msg::AdmissionState, std::string>;  ///< id, incarnation, state, reason
+  void send(const std::vector<Reply>& replies);
 
   const WorldOptions& options_;
   const Scenario& scenario_;
@@ -69,7 +81,7 @@ class Admission {
   std::vector<int> expected_;
   std::map<int, RecordedAgent> recorded_;  ///< --resume: agents expected back, by id
   std::set<Key> seen_;
-  std::set<int> announced_;  ///< the ids whose announcement was taken
+  std::set<int> announced_;  ///< the ids whose announcement was taken and not refused at once
   std::map<std::string, double> leases_;  ///< the lease of each announcing participant, as discovery reported it [s]
   /// Secure mode: announcements whose writer's partition is not reported yet, since when; and those warned of.
   std::map<Key, Clock::time_point> unreported_;

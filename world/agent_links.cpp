@@ -4,10 +4,16 @@
 
 namespace swirl {
 
-AgentLinks::AgentLinks(wire::Node& node)
+std::string onTheOtherWire(bool robots) {
+  return std::string("it writes ") + wire::commandTopic(!robots) + ", the other wire's command topic: this scene " +
+         (robots ? "has robots or shapes" : "has neither robots nor shapes") + " (start the agent with the world's scenario)";
+}
+
+AgentLinks::AgentLinks(wire::Node& node, bool robots)
     : node_(node),
+      robots_(robots),
       admission_type_(new wire::Guarded<msg::AdmissionPubSubType>()),
-      sensing_type_(new wire::Guarded<msg::SensingSamplePubSubType>()) {}
+      sensing_type_(wire::sensingType(robots)) {}
 
 void AgentLinks::prepareWriters(int id) {
   admissionWriter(id);
@@ -32,7 +38,7 @@ AgentLinks::Map::iterator AgentLinks::drop(Map::iterator it) {
     node_.destroy(a->second);
     admission_writers_.erase(a);
   }
-  node_.destroyTopic(wire::sensingTopic(id));
+  node_.destroyTopic(sensingTopic(id));
   node_.destroyTopic(wire::admissionTopic(id));
   return links_.erase(it);
 }
@@ -58,25 +64,24 @@ void AgentLinks::awaitReplies(double seconds) {
     writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(seconds));
 }
 
-void AgentLinks::sendSensing(int id, msg::SensingSample sample) {
-  msg::SensingSample& kept = sent_[id] = std::move(sample);
-  links_.at(id).sensing_writer->write(&kept);
+void AgentLinks::resendSensing(int id) {
+  const auto kept = sent_.find(id);
+  if (kept != sent_.end()) std::visit([&](auto& m) { links_.at(id).sensing_writer->write(&m); }, kept->second);
 }
-
-void AgentLinks::resendSensing(int id) { links_.at(id).sensing_writer->write(&sent_[id]); }
 
 wire::dds::DataWriter* AgentLinks::admissionWriter(int id) {
   auto it = admission_writers_.find(id);
   if (it != admission_writers_.end()) return it->second;
   return admission_writers_[id] = node_.writer(node_.topic(wire::admissionTopic(id), admission_type_),
-                                               node_.stateWriterQos(wire::Durability::TransientLocal, 1));
+                                               node_.stateWriterQos(wire::Durability::TransientLocal, wire::kAdmissionDepth));
 }
 
 wire::dds::DataWriter* AgentLinks::sensingWriter(int id) {
   auto it = sensing_writers_.find(id);
   if (it != sensing_writers_.end()) return it->second;
-  return sensing_writers_[id] = node_.writer(node_.topic(wire::sensingTopic(id), sensing_type_),
-                                             node_.stepWriterQos());
+  return sensing_writers_[id] = node_.writer(node_.topic(sensingTopic(id), sensing_type_), node_.stepWriterQos());
 }
+
+std::string AgentLinks::sensingTopic(int id) const { return wire::sensingTopic(id, robots_); }
 
 }  // namespace swirl

@@ -1,6 +1,7 @@
 #pragma once
 // The admitted agents and their private topics (docs/interface.md): the world writes agent k's admission on
-// swirl/admission/k and its sensing on swirl/sensing/k, and reads every agent's commands on one topic.
+// swirl/admission/k and its sensing on swirl/sensing/k (swirl/robot_sensing/k in a scene with robots or shapes), and reads
+// every agent's commands on one topic.
 
 #include "steady_clock.hpp"
 #include "wire/adapter.hpp"
@@ -12,8 +13,13 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 
 namespace swirl {
+
+/// Why an agent whose process writes the other wire's command topic (it was started with another scenario, or
+/// none) can never answer in a scene with (`robots`) or without robots (docs/interface.md, "Robots").
+std::string onTheOtherWire(bool robots);
 
 /// One admitted agent process, as the world knows it.
 struct Link {
@@ -41,7 +47,8 @@ class AgentLinks {
  public:
   using Map = std::map<int, Link>;
 
-  explicit AgentLinks(wire::Node& node);
+  /// `robots`: a scene with robots or shapes, whose sensing goes as RobotSensingSample on swirl/robot_sensing/<id>.
+  AgentLinks(wire::Node& node, bool robots);
 
   /// Makes agent `id`'s admission and sensing writers now, before it comes.
   void prepareWriters(int id);
@@ -59,7 +66,12 @@ class AgentLinks {
   void awaitReplies(double seconds);
 
   /// Sends agent `id` its sensing for this step, and keeps it for re-sends.
-  void sendSensing(int id, msg::SensingSample sample);
+  /// A SensingSample, or a RobotSensingSample on the robot wire.
+  template <class Sample>
+  void sendSensing(int id, Sample sample) {
+    Sent& kept = sent_[id] = std::move(sample);
+    std::visit([&](auto& m) { links_.at(id).sensing_writer->write(&m); }, kept);
+  }
   void resendSensing(int id);
 
   Map& all() { return links_; }
@@ -68,12 +80,15 @@ class AgentLinks {
  private:
   wire::dds::DataWriter* admissionWriter(int id);
   wire::dds::DataWriter* sensingWriter(int id);
+  std::string sensingTopic(int id) const;
 
   wire::Node& node_;
+  bool robots_;
   wire::dds::TypeSupport admission_type_, sensing_type_;
   std::map<int, wire::dds::DataWriter*> admission_writers_;
   std::map<int, wire::dds::DataWriter*> sensing_writers_;
-  std::map<int, msg::SensingSample> sent_;  ///< this step's sensing, by id, for re-sends
+  using Sent = std::variant<msg::SensingSample, msg::RobotSensingSample>;
+  std::map<int, Sent> sent_;  ///< this step's sensing, by id, for re-sends
   Map links_;
 };
 

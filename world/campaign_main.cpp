@@ -53,7 +53,7 @@ nlohmann::json rowOf(const swirl::SceneOutcome& o) {
   nlohmann::json faults = nlohmann::json::array();
   for (const auto& [kind, text] : o.scene.faults) faults.push_back(std::string(swirl::flagOf(kind)) + " " + text);
   return {{"index", o.scene.index},     {"kind", g.kind},
-          {"model", g.model},
+          {"model", g.model},           {"shape", g.shape},
           {"agents_drawn", g.agents},   {"seed", g.seed},
           {"radius", g.radius},         {"delta", g.delta},
           {"dt", g.dt},                 {"faults", faults},
@@ -72,7 +72,7 @@ nlohmann::json rowOf(const swirl::SceneOutcome& o) {
 
 void writeCsv(const std::string& path, const std::vector<swirl::SceneOutcome>& outcomes) {
   std::ofstream f(path);
-  f << "index,kind,model,agents_drawn,seed,radius,delta,dt,faults,error,agents,steps,time,agent_overlap_pair_steps,"
+  f << "index,kind,model,shape,agents_drawn,seed,radius,delta,dt,faults,error,agents,steps,time,agent_overlap_pair_steps,"
        "obstacle_overlap_agent_steps,survivors,survivors_arrived,survivors_blocked,survivors_unfinished,"
        "deadlock_verdicts,false_deadlock_verdicts,longest_stall_s,seconds\n";
   for (const swirl::SceneOutcome& o : outcomes) {
@@ -82,6 +82,7 @@ void writeCsv(const std::string& path, const std::vector<swirl::SceneOutcome>& o
     for (char& c : error)
       if (c == '"' || c == '\n') c = '\'';
     f << o.scene.index << ',' << o.scene.generator.kind << ',' << o.scene.generator.model << ','
+      << o.scene.generator.shape << ','
       << o.scene.generator.agents << ',' << o.scene.seed << ','
       << o.scene.generator.radius << ',' << o.scene.generator.delta << ',' << o.scene.generator.dt << ",\"" << faults
       << "\",\"" << error << "\"," << o.agents << ',' << o.steps << ',' << o.time << ',' << o.agent_overlap_pair_steps
@@ -99,11 +100,12 @@ struct CampaignFlags {
   bool quiet = false;
   int export_index = -1;
   std::vector<std::string> models = swirl::motionModels();
+  std::vector<std::string> shapes = swirl::bodyShapes();
 };
 
 /// Writes scene `index` as DIR/scene-INDEX.yaml and prints the swirl_sim command that runs it with its faults.
 void exportScene(const CampaignFlags& f) {
-  const swirl::CampaignScene scene = swirl::drawScene(f.seed, f.export_index, f.max_agents, f.models);
+  const swirl::CampaignScene scene = swirl::drawScene(f.seed, f.export_index, f.max_agents, f.models, f.shapes);
   const std::string path = f.out_dir + "/scene-" + std::to_string(f.export_index) + ".yaml";
   std::ofstream file(path);
   file << swirl::generateScenario(scene.generator);
@@ -123,7 +125,7 @@ std::vector<swirl::SceneOutcome> runScenes(const CampaignFlags& f) {
   const auto worker = [&] {
     for (int k; (k = next++) < f.scenes;) {
       const auto began = std::chrono::steady_clock::now();
-      swirl::SceneOutcome o = swirl::runScene(swirl::drawScene(f.seed, f.first + k, f.max_agents, f.models));
+      swirl::SceneOutcome o = swirl::runScene(swirl::drawScene(f.seed, f.first + k, f.max_agents, f.models, f.shapes));
       o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
       outcomes[static_cast<std::size_t>(k)] = std::move(o);
       const int finished = ++done;
@@ -142,7 +144,12 @@ std::vector<swirl::SceneOutcome> runScenes(const CampaignFlags& f) {
   return outcomes;
 }
 
-/// The totals as campaign.json names them, for the whole campaign and for each model.
+/// Totals by a scene's motion model and by its body shape.
+struct Breakdown {
+  std::map<std::string, Totals> by_model, by_shape;
+};
+
+/// The totals as campaign.json names them, for the whole campaign, for each model and for each shape.
 nlohmann::json totalsOf(const Totals& t) {
   return {{"scenes", t.scenes},
           {"scene_errors", t.errors},
@@ -159,20 +166,22 @@ nlohmann::json totalsOf(const Totals& t) {
           {"scene_seconds", t.seconds}};
 }
 
-nlohmann::json summaryOf(const CampaignFlags& f, const Totals& totals, const std::map<std::string, Totals>& by_model,
-                         nlohmann::json rows) {
+nlohmann::json summaryOf(const CampaignFlags& f, const Totals& totals, const Breakdown& parts, nlohmann::json rows) {
   nlohmann::json summary = totalsOf(totals);
   summary["seed"] = f.seed;
   summary["first"] = f.first;
   summary["max_agents"] = f.max_agents;
   summary["models"] = f.models;
+  summary["shapes"] = f.shapes;
   summary["by_model"] = nlohmann::json::object();
-  for (const auto& [model, t] : by_model) summary["by_model"][model] = totalsOf(t);
+  for (const auto& [model, t] : parts.by_model) summary["by_model"][model] = totalsOf(t);
+  summary["by_shape"] = nlohmann::json::object();
+  for (const auto& [shape, t] : parts.by_shape) summary["by_shape"][shape] = totalsOf(t);
   summary["rows"] = std::move(rows);
   return summary;
 }
 
-void printTotals(const CampaignFlags& f, const Totals& totals, const std::map<std::string, Totals>& by_model) {
+void printTotals(const CampaignFlags& f, const Totals& totals, const Breakdown& parts) {
   std::printf("swirl_campaign: %d scenes (seed %u, N up to %d), %.0f scene-seconds\n", totals.scenes, f.seed,
               f.max_agents, totals.seconds);
   std::printf("  overlaps            %ld agent pair-steps, %ld obstacle agent-steps\n", totals.agent_overlaps,
@@ -183,11 +192,12 @@ void printTotals(const CampaignFlags& f, const Totals& totals, const std::map<st
   std::printf("  deadlock verdicts   %ld, false %ld (freed when run on with a tenfold window)\n", totals.verdicts,
               totals.false_verdicts);
   std::printf("  longest stall       %.1f s before an arrival\n", totals.longest_stall);
-  if (by_model.size() > 1)
-    for (const auto& [model, t] : by_model)
-      std::printf("  %-19s %d scenes, %ld overlaps, %.2f %% of %ld survivors arrived, %ld false verdicts\n",
-                  model.c_str(), t.scenes, t.agent_overlaps + t.obstacle_overlaps, 100.0 * t.arrivalRate(),
-                  t.survivors - t.blocked, t.false_verdicts);
+  for (const auto* part : {&parts.by_model, &parts.by_shape})
+    if (part->size() > 1)
+      for (const auto& [name, t] : *part)
+        std::printf("  %-19s %d scenes, %ld overlaps, %.2f %% of %ld survivors arrived, %ld false verdicts\n",
+                    name.c_str(), t.scenes, t.agent_overlaps + t.obstacle_overlaps, 100.0 * t.arrivalRate(),
+                    t.survivors - t.blocked, t.false_verdicts);
   if (totals.errors) std::printf("  scene errors        %d (see campaign.csv)\n", totals.errors);
   std::printf("wrote %s/campaign.json and campaign.csv\n", f.out_dir.c_str());
 }
@@ -211,6 +221,10 @@ int main(int argc, char** argv) {
                  "double_integrator)")
       ->delimiter(',')
       ->check(CLI::IsMember(swirl::motionModels()));
+  app.add_option("--shapes", f.shapes,
+                 "the body shapes drawn, one per scene (default all: disc, capsule, box; a unicycle's is a disc)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(swirl::bodyShapes()));
   app.add_option("--export", f.export_index,
                  "write scene INDEX of the campaign as DIR/scene-INDEX.yaml, print the swirl_sim command that runs it "
                  "with its faults, and run nothing")
@@ -227,16 +241,17 @@ int main(int argc, char** argv) {
     }
     const std::vector<swirl::SceneOutcome> outcomes = runScenes(f);
     Totals totals;
-    std::map<std::string, Totals> by_model;
+    Breakdown parts;
     nlohmann::json rows = nlohmann::json::array();
     for (const swirl::SceneOutcome& o : outcomes) {
       totals.add(o);
-      by_model[o.scene.generator.model].add(o);
+      parts.by_model[o.scene.generator.model].add(o);
+      parts.by_shape[o.scene.generator.shape].add(o);
       rows.push_back(rowOf(o));
     }
-    std::ofstream(f.out_dir + "/campaign.json") << summaryOf(f, totals, by_model, std::move(rows)).dump(1) << "\n";
+    std::ofstream(f.out_dir + "/campaign.json") << summaryOf(f, totals, parts, std::move(rows)).dump(1) << "\n";
     writeCsv(f.out_dir + "/campaign.csv", outcomes);
-    if (!f.quiet) printTotals(f, totals, by_model);
+    if (!f.quiet) printTotals(f, totals, parts);
     return totals.held() ? 0 : 3;
   });
 }

@@ -10,15 +10,17 @@ namespace swirl {
 
 CommandInbox::CommandInbox(const WorldOptions& options, const std::atomic<bool>& stop, WorldModel& model,
                            wire::Node& node, AgentLinks& links, Liveness& liveness, wire::Wakeup& wakeup,
-                           wire::SignallingListener& listener)
+                           wire::SignallingListener& listener, bool robots, double dt)
     : options_(options),
       stop_(stop),
       model_(model),
       links_(links),
       liveness_(liveness),
       wakeup_(wakeup),
-      command_type_(new wire::Guarded<msg::CommandSamplePubSubType>()) {
-  reader_ = node.reader(node.topic(wire::kCommandTopic, command_type_), node.commandReaderQos(), &listener);
+      robots_(robots),
+      dt_(dt),
+      command_type_(wire::commandType(robots)) {
+  reader_ = node.reader(node.topic(wire::commandTopic(robots), command_type_), node.commandReaderQos(), &listener);
 }
 
 /// Logs the first ten refusals of each kind for each id, and counts them all.
@@ -28,7 +30,13 @@ void CommandInbox::refuse(int id, const std::string& why) {
 }
 
 void CommandInbox::drainCommands(std::uint64_t step) {
-  msg::CommandSample sample;
+  if (robots_) drainCommandsOf<msg::RobotCommandSample>(step);
+  else drainCommandsOf<msg::CommandSample>(step);
+}
+
+template <class Sample>
+void CommandInbox::drainCommandsOf(std::uint64_t step) {
+  Sample sample;
   wire::dds::SampleInfo info;
   while (reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
@@ -71,7 +79,14 @@ void CommandInbox::takeCommand(Link& link, const wire::CommandIn& c, std::uint64
     link.latest_at = Clock::now();
     link.has_latest = true;
   } else if (c.step == step) {
-    link.step_command = c.command;
+    // On the robot wire: the command the body's model takes must keep its limits (a single integrator's is u).
+    const AgentRecord& body = model_.agents()[link.slot];
+    const std::string why = !robots_ ? std::string()
+                            : hasInertia(body.params) ? actuationFault(body.params, body.motion, c.command.actuation, dt_)
+                            : c.command.actuation != c.command.u ? std::string("must equal u for a single integrator")
+                                                                 : std::string();
+    if (!why.empty()) refuse(c.id, "RobotCommandSample.actuation: " + why);  // it brakes this step (chooseCommands)
+    else link.step_command = c.command;
   } else if (c.step > step) {  // an answer to a step not yet sent: corrupt or out of order
     refuse(c.id, "command for step " + std::to_string(c.step) + ", ahead of the world's step " + std::to_string(step));
   } else {
@@ -120,11 +135,15 @@ void CommandInbox::chooseCommands(std::vector<Command>& out) {
       const double gain = std::clamp(1.0 - (age - options_.hold) / options_.decay, 0.0, 1.0);
       Command c = link.latest;
       c.u *= gain;
+      c.actuation *= gain;
       out[link.slot] = c;
     } else if (link.step_command) {
       out[link.slot] = *link.step_command;
       link.step_command.reset();
-    }  // no answer by the deadline: the agent holds still this step
+    } else if (robots_ && model_.agents()[link.slot].moving()) {  // no answer by the deadline: it brakes
+      const AgentRecord& body = model_.agents()[link.slot];
+      out[link.slot].actuation = brakingCommand(body.params, body.motion, dt_);
+    }  // a single integrator without an answer holds still this step
   }
   // Only then is the step a deterministic map of the state, so that a fixed point or a cycle shows a deadlock.
   model_.setRepeatable(every_answer);

@@ -13,20 +13,28 @@ constexpr const char* kLeaseBeforeAnswer = "its participant's lease ran out befo
 
 Liveness::Liveness(const WorldOptions& options, WorldModel& model, AgentLinks& links,
                    wire::SignallingListener& command_listener, wire::SignallingListener& announce_listener,
-                   wire::RemoteDiscovery& writers)
+                   wire::RemoteDiscovery& writers, bool robots)
     : options_(options),
       model_(model),
       links_(links),
       command_listener_(command_listener),
       announce_listener_(announce_listener),
-      writers_(writers) {}
+      writers_(writers),
+      robots_(robots) {
+  writers_.watchWritersOn(wire::commandTopic(!robots));
+}
 
 /// A lost writer fails every agent of its process (one, or all those of an agent host, swirl_agent --ids), but a
 /// loss before an agent's first answer only starts a grace: a process starved past its lease in a start-up storm
 /// runs on and is discovered again. Until its first answer the world cannot tell such an agent from a dead one.
 void Liveness::handleLostWriters() {
-  for (const auto& lost : command_listener_.takeLostWriters()) {
-    const std::string participant = wire::participantOf(lost.handle);
+  dropWrongWire();
+  // A gone participant is a lost writer too: an agent whose command writer never matched (on the other wire, or
+  // dead before discovery completed) has no writer to lose.
+  std::vector<std::pair<std::string, Clock::time_point>> lost;
+  for (const auto& writer : command_listener_.takeLostWriters()) lost.emplace_back(wire::participantOf(writer.handle), writer.at);
+  for (std::string& participant : writers_.takeDroppedParticipants()) lost.emplace_back(std::move(participant), Clock::now());
+  for (const auto& [participant, at] : lost) {
     for (auto it = links_.all().begin(); it != links_.all().end();) {
       Link& link = it->second;
       if (link.participant != participant) {
@@ -38,7 +46,7 @@ void Liveness::handleLostWriters() {
                               " lease ran out, or its command writer was deleted)");
       } else {
         if (!link.lapsed_at) {
-          link.lapsed_at = lost.at;
+          link.lapsed_at = at;
           model_.note(it->first, EventKind::Lapse,
                       std::string(kLeaseBeforeAnswer) + ": it has " + secondsText(lapseGrace()) +
                           " to answer before it is taken for failed");
@@ -46,6 +54,21 @@ void Liveness::handleLostWriters() {
         ++it;
       }
     }
+  }
+}
+
+/// An agent of a process that writes the other wire's command topic can never answer: it is refused at admission
+/// (Admission) or, when that writer is discovered after it, it leaves the run at once instead of holding up every
+/// step.
+void Liveness::dropWrongWire() {
+  if (!writers_.anyOnWatchedTopic()) return;  // the usual case: one check per call, not one per agent
+  for (auto it = links_.all().begin(); it != links_.all().end();) {
+    if (!writers_.wroteOnWatchedTopic(it->second.participant)) {
+      ++it;
+      continue;
+    }
+    model_.markLeft(it->second.slot, onTheOtherWire(robots_));
+    it = links_.drop(it);
   }
 }
 

@@ -16,10 +16,12 @@ class Liveness {
  public:
   Liveness(const WorldOptions& options, WorldModel& model, AgentLinks& links,
            wire::SignallingListener& command_listener, wire::SignallingListener& announce_listener,
-           wire::RemoteDiscovery& writers);
+           wire::RemoteDiscovery& writers, bool robots);
 
   /// Fails the agents whose command writer was lost, or starts their grace if they have not answered yet.
   void handleLostWriters();
+  /// Takes out the agents on the other wire (docs/interface.md, "Robots"); handleLostWriters() calls it.
+  void dropWrongWire();
   /// Re-makes the sensing writer of an agent silent too long, and fails it after kMaxRematches (at most every
   /// 100 ms).
   void reviveSilentLinks();
@@ -39,6 +41,7 @@ class Liveness {
   wire::SignallingListener& command_listener_;
   wire::SignallingListener& announce_listener_;
   wire::RemoteDiscovery& writers_;
+  const bool robots_;  ///< a scene with robots: its agents are on the robot wire
   Clock::time_point next_silence_check_ = Clock::now();
   long xcdr2_told_ = 0;  ///< XCDR2 payloads dropped, as last counted
 };

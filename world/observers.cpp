@@ -53,7 +53,10 @@ std::vector<wire::MirroredBody> Observers::presentBodies(const std::vector<Comma
     wire::MirroredBody b;
     b.id = a.params.id;
     b.position = a.position;
-    if (s < commands.size()) b.velocity = commands[s].u;
+    // A robot's own velocity, and a unicycle's heading; a single integrator's velocity is its command.
+    if (hasInertia(a.params)) b.velocity = a.motion.velocity;
+    else if (s < commands.size()) b.velocity = commands[s].u;
+    if (a.params.dynamics.kind == DynamicsKind::Unicycle) b.heading = a.motion.heading;
     b.radius = a.params.radius;
     b.ring_radius = a.params.radius + a.params.sensing_range;
     b.status = a.status;

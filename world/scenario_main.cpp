@@ -41,6 +41,12 @@ int main(int argc, char** argv) {
                        "a unicycle's angular acceleration limit [rad/s^2]")
       ->check(swirl::cli::positive());
   generate->add_flag("--reverse", g.reverse, "unicycles may drive backwards");
+  generate->add_option("--shape", g.shape,
+                       "every agent's body (default disc): a capsule or a box has the bounding radius --radius and "
+                       "lies along its way")
+      ->check(CLI::IsMember(swirl::bodyShapes()));
+  generate->add_option("--aspect", g.aspect, "a capsule's or box's width over its length, in (0, 1) (default 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
   generate->add_option("--out,-o", out, "file to write (default: standard output)");
 
   std::vector<std::string> files;

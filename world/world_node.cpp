@@ -38,9 +38,26 @@ wire::NodeOptions nodeOptions(const WorldOptions& o) {
   return n;
 }
 
-Scenario singleIntegratorScene(Scenario s) {
-  requireSingleIntegrators(s, "swirl_world");
-  return s;
+/// The scenario, if the world can run it with these options: robots and shapes (the robot wire) run in lockstep
+/// and from the start only.
+Scenario runnableScene(Scenario s, const WorldOptions& o) {
+  if (!onRobotWire(s) || !(o.realtime || o.resume)) return s;
+  const bool robots = hasRobots(s);
+  std::string field = robots ? "agent_defaults.dynamics.model" : "agent_defaults.shape.type";
+  std::string value = robots ? modelName(s.agent_defaults.dynamics.kind)
+                             : s.agent_defaults.shape.kind == ShapeKind::Box ? "box" : "capsule";
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    const AgentParams& a = s.agents[i];
+    if (robots ? hasInertia(a) : a.shape.kind != ShapeKind::Disc) {
+      field = "agents[" + std::to_string(i) + "]." + (robots ? "dynamics.model" : "shape.type");
+      value = robots ? modelName(a.dynamics.kind) : a.shape.kind == ShapeKind::Box ? "box" : "capsule";
+      break;
+    }
+  }
+  throw ScenarioError(s.source, 0, field, value,
+                      std::string("swirl_world runs robots and shapes in lockstep and from the start only, not "
+                                  "with ") +
+                          (o.realtime ? "--mode realtime" : "--resume") + "; swirl_sim runs this scene too");
 }
 
 /// The world process: it steps the ground truth, and each step sends every agent its sensing and waits for its
@@ -51,17 +68,18 @@ class World {
   World(const WorldOptions& o, const std::atomic<bool>& stop)
       : options_(o),
         stop_(stop),
-        scenario_(singleIntegratorScene(loadScenario(o.scenario_path))),
+        scenario_(runnableScene(loadScenario(o.scenario_path), o)),
+        robots_(onRobotWire(scenario_)),
         proximity_(scenario_.obstacles),
         model_(scenario_, &proximity_),
-        recorder_(o.out_dir, o.resume),
+        recorder_(o.out_dir, o.resume, hasRobots(scenario_)),
         announce_listener_(wakeup_),
         command_listener_(wakeup_, true),
         node_(nodeOptions(o)),
-        links_(node_),
+        links_(node_, robots_),
         admission_(o, scenario_, model_, node_, links_, announce_listener_, [this] { recordEvents(); }),
-        liveness_(o, model_, links_, command_listener_, announce_listener_, node_.discovery()),
-        inbox_(o, stop, model_, node_, links_, liveness_, wakeup_, command_listener_),
+        liveness_(o, model_, links_, command_listener_, announce_listener_, node_.discovery(), robots_),
+        inbox_(o, stop, model_, node_, links_, liveness_, wakeup_, command_listener_, robots_, scenario_.run.dt),
         observers_(o, scenario_, model_, node_),
         state_type_(new wire::Guarded<msg::WorldStatePubSubType>()) {
     for (const std::string& w : scenario_.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -88,8 +106,8 @@ class World {
                   options_.domain, options_.realtime ? "realtime" : "lockstep", admission_.expected().size());
     std::fflush(stdout);
     if (!waitForStart()) {
-      std::fprintf(stderr, "swirl_world: no agent announced itself within --start-timeout %g s; the run ends "
-                           "without a step\n", options_.start_timeout);
+      std::fprintf(stderr, "swirl_world: no agent announced itself within --start-timeout %g s, or every one that "
+                           "did was refused; the run ends without a step\n", options_.start_timeout);
       recordEvents();
       finish();
       return 1;
@@ -128,9 +146,9 @@ class World {
       recorder_.onStep(model_, commands);
       observers_.onStep(commands);
       if (model_.settled() || model_.stepIndex() >= max_steps) break;
-      std::vector<Vec3> velocity(commands.size());
-      for (std::size_t s = 0; s < commands.size(); ++s) velocity[s] = commands[s].u;
-      model_.step(velocity, scenario_.run.dt);
+      std::vector<Vec3> actuation(commands.size());
+      for (std::size_t s = 0; s < commands.size(); ++s) actuation[s] = commands[s].actuation;
+      model_.step(actuation, scenario_.run.dt);
       recordEvents();
       observers_.progress();
       if (Clock::now() >= next_summary_) {  // a world killed with SIGKILL still leaves a recent summary
@@ -143,12 +161,15 @@ class World {
   }
 
   /// Waits for the scenario's agents, up to --start-timeout, then admits those that came. False when the timeout
-  /// passed and nobody came: there is nothing to run.
+  /// passed and nobody came, or every one that came was refused: there is nothing to run.
   bool waitForStart() {
     const Clock::time_point began = Clock::now();
     const Clock::time_point give_up = after(options_.start_timeout);
     while (!stop_) {
-      if (admission_.drainAnnouncements() > 0) recordEvents();  // each join or refusal is in events.csv at once
+      if (admission_.drainAnnouncements() > 0) {  // each join or refusal is in events.csv at once
+        admission_.refuseEarly();
+        recordEvents();
+      }
       if (admission_.allExpectedAnnounced() || (Clock::now() >= give_up && admission_.anyAnnounced())) break;
       if (Clock::now() >= give_up) {  // and nobody came
         if (!admission_.awaitsResumedAgents()) return false;
@@ -203,7 +224,10 @@ class World {
     for (auto& [id, link] : links_.all()) {
       const AgentRecord& a = model_.agents()[link.slot];
       if (!a.moving()) continue;
-      links_.sendSensing(id, wire::toMessage(id, step, model_.time(), a.position, sensing_[link.slot]));
+      if (robots_)
+        links_.sendSensing(id, wire::toRobotMessage(id, step, model_.time(), a.position, a.motion, sensing_[link.slot]));
+      else
+        links_.sendSensing(id, wire::toMessage(id, step, model_.time(), a.position, sensing_[link.slot]));
       if (!link.awaited_since) link.awaited_since = Clock::now();
     }
   }
@@ -255,6 +279,7 @@ class World {
   const WorldOptions& options_;
   const std::atomic<bool>& stop_;
   Scenario scenario_;
+  bool robots_;  ///< a scene with robots or shapes: the robot wire (docs/interface.md)
   FclProximity proximity_;
   WorldModel model_;
   RunRecorder recorder_;

@@ -58,6 +58,9 @@ WeightProfile profileNamed(const std::string& name) {
 }
 
 void applyOverrides(const AgentFlags& flags, const std::optional<Vec3>& constant, AgentParams& p) {
+  if (flags.radius && p.shape.kind != ShapeKind::Disc)
+    throw FlagError("--radius", "agent " + std::to_string(p.id) +
+                                    " is a capsule or a box: its size is its shape's, in the scenario");
   if (flags.radius) p.radius = *flags.radius;
   if (flags.delta) p.weight.delta = *flags.delta;
   if (!flags.profile.empty()) p.weight.profile = profileNamed(flags.profile);

@@ -8,8 +8,17 @@ Command commandFromSample(const AgentParams& params, const Vec3& x, const Motion
   memory.stillness.observe(x, time, ug, params.crf.axis, sensing);
   const double purpose_weight = memory.yielding.observe(x, time, ug, sensing);
   Command command = computeCommand(params, x, sensing, purpose, dt, purpose_weight);
-  memory.yielding.noteCommand(command);
   command.actuation = actuate(params, motion, command.u, sensing, dt);
+  if (params.dynamics.kind != DynamicsKind::DoubleIntegrator) {
+    memory.yielding.noteCommand(command, command.u);
+    return command;
+  }
+  // A double integrator's braking form may hold it where u would not: at rest against a body, the only steps it
+  // could still stop from lead away along the normal (docs/design.md, "Robots"). (A unicycle can always turn in
+  // place, and turning is no wedge.)
+  MotionState after = motion;
+  Vec3 at = Vec3::Zero();
+  memory.yielding.noteCommand(command, advance(params, command.actuation, dt, at, after) / dt);
   return command;
 }
 

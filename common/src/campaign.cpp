@@ -62,7 +62,8 @@ Run prepare(const CampaignScene& scene) {
 
 }  // namespace
 
-CampaignScene drawScene(unsigned seed, int index, int max_agents, const std::vector<std::string>& models) {
+CampaignScene drawScene(unsigned seed, int index, int max_agents, const std::vector<std::string>& models,
+                        const std::vector<std::string>& shapes) {
   std::seed_seq mix{seed, static_cast<unsigned>(index), 0x5317u};
   std::mt19937 rng(mix);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -93,7 +94,7 @@ CampaignScene drawScene(unsigned seed, int index, int max_agents, const std::vec
                   1.0 + 9.0 * unit(rng));
     scene.faults.emplace_back(FaultKind::Freeze, text);
   }
-  // Drawn last, so that every draw above is what it was before robots.
+  // Drawn after the rest, so that every draw above is the same whatever the models.
   if (models.size() > 1 || (models.size() == 1 && models.front() != "single_integrator")) {
     g.model = models[rng() % models.size()];
     if (g.model != "single_integrator") g.max_acceleration = 0.5 + 2.5 * unit(rng);
@@ -102,6 +103,12 @@ CampaignScene drawScene(unsigned seed, int index, int max_agents, const std::vec
       g.max_angular_acceleration = 2.0 + 18.0 * unit(rng);
       g.reverse = rng() % 2 == 1;
     }
+  }
+  // Then the shape, drawn last: with the disc alone, the scene is the one --shapes disc gives.
+  if (shapes.size() > 1 || (shapes.size() == 1 && shapes.front() != "disc")) {
+    g.shape = shapes[rng() % shapes.size()];
+    g.aspect = 0.3 + 0.6 * unit(rng);
+    if (g.model == "unicycle") g.shape = "disc";  // a unicycle's body turns with it
   }
   return scene;
 }

@@ -9,6 +9,18 @@ namespace swirl {
 
 namespace {
 
+/// How far an agent on a road leans right, as a fraction of |ug| [-]: a single integrator, and a robot, which tracks
+/// u with bounded turn and acceleration (a lean beyond its drive turns it toward the wall, not along the road).
+constexpr double kKeepRight = 2.0;
+constexpr double kRobotKeepRight = 0.5;
+
+/// True when the agent senses a body it has seen hold still: it passes that one by circulation, on the side its
+/// memory chose, and a lean to the right would hold it against the body instead.
+bool sensesAStillBody(const Sensing& sensing) {
+  return std::any_of(sensing.neighbours.begin(), sensing.neighbours.end(),
+                     [](const NeighbourObservation& n) { return n.still; });
+}
+
 /// The safety filter's bounds below `cap`: one per sensed neighbour (none for a non-cooperative agent, which gives
 /// way to nobody, as Case 4's D2) and, with `obstacles`, one per sensed boundary point. Kept for its storage: no
 /// allocation per call once warm.
@@ -23,10 +35,11 @@ const std::vector<VelocityBound>& boundsBelow(const AgentParams& params, const S
     for (const NeighbourObservation& n : sensing.neighbours)
       // A neighbour that cannot stop at once may still cover its stopping path toward us: half of what that
       // leaves of the gap is ours (docs/design.md, "Robots"). It is 0 for a single integrator.
-      keep(neighbourBound(n.offset, params.radius + n.radius + n.stopping_distance, dt));
+      keep(n.contact >= 0 ? gapBound(sensing.contacts[n.contact].normal,
+                                     sensing.contacts[n.contact].gap - n.stopping_distance, dt)
+                          : neighbourBound(n.offset, params.radius + n.radius + n.stopping_distance, dt));
   if (obstacles)
-    for (const BoundaryObservation& b : sensing.boundary)
-      keep(boundaryBound(b.normal, -b.offset.dot(b.normal) - params.radius, dt));
+    for (const BoundaryObservation& b : sensing.boundary) keep(boundaryBound(b.normal, boundaryGap(params, b), dt));
   return bounds;
 }
 
@@ -56,9 +69,26 @@ Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& 
     const double urge = std::isfinite(params.purpose.max_speed) && params.purpose.max_speed > 0.0
                             ? std::min(1.0, cmd.ug.norm() / params.purpose.max_speed)
                             : 1.0;
+    // Keeping right: an agent bound by a constant field (a road) leans toward the side the common circulation
+    // passes on, so opposing streams take their own halves of the road before they meet (docs/design.md).
+    if (params.safety && params.purpose.kind == PurposeKind::Constant && crf.kt > 0.0) {
+      const bool robot = params.dynamics.kind != DynamicsKind::SingleIntegrator;
+      if (robot || !sensesAStillBody(sensing))
+        cmd.uct += (robot ? kRobotKeepRight : kKeepRight) * circulate(crf.axis, -cmd.ug);
+    }
+    const double own_contact_radius = contactRadius(params.shape, params.radius);
     for (const NeighbourObservation& n : sensing.neighbours) {
-      const Vec3 d = -n.offset;  // x_i - x_j
-      const double sigma = weight(params.weight, d.norm(), params.radius + n.radius);
+      Vec3 d = -n.offset;  // x_i - x_j
+      double sigma;
+      if (n.contact >= 0) {
+        // Two discs of the bodies' contact radii, as far apart as the outlines, along their nearest-point normal.
+        const OutlineContact& c = sensing.contacts[n.contact];
+        const double contact = own_contact_radius + c.contact_radius;
+        d = -std::max(0.0, c.gap + contact) * c.normal;
+        sigma = weight(params.weight, c.gap + contact, contact);
+      } else {
+        sigma = weight(params.weight, d.norm(), params.radius + n.radius);
+      }
       const CrfTerms t = conflictField(crf, d, sigma);
       if (n.still && params.safety) {
         // Passed by circulation alone, which fades with ug as the agent nears its goal: one whose goal lies next
@@ -71,10 +101,7 @@ Command computeCommand(const AgentParams& params, const Vec3& x, const Sensing& 
     }
   }
 
-  for (const BoundaryObservation& b : sensing.boundary) {
-    const double gap = -b.offset.dot(b.normal) - params.radius;  // surface-to-boundary, negative in penetration
-    cmd.uo += obstacleGuard(params.guard, gap, b.normal);
-  }
+  for (const BoundaryObservation& b : sensing.boundary) cmd.uo += obstacleGuard(params.guard, boundaryGap(params, b), b.normal);
 
   cmd.u = cmd.ug + cmd.ucr + cmd.uct + cmd.uo;
   if (params.safety) {

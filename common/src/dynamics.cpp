@@ -2,6 +2,8 @@
 
 #include "swirl/safety.hpp"
 
+#include "show_number.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -63,13 +65,18 @@ const TravelLimits& travelLimits(const AgentParams& p, double own_stop, const Se
   if (!p.safety) return limits;
   if (p.cooperative)  // a non-cooperative agent gives way to nobody, as a non-cooperative single integrator
     for (const NeighbourObservation& n : sensing.neighbours) {
+      if (n.contact >= 0) {  // the outlines' gap along their nearest-point normal (shape.hpp)
+        const OutlineContact& c = sensing.contacts[n.contact];
+        limits.bounds.push_back({c.normal, 0.5 * (c.gap - kSafetyMargin + own_stop - n.stopping_distance)});
+        continue;
+      }
       const double distance = n.offset.norm();
       const double gap = distance - p.radius - n.radius;
       const Vec3 towards = distance > 0.0 ? Vec3(n.offset / distance) : Vec3(Vec3::UnitX());
       limits.bounds.push_back({towards, 0.5 * (gap - kSafetyMargin + own_stop - n.stopping_distance)});
     }
   for (const BoundaryObservation& b : sensing.boundary)
-    limits.bounds.push_back({-b.normal, -b.offset.dot(b.normal) - p.radius - kSafetyMargin});
+    limits.bounds.push_back({-b.normal, boundaryGap(p, b) - kSafetyMargin});
   return limits;
 }
 
@@ -194,6 +201,50 @@ Vec3 actuate(const AgentParams& params, const MotionState& state, const Vec3& de
     case DynamicsKind::DoubleIntegrator: return actuateDoubleIntegrator(params, state, desired, sensing, dt);
   }
   return desired;
+}
+
+Vec3 brakingCommand(const AgentParams& params, const MotionState& state, double dt) {
+  const DynamicsParams& d = params.dynamics;
+  const auto towardZero = [](double value, double by) { return std::copysign(std::max(0.0, std::abs(value) - by), value); };
+  switch (d.kind) {
+    case DynamicsKind::SingleIntegrator: break;
+    case DynamicsKind::Unicycle:
+      return Vec3(towardZero(state.speed, d.max_acceleration * dt),
+                  towardZero(state.turn_rate, d.max_angular_acceleration * dt), 0.0);
+    case DynamicsKind::DoubleIntegrator: {
+      const double speed = state.velocity.norm();
+      if (speed == 0.0) break;
+      return -state.velocity * (std::min(speed, d.max_acceleration * dt) / (speed * dt));
+    }
+  }
+  return Vec3::Zero();
+}
+
+std::string actuationFault(const AgentParams& params, const MotionState& state, const Vec3& command, double dt) {
+  const DynamicsParams& d = params.dynamics;
+  std::string fault;
+  // Within `limit`, with room for rounding in the limits' own arithmetic.
+  const auto within = [&](double value, double limit, const char* what) {
+    if (fault.empty() && !(std::abs(value) <= limit * (1.0 + 1e-9) + 1e-12))
+      fault = std::string(what) + " beyond its limit " + detail::showNumber(limit) + " (got " + detail::showNumber(value) + ")";
+  };
+  switch (d.kind) {
+    case DynamicsKind::SingleIntegrator: break;
+    case DynamicsKind::Unicycle:
+      if (command.z() != 0.0) fault = "a unicycle's command has no third component (got " + detail::showNumber(command.z()) + ")";
+      if (fault.empty() && !d.reverse && command.x() < 0.0)
+        fault = "speed backwards, and reverse is false (got " + detail::showNumber(command.x()) + ")";
+      within(command.x(), params.max_speed, "speed");
+      within(command.y(), d.max_turn_rate, "turn rate");
+      within(command.x() - state.speed, d.max_acceleration * dt, "speed change in one step");
+      within(command.y() - state.turn_rate, d.max_angular_acceleration * dt, "turn-rate change in one step");
+      break;
+    case DynamicsKind::DoubleIntegrator:
+      within(command.norm(), d.max_acceleration, "acceleration");
+      within((state.velocity + command * dt).norm(), params.max_speed, "speed after the step");
+      break;
+  }
+  return fault;
 }
 
 Vec3 advance(const AgentParams& params, const Vec3& command, double dt, Vec3& position, MotionState& state) {

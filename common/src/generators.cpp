@@ -61,7 +61,19 @@ std::string emit(const GeneratorOptions& o, const Scene& scene) {
   if (scene.deadlock_window > 0.0) out << YAML::Key << "deadlock_window" << YAML::Value << scene.deadlock_window;
   out << YAML::EndMap;
   out << YAML::Key << "agent_defaults" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "radius" << YAML::Value << o.radius << YAML::Key << "delta" << YAML::Value << o.delta;
+  if (o.shape == "capsule") {  // caps of aspect * radius on a segment: radius from the centre to either end
+    out << YAML::Key << "shape" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+        << "capsule" << YAML::Key << "radius" << YAML::Value << o.aspect * o.radius << YAML::Key << "length"
+        << YAML::Value << 2.0 * o.radius * (1.0 - o.aspect) << YAML::EndMap;
+  } else if (o.shape == "box") {  // a half-diagonal of radius
+    const double corner = std::atan(o.aspect);
+    out << YAML::Key << "shape" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+        << "box" << YAML::Key << "length" << YAML::Value << 2.0 * o.radius * std::cos(corner) << YAML::Key << "width"
+        << YAML::Value << 2.0 * o.radius * std::sin(corner) << YAML::EndMap;
+  } else {
+    out << YAML::Key << "radius" << YAML::Value << o.radius;
+  }
+  out << YAML::Key << "delta" << YAML::Value << o.delta;
   if (scene.prf == "harmonic")
     out << YAML::Key << "prf" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "kind" << YAML::Value
         << "harmonic" << YAML::Key << "cell" << YAML::Value << std::min(0.25, o.radius / 2.0) << YAML::EndMap;
@@ -116,11 +128,13 @@ std::string emit(const GeneratorOptions& o, const Scene& scene) {
       emitPoint(out, a.velocity);
       out << YAML::EndMap;
     }
-    if (o.model == "unicycle") {  // facing its goal (or its flow)
-      const Vec3 toward = a.velocity != Vec3::Zero() ? a.velocity : Vec3(a.goal - a.start);
+    const Vec3 toward = a.velocity != Vec3::Zero() ? a.velocity : Vec3(a.goal - a.start);
+    if (o.model == "unicycle")  // facing its goal (or its flow)
       out << YAML::Key << "dynamics" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "heading"
           << YAML::Value << round6(std::atan2(toward.y(), toward.x())) << YAML::EndMap;
-    }
+    if (o.shape != "disc")  // lying along its way
+      out << YAML::Key << "shape" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "heading"
+          << YAML::Value << round6(std::atan2(toward.y(), toward.x())) << YAML::EndMap;
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
@@ -393,7 +407,18 @@ const std::vector<std::string>& motionModels() {
   return models;
 }
 
+const std::vector<std::string>& bodyShapes() {
+  static const std::vector<std::string> shapes{"disc", "capsule", "box"};
+  return shapes;
+}
+
 std::string generateScenario(const GeneratorOptions& o) {
+  const auto& shapes = bodyShapes();
+  if (std::find(shapes.begin(), shapes.end(), o.shape) == shapes.end())
+    throw GeneratorError("shape: unknown body shape '" + o.shape + "'; one of disc, capsule, box");
+  if (o.shape != "disc" && o.model == "unicycle")
+    throw GeneratorError("shape: a unicycle's body is a disc (got " + o.shape + ")");
+  if (!(o.aspect > 0.0 && o.aspect < 1.0)) throw GeneratorError("aspect: must be in (0, 1) (got " + std::to_string(o.aspect) + ")");
   const auto& models = motionModels();
   if (std::find(models.begin(), models.end(), o.model) == models.end())
     throw GeneratorError("model: unknown motion model '" + o.model +

@@ -46,10 +46,6 @@ nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json
 
 }  // namespace
 
-bool hasRobots(const Scenario& scenario) {
-  return std::any_of(scenario.agents.begin(), scenario.agents.end(), [](const AgentParams& a) { return hasInertia(a); });
-}
-
 RunRecorder::RunRecorder(const std::string& directory, bool append, bool robot_columns)
     : directory_(directory), robot_columns_(robot_columns) {
   std::error_code ec;
@@ -130,6 +126,13 @@ void RunRecorder::writeSummary(const WorldModel& world, bool complete) {
                       {"replans", replans_.count(a.params.id) ? replans_.at(a.params.id) : 0},
                       {"max_curvature", a.max_curvature},
                       {"final_position", triple(a.position)}});
+    const ShapeParams& shape = a.params.shape;
+    if (shape.kind == ShapeKind::Capsule)
+      agents.back()["shape"] = {{"type", "capsule"}, {"radius", shape.radius}, {"length", shape.length},
+                                {"heading", shape.heading}};
+    if (shape.kind == ShapeKind::Box)
+      agents.back()["shape"] = {{"type", "box"}, {"length", shape.length}, {"width", shape.width},
+                                {"heading", shape.heading}};
   }
   const Scenario& sc = world.scenario();
   nlohmann::json summary = {

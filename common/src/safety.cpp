@@ -93,8 +93,10 @@ Vec3 nearestFeasibleVelocity(const Vec3& nominal, double cap, const std::vector<
 
 VelocityBound neighbourBound(const Vec3& offset, double contact_distance, double dt) {
   const double r = offset.norm();
-  const double gap = r - contact_distance;
-  const Vec3 towards = r > 0.0 ? Vec3(offset / r) : Vec3(Vec3::UnitX());
+  return gapBound(r > 0.0 ? Vec3(offset / r) : Vec3(Vec3::UnitX()), r - contact_distance, dt);
+}
+
+VelocityBound gapBound(const Vec3& towards, double gap, double dt) {
   if (dt <= 0.0) return {towards, gap > 0.0 ? std::numeric_limits<double>::infinity() : 0.0};
   return {towards, std::max(0.0, (gap - kSafetyMargin) / (2.0 * dt))};
 }

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <fstream>
@@ -27,7 +28,7 @@ using detail::showVec;
 
 ScenarioError::ScenarioError(std::string file, int line, std::string field, std::string value,
                              const std::string& message)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " + field + ": " + message +
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + field + ": " + message +
                          (value.empty() ? std::string() : " (got " + value + ")")),
       file_(std::move(file)),
       line_(line),
@@ -41,7 +42,7 @@ namespace {
 
 const std::initializer_list<const char*> kAgentKeys = {
     "id",    "radius", "delta",       "beta",      "sensing_range", "target_radius", "start", "goal", "profile",
-    "contact_weight", "crf", "prf", "guard", "cooperative", "circulation", "max_speed", "safety", "dynamics"};
+    "contact_weight", "crf", "prf", "guard", "cooperative", "circulation", "max_speed", "safety", "dynamics", "shape"};
 
 /// The `dynamics` mapping on top of `d`. A `model` starts from that model's defaults; every other key must be one
 /// the model has (a double integrator has no turn rate).
@@ -70,6 +71,39 @@ void readDynamics(const Reader& r, const YAML::Node& node, const std::string& fi
   if (node["heading"]) d.heading = r.number(node["heading"], f("heading"));
 }
 
+/// The `shape` mapping on top of `shape`. A `type` starts from nothing; every other key must be one that shape has
+/// (a box has no radius), and a new capsule or box must give its sizes.
+void readShape(const Reader& r, const YAML::Node& node, const std::string& field, ShapeParams& shape) {
+  if (!node.IsMap()) r.fail(node, field, "must be a mapping");
+  const auto f = [&](const char* key) { return Reader::join(field, key); };
+  if (node["type"]) {
+    const std::string t = r.word(node["type"], f("type"), {"disc", "sphere", "capsule", "box"});
+    shape = ShapeParams{};
+    shape.kind = t == "capsule" ? ShapeKind::Capsule : t == "box" ? ShapeKind::Box : ShapeKind::Disc;
+    if (shape.kind != ShapeKind::Disc && r.dimension() != 2)
+      r.fail(node["type"], f("type"), "a " + t + " is 2-D only; a 3-D agent is a sphere");
+    const std::array<const char*, 2> sizes = shape.kind == ShapeKind::Capsule ? std::array<const char*, 2>{"radius", "length"}
+                                                                             : std::array<const char*, 2>{"length", "width"};
+    if (shape.kind != ShapeKind::Disc)
+      for (const char* key : sizes)
+        if (!node[key]) r.fail(node, f(key), "is required for a " + t);
+  }
+  const char* name = shape.kind == ShapeKind::Capsule ? "capsule" : shape.kind == ShapeKind::Box ? "box" : "disc";
+  for (const char* key : {"radius", "length", "width", "heading"}) {
+    const std::string k = key;
+    const bool has = (shape.kind == ShapeKind::Capsule && k != "width") || (shape.kind == ShapeKind::Box && k != "radius");
+    if (node[key] && !has)
+      r.fail(node[key], f(key),
+             std::string("a ") + name + " has no " + key +
+                 (shape.kind == ShapeKind::Disc ? " (a disc's size is the agent's radius)" : ""));
+  }
+  r.requireMap(node, field, {"type", "radius", "length", "width", "heading"});
+  if (node["radius"]) shape.radius = r.positive(node["radius"], f("radius"));
+  if (node["length"]) shape.length = r.positive(node["length"], f("length"));
+  if (node["width"]) shape.width = r.positive(node["width"], f("width"));
+  if (node["heading"]) shape.heading = r.number(node["heading"], f("heading"));
+}
+
 /// Whose keys a mapping holds: one agent's (with id, start and goal) or agent_defaults'.
 enum class KeysOf { Agent, Defaults };
 
@@ -81,7 +115,7 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
   } else {
     r.requireMap(node, field,
                  {"radius", "delta", "beta", "sensing_range", "target_radius", "profile", "contact_weight", "crf",
-                  "prf", "guard", "cooperative", "circulation", "max_speed", "safety", "dynamics"});
+                  "prf", "guard", "cooperative", "circulation", "max_speed", "safety", "dynamics", "shape"});
   }
   const auto f = [&](const char* key) { return Reader::join(field, key); };
   if (node["id"]) a.id = r.integer(node["id"], f("id"));
@@ -150,6 +184,16 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
   if (node["max_speed"]) a.max_speed = r.limit(node["max_speed"], f("max_speed"));
   if (node["safety"]) a.safety = r.boolean(node["safety"], f("safety"));
   if (const YAML::Node dynamics = node["dynamics"]) readDynamics(r, dynamics, f("dynamics"), a.dynamics);
+  if (const YAML::Node shape = node["shape"]) readShape(r, shape, f("shape"), a.shape);
+  if (a.shape.kind != ShapeKind::Disc) {
+    if (node["radius"])
+      r.fail(node["radius"], f("radius"),
+             "is the bounding radius of a capsule or box, made from its shape's sizes; give those in shape");
+    if (a.dynamics.kind == DynamicsKind::Unicycle)
+      r.fail(node["shape"] ? node["shape"] : node, f("shape"),
+             "a unicycle's body is a disc: a capsule or box would turn with it, and the safety filter's guarantee "
+             "covers bodies that keep their heading");
+  }
 }
 
 Obstacle readObstacle(const Reader& r, const YAML::Node& node, const std::string& field) {
@@ -367,15 +411,46 @@ Scenario parseScenarioUnguarded(const std::string& text, const std::string& sour
 }
 }  // namespace
 
-void requireSingleIntegrators(const Scenario& scenario, const std::string& program) {
-  for (std::size_t i = 0; i < scenario.agents.size(); ++i)
-    if (scenario.agents[i].dynamics.kind != DynamicsKind::SingleIntegrator)
-      throw ScenarioError(scenario.source, 0, "agents[" + std::to_string(i) + "].dynamics.model",
-                          modelName(scenario.agents[i].dynamics.kind),
-                          program + " runs single_integrator agents only; swirl_sim runs this scene");
+bool hasRobots(const Scenario& scenario) {
+  return hasInertia(scenario.agent_defaults) ||
+         std::any_of(scenario.agents.begin(), scenario.agents.end(), [](const AgentParams& a) { return hasInertia(a); });
+}
+
+bool hasShapes(const Scenario& scenario) {
+  const auto shaped = [](const AgentParams& a) { return a.shape.kind != ShapeKind::Disc; };
+  return shaped(scenario.agent_defaults) || std::any_of(scenario.agents.begin(), scenario.agents.end(), shaped);
+}
+
+namespace {
+const char* const kWorldMotionSource = " (the scenario's entry for it, or agent_defaults for an agent it does not list)";
+}  // namespace
+
+AgentParams worldMotion(const Scenario& scenario, int id) {
+  for (const AgentParams& a : scenario.agents)
+    if (a.id == id) return a;
+  return scenario.agent_defaults;
+}
+
+std::string unknownToTheWorld(const Scenario& scenario, const AgentParams& agent) {
+  const AgentParams world = worldMotion(scenario, agent.id);
+  const DynamicsParams &mine = agent.dynamics, &its = world.dynamics;
+  if (mine.kind != its.kind)
+    return std::string("its dynamics.model is ") + modelName(mine.kind) + ", but the world moves it as " +
+           modelName(its.kind) + kWorldMotionSource;
+  const ShapeParams &body = agent.shape, &world_body = world.shape;
+  if (body.kind != world_body.kind || body.radius != world_body.radius || body.length != world_body.length ||
+      body.width != world_body.width || body.heading != world_body.heading)
+    return std::string("its shape differs from the one the world moves it as") + kWorldMotionSource;
+  if (hasInertia(agent) && (mine.max_acceleration != its.max_acceleration || mine.max_turn_rate != its.max_turn_rate ||
+                            mine.max_angular_acceleration != its.max_angular_acceleration ||
+                            mine.reverse != its.reverse || mine.heading != its.heading ||
+                            agent.max_speed != world.max_speed))
+    return std::string("its dynamics limits or max_speed differ from those the world moves it by") + kWorldMotionSource;
+  return "";
 }
 
 void completeAgent(AgentParams& a, const GivenKeys& given) {
+  a.radius = boundingRadius(a.shape, a.radius);  // rho_i of the ring, the target zone and eq. 23
   if (!given.sensing_range) a.sensing_range = a.weight.delta;        // rho'_i = rho_i + delta_i by default
   if (!given.target_radius) a.target_radius = a.radius + a.sensing_range;  // the smallest T_i eq. 3 allows
   a.weight.cutoff = a.sensing_range;

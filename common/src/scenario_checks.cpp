@@ -3,6 +3,7 @@
 #include "swirl/dynamics.hpp"
 #include "swirl/geometry.hpp"
 #include "swirl/safety.hpp"
+#include "swirl/sensing.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,16 @@ int agentLine(const YAML::Node& agents, std::size_t i, const char* key) {
   return Reader::line(a[key] ? a[key] : a);
 }
 
+/// True when agent `a`'s body centred at `x` comes within `margin` of the obstacle (touching counts): its true
+/// shape's outline.
+bool bodyHitsObstacle(const AgentParams& a, const Vec3& x, const Obstacle& ob, double margin = 0.0) {
+  if (a.shape.kind == ShapeKind::Disc) return ballHitsObstacle(ob, x, a.radius + margin);
+  return obstacleGap(bodyOf(a, x), ob) <= margin;
+}
+
+/// The gap between agents a and b at their starts [m], negative in overlap: between their true shapes.
+double startGap(const AgentParams& a, const AgentParams& b) { return bodyGap(bodyOf(a, a.start), bodyOf(b, b.start)); }
+
 /// Agent i against the obstacles: its start disc outside them; its goal (a point goal only) outside them, and a
 /// warning where its target zone meets one (eq. 3).
 void checkAgainstObstacles(const Reader& r, const YAML::Node& agents, std::size_t i, Scenario& s) {
@@ -29,15 +40,15 @@ void checkAgainstObstacles(const Reader& r, const YAML::Node& agents, std::size_
   const bool point_goal = a.purpose.kind != PurposeKind::Constant;
   for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
     const Obstacle& ob = s.obstacles[o];
-    if (ballHitsObstacle(ob, a.start, a.radius))
+    if (bodyHitsObstacle(a, a.start, ob))
       throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
-                          "the agent's disc at its start overlaps obstacles[" + std::to_string(o) + "]");
-    if (hasInertia(a) && ballHitsObstacle(ob, a.start, a.radius + kSafetyMargin))
+                          "the agent's body at its start overlaps obstacles[" + std::to_string(o) + "]");
+    if (hasInertia(a) && bodyHitsObstacle(a, a.start, ob, kSafetyMargin))
       throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
                           std::string("a ") + modelName(a.dynamics.kind) + " must start more than the safety margin "
                           "(1e-6 m) from obstacles[" + std::to_string(o) + "]: closer, it could never move");
     if (point_goal) {
-      if (ballHitsObstacle(ob, a.goal, a.radius))
+      if (bodyHitsObstacle(a, a.goal, ob))
         throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
                             "the goal is inside obstacles[" + std::to_string(o) + "] (eq. 3: O and T_i disjoint)");
       if (ballHitsObstacle(ob, a.goal, a.target_radius))
@@ -57,10 +68,10 @@ void checkAgainstEarlierAgents(const Reader& r, const YAML::Node& agents, std::s
   const bool point_goal = a.purpose.kind != PurposeKind::Constant;
   for (std::size_t j = 0; j < i; ++j) {
     const AgentParams& b = s.agents[j];
-    const double gap = (a.start - b.start).norm() - a.radius - b.radius;
+    const double gap = startGap(a, b);
     if (gap < 0.0)
       throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
-                          "the disc overlaps agent " + std::to_string(b.id) + "'s start by " + showNumber(-gap));
+                          "the body overlaps agent " + std::to_string(b.id) + "'s start by " + showNumber(-gap));
     if ((hasInertia(a) || hasInertia(b)) && gap <= kSafetyMargin)
       throw ScenarioError(r.source(), agentLine(agents, i, "start"), field + ".start", showVec(a.start, dim),
                           "within the safety margin (1e-6 m) of agent " + std::to_string(b.id) +

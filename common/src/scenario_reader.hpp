@@ -2,6 +2,7 @@
 // Reading a scenario file: typed values from YAML nodes, and errors that name the file, the line, the field and the
 // value. Internal to swirl_core (scenario.cpp, scenario_checks.cpp).
 
+#include "show_number.hpp"
 #include "swirl/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -18,13 +19,6 @@ inline std::string show(const YAML::Node& node) {
   YAML::Emitter out;
   out << YAML::Flow << node;
   return out.c_str();
-}
-
-inline std::string showNumber(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
 }
 
 inline std::string showVec(const Vec3& v, int dim) {

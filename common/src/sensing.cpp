@@ -226,6 +226,15 @@ void sortPairs(std::vector<std::pair<int, int>>& pairs, std::size_t n, std::vect
 }
 
 bool senseObstacle(const Body& body, const Obstacle& obstacle, BoundaryObservation& out) {
+  if (body.shape) {  // the obstacle's point nearest to the outline (shape.hpp)
+    const NearestPoints np = nearestPoints(outlineOf(body), obstacle);
+    if (np.gap >= body.sensing_range) return false;
+    out.offset = np.on_b - body.position;
+    out.normal = -np.normal;
+    out.shaped = true;
+    out.gap = np.gap;
+    return true;
+  }
   const BoundaryQuery q = nearestBoundary(obstacle, body.position);
   if (q.signed_distance - body.radius >= body.sensing_range) return false;
   out.offset = q.point - body.position;
@@ -283,10 +292,24 @@ void senseFromCandidates(const std::vector<Body>& bodies, const ProximityAnswer&
       s.neighbours.clear();
       s.boundary.clear();
       s.surface.clear();
+      s.contacts.clear();
       const Body& self = bodies[k];
+      Outline own;  // made once, at the first pair where a body is not a disc
+      bool own_made = false;
       for (std::uint32_t c = start[k]; c < start[k + 1]; ++c) {
         const Body& other = bodies[candidate[c]];
-        if (inRing(self, other)) s.neighbours.push_back({other.position - self.position, other.radius, 1, false, other.stopping_distance});
+        if (!inRing(self, other)) continue;
+        s.neighbours.push_back({other.position - self.position, other.radius, 1, false, other.stopping_distance});
+        if (self.shape || other.shape) {  // the true outlines' nearest points (shape.hpp)
+          if (!own_made) {
+            own = outlineOf(self);
+            own_made = true;
+          }
+          const NearestPoints np = nearestPoints(own, outlineOf(other));
+          s.neighbours.back().contact = static_cast<int>(s.contacts.size());
+          s.contacts.push_back({np.gap, np.normal, np.on_b - self.position,
+                                other.shape ? contactRadius(*other.shape, other.radius) : other.radius});
+        }
       }
       if (self.sensing_range <= 0.0) continue;
       for (int o : candidates.obstacles[k]) {

@@ -25,7 +25,7 @@ StillnessMemory::Ways StillnessMemory::waysAround(std::size_t k, const Vec3& x, 
   // tangent: 0 where the agent is, increasing along the tangent (the common sense, +1).
   const Vec3 e1 = d.normalized(), e2 = t.normalized();
   const auto angle = [&](const Vec3& v) { return std::atan2(v.dot(e2), v.dot(e1)); };
-  const double reach = body.radius + own_radius_;
+  const double reach = body.extent + own_radius_;
   const double exit = ug.dot(e1) * ug.dot(e1) + ug.dot(e2) * ug.dot(e2) > 0.0 ? angle(ug) : M_PI;
   const double ahead = exit >= 0.0 ? exit : exit + 2.0 * M_PI;  // how far the common sense goes to the exit
   const double behind = exit <= 0.0 ? exit : exit - 2.0 * M_PI;  // and the other way (negative)
@@ -59,7 +59,7 @@ StillnessMemory::Ways StillnessMemory::waysAround(std::size_t k, const Vec3& x, 
     const Vec3 between = next_[o].anchor - body.anchor;
     const double apart = std::hypot(between.dot(e1), between.dot(e2));
     if (apart <= 0.0) continue;
-    const double touch = next_[o].radius + own_radius_;
+    const double touch = next_[o].extent + own_radius_;
     block(angle(between), (reach * reach + apart * apart - touch * touch) / (2.0 * reach * apart));
   }
   return ways;
@@ -81,7 +81,8 @@ void StillnessMemory::observe(const Vec3& x, double time, const Vec3& ug, const 
     const NeighbourObservation& n = sensing.neighbours[k];
     const Vec3 place = x + n.offset;
     const Remembered* r = find(place, n.radius, k);
-    next_.push_back(r ? *r : Remembered{place, n.radius, time, 0});
+    const double extent = n.contact >= 0 ? sensing.contacts[n.contact].contact_radius : n.radius;
+    next_.push_back(r ? *r : Remembered{place, n.radius, extent, time, 0});
   }
   for (std::size_t k = 0; k < next_.size(); ++k)  // a side for each still body, changed only when it is seen closed
     if (isStill(next_[k], time)) next_[k].sense = chooseSide(k, x, time, ug, axis, sensing);

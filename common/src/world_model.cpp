@@ -104,13 +104,17 @@ int WorldModel::addAgent(const AgentParams& params, std::string* reason, Admissi
   for (int k = 0; why.empty() && k < scenario_.dimension; ++k)
     if (params.start[k] < scenario_.workspace_min[k] || params.start[k] > scenario_.workspace_max[k])
       why = "start is outside the workspace";
+  const bool disc = params.shape.kind == ShapeKind::Disc;
+  const Body body = bodyOf(params, params.start);
   for (std::size_t o = 0; why.empty() && o < scenario_.obstacles.size(); ++o)
-    if (ballHitsObstacle(scenario_.obstacles[o], params.start, params.radius))
+    if (disc ? ballHitsObstacle(scenario_.obstacles[o], params.start, params.radius)
+             : obstacleGap(body, scenario_.obstacles[o]) <= 0.0)
       why = "start overlaps obstacle " + std::to_string(o);
   for (const AgentRecord& a : agents_) {
     if (!why.empty()) break;
     if (!a.present()) continue;
-    if ((a.position - params.start).norm() < a.params.radius + params.radius)
+    if (disc && a.params.shape.kind == ShapeKind::Disc ? (a.position - params.start).norm() < a.params.radius + params.radius
+                                                       : bodyGap(bodyOf(a.params, a.position), body) < 0.0)
       why = "start overlaps agent " + std::to_string(a.params.id);
   }
   AgentRecord rec;
@@ -149,9 +153,10 @@ void WorldModel::bodies(std::vector<Body>& out, std::vector<int>& slots,
       const AgentRecord& a = agents_[s];
       // Agents that map what they see (harmonic PRF, unknown map) also get samples of the boundary in their ring.
       const bool maps = a.moving() && mapsWhatItSenses(a.params);
-      out[k] = {positions_by_slot ? (*positions_by_slot)[s] : a.position, a.params.radius,
-                a.moving() ? a.params.sensing_range : 0.0, maps ? 0.5 * a.params.purpose.cell : 0.0,
-                a.moving() ? stoppingDistance(a.params, a.motion, scenario_.run.dt) : 0.0};
+      Body& b = out[k] = bodyOf(a.params, positions_by_slot ? (*positions_by_slot)[s] : a.position);
+      b.sensing_range = a.moving() ? a.params.sensing_range : 0.0;
+      b.surface_spacing = maps ? 0.5 * a.params.purpose.cell : 0.0;
+      b.stopping_distance = a.moving() ? stoppingDistance(a.params, a.motion, scenario_.run.dt) : 0.0;
     }
   });
 }
@@ -171,6 +176,7 @@ void WorldModel::senseAll(std::vector<Sensing>& by_slot, const std::vector<Vec3>
     by_slot[s].neighbours.clear();
     by_slot[s].boundary.clear();
     by_slot[s].surface.clear();
+    by_slot[s].contacts.clear();
   }
   senseFromCandidates(c.bodies, c.answer, scenario_.obstacles, by_slot, scenario_.dimension, parallel_, &c.slots);
 }
@@ -214,7 +220,7 @@ void WorldModel::evaluateContacts() {
   std::vector<Body>& b = contact_bodies_;
   std::vector<int>& slots = contact_slots_;
   bodies(b, slots);
-  // Contacts are measured on the bodies' own discs, which the broadphase reach (radius + range) always covers.
+  // Contacts are measured on the bodies' true outlines, which the broadphase reach (radius + range) always covers.
   std::set<std::pair<int, int>> now;
   const auto contact = [&](int slot, int other, const std::string& what, double depth) {
     const std::pair<int, int> key{agents_[slot].params.id, other};
@@ -230,7 +236,7 @@ void WorldModel::evaluateContacts() {
   // The gaps first, on the executor; the contacts' events, in order, only when some gap is negative.
   const auto separation = [&](std::size_t p) {
     const auto [i, j] = candidates.pairs[p];
-    return (b[i].position - b[j].position).norm() - b[i].radius - b[j].radius;
+    return bodyGap(b[i], b[j]);
   };
   const Gaps pairs = gapsOver(parallel_, candidates.pairs.size(),
                               [&](std::size_t p, Gaps& gaps) { gaps.add(separation(p)); });
@@ -247,7 +253,7 @@ void WorldModel::evaluateContacts() {
   // Each obstacle within reach of body k; out of reach, every engine may leave it out.
   const auto clearances = [&](std::size_t k, const auto& take) {
     for (int o : candidates.obstacles[k]) {
-      const double clearance = nearestBoundary(scenario_.obstacles[o], b[k].position).signed_distance - b[k].radius;
+      const double clearance = obstacleGap(b[k], scenario_.obstacles[o]);
       if (clearance < b[k].sensing_range) take(o, clearance);
     }
   };
@@ -273,7 +279,9 @@ std::string WorldModel::goalCovered(const AgentRecord& a) const {
   const double tolerance = scenario_.run.arrival_tolerance;
   for (const AgentRecord& b : agents_) {
     if (!b.frozen || !b.present()) continue;
-    const double room = (b.position - a.params.goal).norm() - a.params.radius - b.params.radius;
+    const bool discs = a.params.shape.kind == ShapeKind::Disc && b.params.shape.kind == ShapeKind::Disc;
+    const double room = discs ? (b.position - a.params.goal).norm() - a.params.radius - b.params.radius
+                              : bodyGap(bodyOf(a.params, a.params.goal), bodyOf(b.params, b.position));
     if (room < -tolerance) {
       char text[200];
       std::snprintf(text, sizeof text, "its goal is covered by the body of agent %d at (%.2f, %.2f, %.2f), which never "

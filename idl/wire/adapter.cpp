@@ -18,13 +18,16 @@ std::string show(double v) {
   throw InvalidSample(field + ": " + why + " (got " + value + ")");
 }
 
+/// A finite number within [-bound, bound].
+double bounded(double v, const std::string& field, double bound) {
+  if (!std::isfinite(v)) refuse(field, show(v), "not finite");
+  if (std::abs(v) > bound) refuse(field, show(v), "beyond " + show(bound));
+  return v;
+}
+
 Vec3 point(const msg::Vec3& v, const std::string& field, double bound) {
   const Vec3 p = fromMessage(v);
-  for (int i = 0; i < 3; ++i) {
-    const std::string f = field + "." + "xyz"[i];
-    if (!std::isfinite(p[i])) refuse(f, show(p[i]), "not finite");
-    if (std::abs(p[i]) > bound) refuse(f, show(p[i]), "beyond " + show(bound));
-  }
+  for (int i = 0; i < 3; ++i) bounded(p[i], field + "." + "xyz"[i], bound);
   return p;
 }
 
@@ -102,25 +105,41 @@ Announced fromMessage(const msg::Announcement& m, const Limits& limits) {
   return a;
 }
 
-msg::SensingSample toMessage(int id, std::uint64_t step, double time, const Vec3& position, const Sensing& s) {
+namespace {
+
+/// What a sample carries of the neighbours: all of them, or the kMaxObservations nearest (by the true outlines'
+/// gap where a pair is shaped).
+std::vector<NeighbourObservation> sentNeighbours(const Sensing& s) {
+  std::vector<NeighbourObservation> neighbours = s.neighbours;
+  if (neighbours.size() > kMaxObservations) {
+    const auto gap = [&](const NeighbourObservation& n) {
+      return n.contact >= 0 ? s.contacts[static_cast<std::size_t>(n.contact)].gap : n.offset.norm() - n.radius;
+    };
+    std::stable_sort(neighbours.begin(), neighbours.end(), [&](const auto& a, const auto& b) { return gap(a) < gap(b); });
+    neighbours.resize(kMaxObservations);
+  }
+  return neighbours;
+}
+
+/// What a sample carries of the boundary points: all of them, or the kMaxObservations nearest.
+std::vector<BoundaryObservation> sentBoundary(const Sensing& s) {
+  std::vector<BoundaryObservation> boundary = s.boundary;
+  if (boundary.size() > kMaxObservations) {
+    const auto gap = [](const BoundaryObservation& b) { return b.shaped ? b.gap : b.offset.norm(); };
+    std::stable_sort(boundary.begin(), boundary.end(), [&](const auto& a, const auto& b) { return gap(a) < gap(b); });
+    boundary.resize(kMaxObservations);
+  }
+  return boundary;
+}
+
+msg::SensingSample sensingMessage(int id, std::uint64_t step, double time, const Vec3& position,
+                                  const std::vector<NeighbourObservation>& neighbours,
+                                  const std::vector<BoundaryObservation>& boundary, const Sensing& s) {
   msg::SensingSample m;
   m.agent_id(id);
   m.step(step);
   m.time(time);
   m.position(toMessage(position));
-  std::vector<NeighbourObservation> neighbours = s.neighbours;
-  std::vector<BoundaryObservation> boundary = s.boundary;
-  if (neighbours.size() > kMaxObservations) {
-    std::stable_sort(neighbours.begin(), neighbours.end(), [](const auto& a, const auto& b) {
-      return a.offset.norm() - a.radius < b.offset.norm() - b.radius;
-    });
-    neighbours.resize(kMaxObservations);
-  }
-  if (boundary.size() > kMaxObservations) {
-    std::stable_sort(boundary.begin(), boundary.end(),
-                     [](const auto& a, const auto& b) { return a.offset.norm() < b.offset.norm(); });
-    boundary.resize(kMaxObservations);
-  }
   for (const auto& n : neighbours) {
     msg::Neighbour mn;
     mn.offset(toMessage(n.offset));
@@ -139,42 +158,75 @@ msg::SensingSample toMessage(int id, std::uint64_t step, double time, const Vec3
   return m;
 }
 
-SensingIn fromMessage(const msg::SensingSample& m, const Limits& limits) {
+/// A robot sample's own agent_id must be that of the sample it wraps (`inner`, e.g. "sensing").
+void sameId(std::int32_t outer, std::int32_t wrapped, const std::string& sample, const std::string& inner) {
+  if (outer != wrapped)
+    refuse(sample + ".agent_id", std::to_string(outer), "differs from " + inner + ".agent_id " + std::to_string(wrapped));
+}
+
+/// `field` names the sample in errors: "SensingSample", or "RobotSensingSample.sensing".
+SensingIn sensingFrom(const msg::SensingSample& m, const Limits& limits, const std::string& field) {
   SensingIn s;
-  s.id = identifier(m.agent_id(), "SensingSample.agent_id");
+  s.id = identifier(m.agent_id(), field + ".agent_id");
   s.step = m.step();
-  if (!std::isfinite(m.time()) || m.time() < 0.0) refuse("SensingSample.time", show(m.time()), "must be finite, >= 0");
+  if (!std::isfinite(m.time()) || m.time() < 0.0) refuse(field + ".time", show(m.time()), "must be finite, >= 0");
   s.time = m.time();
-  s.position = point(m.position(), "SensingSample.position", limits.max_coordinate);
+  s.position = point(m.position(), field + ".position", limits.max_coordinate);
   if (m.neighbours().size() > kMaxObservations)
-    refuse("SensingSample.neighbours", std::to_string(m.neighbours().size()), "too many");
+    refuse(field + ".neighbours", std::to_string(m.neighbours().size()), "too many");
   if (m.boundary().size() > kMaxObservations)
-    refuse("SensingSample.boundary", std::to_string(m.boundary().size()), "too many");
+    refuse(field + ".boundary", std::to_string(m.boundary().size()), "too many");
   for (std::size_t k = 0; k < m.neighbours().size(); ++k) {
-    const std::string f = "SensingSample.neighbours[" + std::to_string(k) + "]";
+    const std::string f = field + ".neighbours[" + std::to_string(k) + "]";
     const auto& n = m.neighbours()[k];
     s.sensing.neighbours.push_back({point(n.offset(), f + ".offset", limits.max_coordinate),
                                     length(n.radius(), f + ".radius", limits.max_length)});
   }
   for (std::size_t k = 0; k < m.boundary().size(); ++k) {
-    const std::string f = "SensingSample.boundary[" + std::to_string(k) + "]";
+    const std::string f = field + ".boundary[" + std::to_string(k) + "]";
     const auto& b = m.boundary()[k];
     s.sensing.boundary.push_back({point(b.offset(), f + ".offset", limits.max_coordinate), unit(b.normal(), f + ".normal")});
   }
-  if (m.surface().size() > kMaxSurface) refuse("SensingSample.surface", std::to_string(m.surface().size()), "too many");
+  if (m.surface().size() > kMaxSurface) refuse(field + ".surface", std::to_string(m.surface().size()), "too many");
   s.sensing.surface.reserve(m.surface().size());
   for (std::size_t k = 0; k < m.surface().size(); ++k)
-    s.sensing.surface.push_back(point(m.surface()[k], "SensingSample.surface[" + std::to_string(k) + "]", limits.max_length));
+    s.sensing.surface.push_back(point(m.surface()[k], field + ".surface[" + std::to_string(k) + "]", limits.max_length));
   return s;
 }
 
+/// `field` names the sample in errors: "CommandSample", or "RobotCommandSample.command".
+CommandIn commandFrom(const msg::CommandSample& m, const Limits& limits, const std::string& field) {
+  CommandIn c;
+  c.id = identifier(m.agent_id(), field + ".agent_id");
+  c.incarnation = m.incarnation();
+  c.step = m.step();
+  c.leaving = m.leaving();
+  c.command.replans = static_cast<int>(std::min<std::uint32_t>(m.replans(), 1u << 30));
+  c.command.u = point(m.u(), field + ".u", limits.max_speed);
+  c.command.ug = point(m.ug(), field + ".ug", limits.max_speed);
+  c.command.ucr = point(m.ucr(), field + ".ucr", limits.max_speed);
+  c.command.uct = point(m.uct(), field + ".uct", limits.max_speed);
+  c.command.uo = point(m.uo(), field + ".uo", limits.max_speed);
+  c.command.us = point(m.us(), field + ".us", limits.max_speed);
+  return c;
+}
+
+}  // namespace
+
+msg::SensingSample toMessage(int id, std::uint64_t step, double time, const Vec3& position, const Sensing& s) {
+  return sensingMessage(id, step, time, position, sentNeighbours(s), sentBoundary(s), s);
+}
+
+SensingIn fromMessage(const msg::SensingSample& m, const Limits& limits) {
+  return sensingFrom(m, limits, "SensingSample");
+}
+
 msg::CommandSample toMessage(int id, std::uint64_t incarnation, std::uint64_t step, const Command& c, CommandKind kind) {
-  const bool leaving = kind == CommandKind::Leave;
   msg::CommandSample m;
   m.agent_id(id);
   m.incarnation(incarnation);
   m.step(step);
-  m.leaving(leaving);
+  m.leaving(kind == CommandKind::Leave);
   m.replans(static_cast<std::uint32_t>(std::max(0, c.replans)));
   m.u(toMessage(c.u));
   m.ug(toMessage(c.ug));
@@ -185,19 +237,104 @@ msg::CommandSample toMessage(int id, std::uint64_t incarnation, std::uint64_t st
   return m;
 }
 
+
 CommandIn fromMessage(const msg::CommandSample& m, const Limits& limits) {
-  CommandIn c;
-  c.id = identifier(m.agent_id(), "CommandSample.agent_id");
-  c.incarnation = m.incarnation();
-  c.step = m.step();
-  c.leaving = m.leaving();
-  c.command.replans = static_cast<int>(std::min<std::uint32_t>(m.replans(), 1u << 30));
-  c.command.u = point(m.u(), "CommandSample.u", limits.max_speed);
-  c.command.ug = point(m.ug(), "CommandSample.ug", limits.max_speed);
-  c.command.ucr = point(m.ucr(), "CommandSample.ucr", limits.max_speed);
-  c.command.uct = point(m.uct(), "CommandSample.uct", limits.max_speed);
-  c.command.uo = point(m.uo(), "CommandSample.uo", limits.max_speed);
-  c.command.us = point(m.us(), "CommandSample.us", limits.max_speed);
+  CommandIn c = commandFrom(m, limits, "CommandSample");
+  c.command.actuation = c.command.u;
+  return c;
+}
+
+msg::RobotSensingSample toRobotMessage(int id, std::uint64_t step, double time, const Vec3& position,
+                                       const MotionState& motion, const Sensing& s) {
+  const std::vector<NeighbourObservation> neighbours = sentNeighbours(s);
+  const std::vector<BoundaryObservation> boundary = sentBoundary(s);
+  msg::RobotSensingSample m;
+  m.agent_id(id);
+  m.sensing(sensingMessage(id, step, time, position, neighbours, boundary, s));
+  m.motion().velocity(toMessage(motion.velocity));
+  m.motion().speed(motion.speed);
+  m.motion().heading(motion.heading);
+  m.motion().turn_rate(motion.turn_rate);
+  m.stopping_distance().reserve(neighbours.size());
+  for (const auto& n : neighbours) m.stopping_distance().push_back(n.stopping_distance);
+  // The nearest points, where any pair is shaped; a body's own gaps to the obstacles, where it is.
+  if (std::any_of(neighbours.begin(), neighbours.end(), [](const auto& n) { return n.contact >= 0; }))
+    for (const auto& n : neighbours) {
+      msg::ShapeContact c;
+      c.shaped(n.contact >= 0);
+      if (n.contact >= 0) {
+        const OutlineContact& oc = s.contacts[static_cast<std::size_t>(n.contact)];
+        c.gap(oc.gap);
+        c.normal(toMessage(oc.normal));
+        c.nearest(toMessage(oc.nearest));
+        c.contact_radius(oc.contact_radius);
+      }
+      m.contacts().push_back(c);
+    }
+  if (std::any_of(boundary.begin(), boundary.end(), [](const auto& b) { return b.shaped; }))
+    for (const auto& b : boundary) m.boundary_gap().push_back(b.gap);
+  return m;
+}
+
+SensingIn fromMessage(const msg::RobotSensingSample& m, const Limits& limits) {
+  SensingIn s = sensingFrom(m.sensing(), limits, "RobotSensingSample.sensing");
+  sameId(m.agent_id(), m.sensing().agent_id(), "RobotSensingSample", "sensing");
+  const auto& motion = m.motion();
+  s.motion.velocity = point(motion.velocity(), "RobotSensingSample.motion.velocity", limits.max_speed);
+  s.motion.speed = bounded(motion.speed(), "RobotSensingSample.motion.speed", limits.max_speed);
+  s.motion.heading = bounded(motion.heading(), "RobotSensingSample.motion.heading", M_PI);
+  s.motion.turn_rate = bounded(motion.turn_rate(), "RobotSensingSample.motion.turn_rate", limits.max_speed);
+  if (m.stopping_distance().size() != s.sensing.neighbours.size())
+    refuse("RobotSensingSample.stopping_distance", std::to_string(m.stopping_distance().size()),
+           "must have one per neighbour (" + std::to_string(s.sensing.neighbours.size()) + ")");
+  for (std::size_t k = 0; k < s.sensing.neighbours.size(); ++k) {
+    const std::string f = "RobotSensingSample.stopping_distance[" + std::to_string(k) + "]";
+    const double d = m.stopping_distance()[k];
+    if (!std::isfinite(d) || d < 0.0 || d > limits.max_length)
+      refuse(f, show(d), "must be in [0, " + show(limits.max_length) + "]");
+    s.sensing.neighbours[k].stopping_distance = d;
+  }
+  if (!m.contacts().empty() && m.contacts().size() != s.sensing.neighbours.size())
+    refuse("RobotSensingSample.contacts", std::to_string(m.contacts().size()),
+           "must be empty or have one per neighbour (" + std::to_string(s.sensing.neighbours.size()) + ")");
+  for (std::size_t k = 0; k < m.contacts().size(); ++k) {
+    const msg::ShapeContact& c = m.contacts()[k];
+    const std::string f = "RobotSensingSample.contacts[" + std::to_string(k) + "]";
+    if (!c.shaped()) {  // two discs: the centre form, and nothing else may be said
+      if (c.gap() != 0.0 || c.contact_radius() != 0.0 || fromMessage(c.normal()) != Vec3::Zero() ||
+          fromMessage(c.nearest()) != Vec3::Zero())
+        refuse(f, "shaped: false", "a pair of discs carries zeros");
+      continue;
+    }
+    s.sensing.neighbours[k].contact = static_cast<int>(s.sensing.contacts.size());
+    s.sensing.contacts.push_back({bounded(c.gap(), f + ".gap", limits.max_length), unit(c.normal(), f + ".normal"),
+                                  point(c.nearest(), f + ".nearest", limits.max_coordinate),
+                                  length(c.contact_radius(), f + ".contact_radius", limits.max_length)});
+  }
+  if (!m.boundary_gap().empty() && m.boundary_gap().size() != s.sensing.boundary.size())
+    refuse("RobotSensingSample.boundary_gap", std::to_string(m.boundary_gap().size()),
+           "must be empty or have one per boundary point (" + std::to_string(s.sensing.boundary.size()) + ")");
+  for (std::size_t k = 0; k < m.boundary_gap().size(); ++k) {
+    BoundaryObservation& b = s.sensing.boundary[k];
+    b.shaped = true;
+    b.gap = bounded(m.boundary_gap()[k], "RobotSensingSample.boundary_gap[" + std::to_string(k) + "]", limits.max_length);
+  }
+  return s;
+}
+
+msg::RobotCommandSample toRobotMessage(int id, std::uint64_t incarnation, std::uint64_t step, const Command& c,
+                                       CommandKind kind) {
+  msg::RobotCommandSample m;
+  m.agent_id(id);
+  m.command(toMessage(id, incarnation, step, c, kind));
+  m.actuation(toMessage(c.actuation));
+  return m;
+}
+
+CommandIn fromMessage(const msg::RobotCommandSample& m, const Limits& limits) {
+  CommandIn c = commandFrom(m.command(), limits, "RobotCommandSample.command");
+  sameId(m.agent_id(), m.command().agent_id(), "RobotCommandSample", "command");
+  c.command.actuation = point(m.actuation(), "RobotCommandSample.actuation", limits.max_speed);
   return c;
 }
 
@@ -303,7 +440,7 @@ ros2::PoseArray toPoseArray(double time, const std::vector<MirroredBody>& bodies
     pose.position(rosPoint(b.position));
     // Yaw along the applied velocity (x-y plane); identity when still.
     const double speed = std::hypot(b.velocity.x(), b.velocity.y());
-    const double yaw = speed > 1e-9 ? std::atan2(b.velocity.y(), b.velocity.x()) : 0.0;
+    const double yaw = b.heading ? *b.heading : speed > 1e-9 ? std::atan2(b.velocity.y(), b.velocity.x()) : 0.0;
     pose.orientation().z(std::sin(yaw / 2.0));
     pose.orientation().w(std::cos(yaw / 2.0));
     out.poses().push_back(pose);

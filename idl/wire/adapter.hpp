@@ -3,6 +3,7 @@
 // here before anything else sees it: sizes, finiteness, ranges. Tested without any transport.
 
 #include "swirl/controller.hpp"
+#include "swirl/dynamics.hpp"
 #include "swirl/geometry.hpp"
 #include "swirl/world_model.hpp"
 
@@ -12,6 +13,7 @@
 #include "ros2_mirror.h"
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -43,6 +45,7 @@ struct SensingIn {
   std::uint64_t step = 0;
   double time = 0.0;
   Vec3 position = Vec3::Zero();
+  MotionState motion;  ///< the robot's own motion (RobotSensingSample); at rest for a single integrator
   Sensing sensing;
 };
 
@@ -69,7 +72,19 @@ enum class CommandKind { Move, Leave };
 
 msg::CommandSample toMessage(int id, std::uint64_t incarnation, std::uint64_t step, const Command& command,
                              CommandKind kind);
+/// A single integrator's actuation is its velocity u.
 CommandIn fromMessage(const msg::CommandSample& sample, const Limits& limits = {});
+
+// ---- The robot wire (scenes with robots): the same samples, with the motion state and the model's command. ----
+
+/// `stopping_distance` of each neighbour goes with it; at most kMaxObservations are sent, the nearest.
+msg::RobotSensingSample toRobotMessage(int id, std::uint64_t step, double time, const Vec3& position,
+                                       const MotionState& motion, const Sensing& sensing);
+SensingIn fromMessage(const msg::RobotSensingSample& sample, const Limits& limits = {});
+msg::RobotCommandSample toRobotMessage(int id, std::uint64_t incarnation, std::uint64_t step, const Command& command,
+                                       CommandKind kind);
+/// The actuation is checked for sanity here; against the body's own limits by the world (actuationFault()).
+CommandIn fromMessage(const msg::RobotCommandSample& sample, const Limits& limits = {});
 
 // ---- The ROS 2 mirror (world --ros2, docs/ros2.md): outgoing only, never read back. ----
 
@@ -77,7 +92,8 @@ CommandIn fromMessage(const msg::CommandSample& sample, const Limits& limits = {
 struct MirroredBody {
   int id = 0;
   Vec3 position = Vec3::Zero();  ///< world frame [m]
-  Vec3 velocity = Vec3::Zero();  ///< the applied control [m/s]; its heading is the pose's yaw
+  Vec3 velocity = Vec3::Zero();  ///< the applied control [m/s], a robot's own velocity; the pose's yaw is along it
+  std::optional<double> heading;  ///< a unicycle's theta [rad], from +x toward +y: the pose's yaw instead
   double radius = 1.0;           ///< rho_i [m]
   double ring_radius = 2.0;      ///< rho'_i, the outer edge of the sensing ring [m]
   AgentStatus status = AgentStatus::Active;

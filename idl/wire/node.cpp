@@ -74,6 +74,29 @@ void RemoteDiscovery::on_publisher_discovery(dds::DomainParticipant*,
                                                   dds::XCDR_DATA_REPRESENTATION) != offered.end();
   const std::string topic = info.info.topicName().to_string();
   if (!xcdr1 && topic.rfind("swirl/", 0) == 0) not_xcdr1_.push_back(topic);
+  if (!watched_topic_.empty() && topic == watched_topic_) watched_writers_.insert(key.substr(0, 12));
+}
+
+std::vector<std::string> RemoteDiscovery::takeDroppedParticipants() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> out;
+  out.swap(dropped_);
+  return out;
+}
+
+void RemoteDiscovery::watchWritersOn(const std::string& topic) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  watched_topic_ = topic;
+}
+
+bool RemoteDiscovery::anyOnWatchedTopic() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return !watched_writers_.empty();
+}
+
+bool RemoteDiscovery::wroteOnWatchedTopic(const std::string& participant) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return watched_writers_.count(participant) > 0;
 }
 
 std::vector<std::string> RemoteDiscovery::takeNotXcdr1() {
@@ -90,6 +113,7 @@ void RemoteDiscovery::on_participant_discovery(dds::DomainParticipant*,
   const std::lock_guard<std::mutex> lock(mutex_);
   if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) {
     leases_.erase(key);
+    dropped_.push_back(key);
     return;
   }
   leases_[key] = static_cast<double>(info.info.m_leaseDuration.to_ns()) * 1e-9;

@@ -18,6 +18,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,20 @@ inline const char* const kAnnounceTopic = "swirl/announce";
 inline const char* const kCommandTopic = "swirl/command";
 inline const char* const kWorldStateTopic = "swirl/world_state";
 inline std::string admissionTopic(int id) { return "swirl/admission/" + std::to_string(id); }
+/// The answers kept per id on swirl/admission/<id> (keyed by the id): several processes that announce one id at
+/// once are each answered, and one answer must not replace another's before it is delivered.
+inline constexpr int kAdmissionDepth = 8;
 inline std::string sensingTopic(int id) { return "swirl/sensing/" + std::to_string(id); }
+/// In a scene with robots or shapes every agent's sensing and commands go here instead, as RobotSensingSample and
+/// RobotCommandSample: the single-integrator messages stay as they are.
+inline const char* const kRobotCommandTopic = "swirl/robot_command";
+inline std::string robotSensingTopic(int id) { return "swirl/robot_sensing/" + std::to_string(id); }
+/// A scene's sensing topic for agent `id`, and its command topic: the robot wire's with `robots`.
+inline std::string sensingTopic(int id, bool robots) { return robots ? robotSensingTopic(id) : sensingTopic(id); }
+inline const char* commandTopic(bool robots) { return robots ? kRobotCommandTopic : kCommandTopic; }
+/// The reason the world gives with an admission in a scene with robots or shapes: an agent that is not on the robot wire
+/// learns from it that it was started with another scenario, or none.
+inline const char* const kRobotWireAdmission = "robot wire";
 
 struct NodeOptions {
   int domain = 0;
@@ -127,12 +141,23 @@ class RemoteDiscovery : public dds::DomainParticipantListener {
   std::optional<double> leaseOf(const dds::InstanceHandle_t& writer) const;
   /// The topics of the remote writers discovered since the last call whose data representation is not XCDR1.
   std::vector<std::string> takeNotXcdr1();
+  /// The participants (participantOf()'s 12 bytes) whose lease ran out or that left, since the last call.
+  std::vector<std::string> takeDroppedParticipants();
+  /// From now on, notes the participant of every remote writer discovered on `topic`.
+  void watchWritersOn(const std::string& topic);
+  /// True when a writer of this participant (participantOf()'s 12 bytes) was discovered on the watched topic.
+  bool wroteOnWatchedTopic(const std::string& participant) const;
+  /// True once any writer was discovered on the watched topic (none, in a run where every agent is on its wire).
+  bool anyOnWatchedTopic() const;
 
  private:
   mutable std::mutex mutex_;
   std::map<std::string, std::vector<std::string>> partitions_;  ///< by the writer's 16 GUID bytes
   std::map<std::string, double> leases_;                        ///< by the participant's 12 GUID prefix bytes [s]
   std::vector<std::string> not_xcdr1_;
+  std::vector<std::string> dropped_;
+  std::string watched_topic_;
+  std::set<std::string> watched_writers_;  ///< participants, by their 12 GUID prefix bytes
 };
 
 /// When to make again a secure participant that nothing has matched: Fast DDS 2.9 does not start a failed

@@ -6,6 +6,9 @@
 // whose encapsulation says XCDR2 is dropped here and counted, and the world says so.
 
 #include <fastdds/dds/topic/TopicDataType.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "swirlPubSubTypes.h"
 
 #include <atomic>
 #include <cstdint>
@@ -41,5 +44,16 @@ class Guarded : public Generated {
     return false;
   }
 };
+
+/// The type of a scene's sensing topics, and of its command topic: the robot wire's in a scene with robots or shapes
+/// (docs/interface.md, "Robots").
+inline eprosima::fastdds::dds::TypeSupport sensingType(bool robots) {
+  if (robots) return eprosima::fastdds::dds::TypeSupport(new Guarded<msg::RobotSensingSamplePubSubType>());
+  return eprosima::fastdds::dds::TypeSupport(new Guarded<msg::SensingSamplePubSubType>());
+}
+inline eprosima::fastdds::dds::TypeSupport commandType(bool robots) {
+  if (robots) return eprosima::fastdds::dds::TypeSupport(new Guarded<msg::RobotCommandSamplePubSubType>());
+  return eprosima::fastdds::dds::TypeSupport(new Guarded<msg::CommandSamplePubSubType>());
+}
 
 }  // namespace swirl::wire

@@ -20,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Circle, Polygon, Rectangle  # noqa: E402
 
 import swirl_tools  # noqa: E402
-from swirl_tools.runs import NotARun, Run  # noqa: E402
+from swirl_tools.runs import NotARun, Run, body_outline  # noqa: E402
 
 COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2", "#bcbd22",
            "#7f7f7f"]
@@ -87,10 +87,14 @@ def draw_goal(ax, info, i, a, b):
 
 
 def draw_disc(ax, info, i, x, y, failed, heading=None):
-    """The disc, its sensing ring and its id; a unicycle's heading as a notch from the centre to the rim; a failed
+    """The body (its disc, or a capsule's or a box's true outline), its sensing ring and its id; a unicycle's heading as a notch from the centre to the rim; a failed
     agent crossed out."""
     ax.add_patch(Circle((x, y), info["radius"] + info["sensing_range"], color=colour(i), alpha=0.12, lw=0, zorder=3))
-    ax.add_patch(Circle((x, y), info["radius"], color=colour(i), zorder=4))
+    outline = body_outline(info)
+    if outline:  # a capsule or a box, drawn as it is
+        ax.add_patch(Polygon([(x + dx, y + dy) for dx, dy in outline], closed=True, color=colour(i), zorder=4))
+    else:
+        ax.add_patch(Circle((x, y), info["radius"], color=colour(i), zorder=4))
     if heading is not None:
         r = info["radius"]
         ax.plot([x, x + r * math.cos(heading)], [y, y + r * math.sin(heading)], color="white", lw=1.2, zorder=5,

@@ -13,7 +13,7 @@ import math
 import os
 
 import swirl_tools
-from swirl_tools.runs import NotARun, Run, complete_trajectory_text
+from swirl_tools.runs import NotARun, Run, body_outline, complete_trajectory_text
 
 
 MAX_FRAMES = 2000
@@ -119,7 +119,8 @@ def main():
         "agents": [{"id": a["id"], "radius": a.get("radius", 1.0),
                     "ring": a.get("radius", 1.0) + a.get("sensing_range", 0.0),
                     "goal": (a.get("goal") or [0, 0])[:2], "target": a.get("target_radius", 0.0),
-                    "finish": (a.get("finish_direction") or [0, 0, 0])[:2]} for a in agents],
+                    "finish": (a.get("finish_direction") or [0, 0, 0])[:2],
+                    "outline": [[round(dx, 4), round(dy, 4)] for dx, dy in body_outline(a) or []]} for a in agents],
         "times": times,
         "frames": frames,
         "events": events,

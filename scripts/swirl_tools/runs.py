@@ -4,9 +4,31 @@ A run that was killed can end in a half-written line: the readers here leave it 
 import csv
 import io
 import json
+import math
 import os
 
 TRAJECTORY_HEADER = "step,time,id,status"
+
+
+def body_outline(agent, arc_points=12):
+    """The true outline of an agent that is not a disc, from summary.json's `shape`, as (dx, dy) points about its
+    centre, counter-clockwise (its heading is fixed); None for a disc."""
+    shape = agent.get("shape")
+    if not shape:
+        return None
+    h = shape.get("heading", 0.0)
+    along, across = (math.cos(h), math.sin(h)), (-math.sin(h), math.cos(h))
+    if shape["type"] == "box":
+        half_l, half_w = shape["length"] / 2, shape["width"] / 2
+        corners = [(-half_l, -half_w), (half_l, -half_w), (half_l, half_w), (-half_l, half_w)]
+        return [(u * along[0] + v * across[0], u * along[1] + v * across[1]) for u, v in corners]
+    r, half = shape["radius"], shape["length"] / 2
+    points = []
+    for end, start_angle in ((half, -math.pi / 2), (-half, math.pi / 2)):  # the front cap, then the back one
+        for k in range(arc_points + 1):
+            t = h + start_angle + math.pi * k / arc_points
+            points.append((end * along[0] + r * math.cos(t), end * along[1] + r * math.sin(t)))
+    return points
 
 
 class NotARun(ValueError):

@@ -22,11 +22,14 @@ def main():
     p.add_argument("--max-agents", type=int, default=120)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--models", default="single_integrator")
-    p.add_argument("--min-arrival", type=float, default=0.98, help="for single integrators")
+    p.add_argument("--shapes", default="disc")
+    p.add_argument("--min-arrival", type=float, default=0.995, help="for single integrators (the goal)")
     p.add_argument("--min-robot-arrival", type=float, default=0.0, help="for each robot model")
+    p.add_argument("--min-shape-arrival", type=float, default=0.0, help="for each shape but the disc")
     a = p.parse_args()
-    out = os.path.join(a.work, "campaign-" + a.models.replace(",", "-"))
-    campaign = [a.campaign, "--seed", str(a.seed), "--max-agents", str(a.max_agents), "--models", a.models]
+    out = os.path.join(a.work, "campaign-" + a.models.replace(",", "-") + "-" + a.shapes.replace(",", "-"))
+    campaign = [a.campaign, "--seed", str(a.seed), "--max-agents", str(a.max_agents), "--models", a.models,
+                "--shapes", a.shapes]
     proc = subprocess.run(campaign + ["--scenes", str(a.scenes), "--out", out], capture_output=True, text=True,
                           timeout=900)
     print(proc.stdout, proc.stderr[-2000:], sep="\n")
@@ -48,19 +51,19 @@ def main():
           f"no overlap: {c['agent_overlap_pair_steps']} agent pair-steps, {c['obstacle_overlap_agent_steps']} obstacle")
     check(c["false_deadlock_verdicts"] == 0,
           f"no false deadlock verdict ({c['false_deadlock_verdicts']} of {c['deadlock_verdicts']})")
-    models = a.models.split(",")
-    check(sorted(c["by_model"]) == sorted(models) and sorted({r["model"] for r in c["rows"]}) == sorted(models),
-          f"every model drawn, each with its own totals: {sorted(c['by_model'])}")
-    for model, t in sorted(c["by_model"].items()):
-        rate = t["survivor_arrival_rate_where_a_way_exists"]
-        print(f"     {model}: {t['scenes']} scenes, {100 * rate:.2f} % of {t['survivors'] - t['survivors_blocked']} "
-              f"survivors arrived")
-    for model, t in sorted(c["by_model"].items()):
-        if model != "single_integrator" and a.min_robot_arrival > 0:
+    # Every model and every shape drawn, each with its own totals and, but for the paper's own, a floor.
+    for drawn, part, column, paper, floor in ((a.models, "by_model", "model", "single_integrator", a.min_robot_arrival),
+                                              (a.shapes, "by_shape", "shape", "disc", a.min_shape_arrival)):
+        names = sorted(drawn.split(","))
+        check(sorted(c[part]) == names and sorted({r[column] for r in c["rows"]}) == names,
+              f"every {column} drawn, each with its own totals: {sorted(c[part])}")
+        for name, t in sorted(c[part].items()):
             rate = t["survivor_arrival_rate_where_a_way_exists"]
-            check(rate >= a.min_robot_arrival, f"{model}: {100 * rate:.2f} % arrived (at least "
-                                               f"{100 * a.min_robot_arrival:.0f} %)")
-    if "single_integrator" in c["by_model"]:
+            print(f"     {name}: {t['scenes']} scenes, {100 * rate:.2f} % of "
+                  f"{t['survivors'] - t['survivors_blocked']} survivors arrived")
+            if name != paper and floor > 0:
+                check(rate >= floor, f"{name}: {100 * rate:.2f} % arrived (at least {100 * floor:.0f} %)")
+    if "single_integrator" in c["by_model"] and a.min_arrival > 0:
         t = c["by_model"]["single_integrator"]
         rate = t["survivor_arrival_rate_where_a_way_exists"]
         check(rate >= a.min_arrival, f"{100 * rate:.2f} % (at least {100 * a.min_arrival:.0f} %) of the single "

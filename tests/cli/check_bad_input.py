@@ -75,8 +75,19 @@ def main():
     bad = os.path.join(args.work, "bad-agent-file.yaml")
     with open(bad, "w") as f:
         f.write(GOOD.replace("{id: 2,", "{id: 2, delta: -1,"))
+    robots = os.path.join(args.work, "robots.yaml")
+    with open(robots, "w") as f:
+        f.write(GOOD.replace("agents:", "agent_defaults: {dynamics: {model: unicycle, max_acceleration: 1}}\nagents:"))
     # The processes: they must refuse before they join any DDS domain.
     process_cases = [
+        ("agent-robot-in-a-scene-of-discs", [args.agent, "-s", good, "--spec", "{id: 3, start: [0, 6], goal: [0, -6], "
+                                             "dynamics: {model: double_integrator, max_acceleration: 1}}"],
+         ["--spec", "agent 3", "double_integrator", "the world moves it as single_integrator"]),
+        ("agent-other-model-than-the-defaults", [args.agent, "-s", robots, "--spec", "{id: 3, start: [0, 6], goal: "
+                                                 "[0, -6], dynamics: {model: double_integrator, max_acceleration: 1}}"],
+         ["--spec", "agent 3", "the world moves it as unicycle"]),
+        ("world-robots-realtime", [args.world, robots, "--out", os.path.join(args.work, "w5"), "--mode", "realtime"],
+         ["robots.yaml: agents[0].dynamics.model", "unicycle", "--mode realtime"]),
         ("agent-wrong-size", [args.agent, "-s", good, "--id", "5", "--start", "1,2,3", "--goal", "0,0"], ["--start", "1,2,3"]),
         ("agent-not-a-number", [args.agent, "-s", good, "--id", "5", "--start", "1,x", "--goal", "0,0"], ["--start", "1,x"]),
         ("agent-unlisted", [args.agent, "-s", good, "--id", "5"], ["--start", "agent 5"]),

@@ -78,6 +78,24 @@ def main():
             seen = {d["view"] for d in json.load(f)["discs"]}
         check(len(seen) == views, f"{name}: {views} projection(s) per frame ({sorted(seen)})")
         pixels_match(run, name)
+    # Capsule-shaped carts are drawn as capsules: full colour at a cart's end, beyond a disc of its width, and not
+    # beside it, where only its bounding disc (the ring's inner part) reaches.
+    run = os.path.join(args.work, "carts-road")
+    subprocess.run([args.sim, os.path.join(args.root, "scenarios", "robots", "carts-road.yaml"), "--out", run, "-q"],
+                   check=True, timeout=120)
+    plot(args.root, run)
+    pixels_match(run, "carts-road")
+    with open(os.path.join(run, "frames.json")) as f:
+        discs = [d for d in json.load(f)["discs"] if d["frame"] == 0 and d["in_view"]]
+    a, b = min(discs, key=lambda d: d["x"]), max(discs, key=lambda d: d["x"])
+    scale = (b["px"] - a["px"]) / (b["x"] - a["x"])  # pixels per metre
+    image = matplotlib.image.imread(os.path.join(run, "frames.png"))
+    for d in discs:  # caps of radius 0.6 on a 1.6 m segment along x: the tip is 1.4 m ahead, the side 0.6 m
+        want = rgb(d["colour"])
+        tip = image[int(round(d["py"])), int(round(d["px"] + 1.2 * scale))][:3]
+        side = image[int(round(d["py"] - 1.0 * scale)), int(round(d["px"]))][:3]
+        check(max(abs(x - y) for x, y in zip(tip, want)) < 0.08, f"carts-road: cart {d['id']}'s end is drawn")
+        check(max(abs(x - y) for x, y in zip(side, want)) > 0.2, f"carts-road: cart {d['id']} is no disc of its length")
     # A failed agent is crossed out from the step it failed.
     run = os.path.join(args.work, "case1-swap")
     with open(os.path.join(run, "events.csv"), "a") as f:

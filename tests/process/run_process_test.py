@@ -114,6 +114,73 @@ def test_reproduces(args, work):
     everyone_arrived(summary(os.path.join(work, "case5-still-agent-dist")))
 
 
+def test_robots_reproduce(args, work):
+    """Robots and shapes over processes, on the robot wire: every scene of scenarios/robots/ in lockstep gives the
+    in-process run bit for bit (pose, speed, turn rate and the model's command of every body at every step; for the
+    capsule carts, the commands made from the true shapes' nearest points), every agent arrives and nothing
+    overlaps. The 64 unicycles run in 4 agent processes of 16 (host mode)."""
+    sim = os.path.join(args.bin, "world", "swirl_sim")
+    for name, extra in (("double-integrators-3d", ()), ("unicycle-room", ()), ("unicycle-circle-64", ("--hosts", "4")),
+                        ("carts-road", ())):
+        path = os.path.join(args.root, "scenarios", "robots", name + ".yaml")
+        sim_out = os.path.join(work, name + "-sim")
+        subprocess.run([sim, path, "--out", sim_out, "--integrator", "euler", "-q"], check=True, timeout=120)
+        dist_out = os.path.join(work, name + "-dist")
+        proc = launch(args.root, args.bin, args.domain, path, dist_out, *extra)
+        check(proc.returncode == 0, f"{name}: the launcher exited {proc.returncode}")
+        compare(sim_out, dist_out, name)
+        everyone_arrived(summary(dist_out))
+        if name == "carts-road":
+            check(summary(dist_out)["overlaps"] == 0 and summary(dist_out)["obstacle_overlaps"] == 0,
+                  f"{name}: no two carts overlap, and none enters a rail")
+            continue
+        with open(os.path.join(dist_out, "trajectories.csv")) as f:
+            header = f.readline().strip().split(",")
+        check(header[-6:] == ["theta", "v", "omega", "ax", "ay", "az"], f"{name}: the record has the robot columns")
+
+
+def test_robot_over_limit(args, work):
+    """A robot agent that asks more than its limits allow: the world refuses those commands and names the limit,
+    the robot brakes for those steps instead, the run carries on, and no recorded command breaks a limit. An agent
+    started without the scenario (so on the single-integrator wire) is kept out of the run with the reason, and
+    exits 3."""
+    out = os.path.join(work, "run")
+    name = os.path.join(args.root, "scenarios", "robots", "double-integrators-3d.yaml")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out, "--deadline", "0.2")
+        agents = [ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i), *(("--fault", "over-limit") if i == 3 else ()))
+                  for i in range(1, 9)]
+        stray = ps.agent("stray", "--id", "50", "--start", "7,-7,0", "--goal", "7,-7,3", "--dimension", "3")
+        check(exited(stray, 60) and stray.returncode == 3 and "with the world's scenario" in ps.log_of(stray),
+              f"the agent without the scenario exited 3 and named the cause ({stray.returncode}): {ps.log_of(stray)[-300:]}")
+        check(exited(world, 180) and world.returncode == 0, f"the world finished ({world.returncode})")
+        check(all(exited(a, 30) and a.returncode == 0 for a in agents), "every agent process exited 0")
+    rejected = [e for e in events(out) if e["event"] == "command_rejected"]
+    check(rejected and int(rejected[0]["step"]) == 20 and
+          all(e["id"] == "3" and "RobotCommandSample.actuation: acceleration beyond its limit 1" in e["detail"]
+              for e in rejected),
+          f"agent 3's commands from step 20 were refused, naming the limit: {[e['detail'] for e in rejected[:2]]}")
+    # Refused at admission, or taken out when its command writer is discovered; if it exits before discovery
+    # completes, failed once its lease has run out and the grace for a first answer is over.
+    out_of_run = [e for e in events(out) if e["id"] == "50" and e["event"] in ("reject", "leave", "fail")]
+    check(out_of_run and ("other wire's command topic" in out_of_run[0]["detail"] or out_of_run[0]["event"] == "fail"),
+          f"the world kept the agent on the other wire out of the run: {out_of_run}")
+    s = summary(out)
+    everyone_arrived(s, but=(50,))
+    with open(os.path.join(out, "trajectories.csv")) as f:
+        rows = {int(r["step"]): r for r in csv.DictReader(f) if r["id"] == "3"}
+    worst = max(math.sqrt(sum(float(r[c]) ** 2 for c in ("ax", "ay", "az"))) for r in rows.values())
+    check(worst <= 1.0 * (1 + 1e-9), f"agent 3's recorded accelerations keep its limit of 1 m/s^2 ({worst:.6g})")
+
+    def braking(k):  # no answer taken (u = 0), and the full acceleration against the way it moves
+        a = [float(rows[k][c]) for c in ("ax", "ay", "az")]
+        step = [float(rows[k + 1][c]) - float(rows[k][c]) for c in ("x", "y", "z")]
+        return (all(float(rows[k][c]) == 0.0 for c in ("vx", "vy", "vz")) and sum(x * y for x, y in zip(a, step)) < 0
+                and abs(math.sqrt(sum(x * x for x in a)) - 1.0) < 1e-9)
+    check(all(braking(k) for k in range(20, 25)) and not braking(19) and not braking(25),
+          "for steps 20 to 24, and only those, the world braked it as hard as it may")
+
+
 def test_case7(args, work):
     out = os.path.join(work, "run")
     proc = launch(args.root, args.bin, args.domain, scenario(args, "case7-swap-unknown-clutter"), out)
@@ -655,20 +722,26 @@ def test_nobody_comes(args, work):
 def test_announced_differs(args, work):
     """The world owns the scenario: an agent it lists that announces other values than its entry (here agent 1 of
     Case 1 with --radius 0.8, against the scenario's 1) is rejected, exits 3, and the event says which value; the
-    other agent is admitted and arrives."""
+    other agent is admitted and arrives. A refused agent does not count as come: the world waits out its start
+    timeout for a right agent 1."""
     out = os.path.join(work, "run")
     name = scenario(args, "case1-swap")
     with Processes(args.bin, args.domain, work) as ps:
-        world = ps.world(name, out)
+        world = ps.world(name, out, "--start-timeout", "5")
         odd = ps.agent("agent-1", "--scenario", name, "--id", "1", "--radius", "0.8")
         other = ps.agent("agent-2", "--scenario", name, "--id", "2")
-        check(exited(odd, 60) and odd.returncode == 3, f"agent 1 was rejected and exited {odd.returncode} (3)")
+        check(exited(odd, 4) and odd.returncode == 3,
+              f"agent 1 was rejected before the start timeout and exited {odd.returncode} (3)")
+        check(world.poll() is None and not any(e["event"] == "admit" for e in events(out)),
+              "the world still waits for a right agent 1")
         check(exited(world, 120) and world.returncode == 0, f"the world finished and exited {world.returncode}")
         check(exited(other, 20) and other.returncode == 0, f"agent 2 exited {other.returncode}")
     rejects = [e["detail"] for e in events(out) if e["event"] == "reject" and e["id"] == "1"]
     check(any("announced radius 0.8" in d and "the scenario gives 1" in d for d in rejects),
           f"the event says which value differs: {rejects[:1]}")
     check(statuses(summary(out)).get(2) == "arrived", f"agent 2 arrived: {statuses(summary(out))}")
+    check(any(e["event"] == "absent" and e["id"] == "1" for e in events(out)),
+          "when the run starts without it, agent 1 is noted absent")
 
 
 def test_add(args, work):
@@ -736,6 +809,31 @@ def test_rejections(args, work, duplicate):
           f"the admitted agents arrived: {live}")
 
 
+def test_refused_while_waiting(args, work):
+    """An agent whose entry differs from the world's scenario (started without it), while the run still waits for its
+    agents: it is refused and told why at once, not after --start-timeout; the scenario's agents then join and the
+    run completes."""
+    out = os.path.join(work, "run")
+    name = scenario(args, "case1-swap")
+    with Processes(args.bin, args.domain, work) as ps:
+        world = ps.world(name, out, "--start-timeout", "60")
+        began = time.monotonic()
+        stray = ps.agent("stray", "--id", "1", "--start", "0,0", "--goal", "1,1")
+        check(exited(stray, 50), "the stray agent exits")
+        waited = time.monotonic() - began
+        check(stray.returncode == 3, f"with status 3 ({stray.returncode})")
+        check(waited < 10, f"long before the start timeout of 60 s ({waited:.1f} s)")
+        check("rejected by the world: announced" in ps.log_of(stray), f"and says why: {ps.log_of(stray).strip()}")
+        refusals = [e for e in events(out) if e["event"] == "reject" and e["id"] == "1"]
+        check(len(refusals) == 1, f"events.csv records the refusal ({len(refusals)})")
+        agents = [ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i)) for i in (1, 2)]
+        check(exited(world, 120) and world.returncode == 0, f"the run completes ({world.returncode})")
+        check(all(exited(a, 10) and a.returncode == 0 for a in agents), "both agents exited 0")
+    s = summary(out)
+    live = {a["id"]: a["status"] for a in s["agents"] if a["status"] != "rejected"}
+    check(live == {1: "arrived", 2: "arrived"}, f"the scenario's agents arrived: {live}")
+
+
 def test_rogue(args, work):
     out = os.path.join(work, "run")
     name = scenario(args, "case5-lanes")
@@ -746,10 +844,11 @@ def test_rogue(args, work):
             ps.agent(f"agent-{i}", "--scenario", name, "--id", str(i))
         wait_for(lambda: sim_time(out) >= 0.5, 60, "the run to start")
         r = ps.start("rogue", [rogue, "--domain", str(args.domain), "--victim", "3", "--duration", "3"])
-        check(exited(r, 30) and r.returncode == 0, "the rogue participant ran")
         # A forger with agent 3's real incarnation: only the sending participant tells its commands from agent 3's.
+        # It starts with the rogue, while agent 3 is surely still in the run (and its announcement still readable).
         f = ps.start("forger", [rogue, "--domain", str(args.domain), "--victim", "3", "--duration", "2",
                                 "--forge-incarnation"])
+        check(exited(r, 30) and r.returncode == 0, "the rogue participant ran")
         check(exited(f, 30) and f.returncode == 0 and "incarnation is" in ps.log_of(f),
               "the forger read agent 3's incarnation from the announce topic and ran")
         check(exited(world, 180) and world.returncode == 0, f"the world finished ({world.returncode})")
@@ -1011,6 +1110,9 @@ TESTS = {
     "lossy-10": lambda a, w: test_lossy(a, w, 10),
     "lossy-30": lambda a, w: test_lossy(a, w, 30),
     "realtime": test_realtime,
+    "robots-reproduce-sim": test_robots_reproduce,
+    "robot-over-limit": test_robot_over_limit,
+    "refused-while-waiting": test_refused_while_waiting,
 }
 
 

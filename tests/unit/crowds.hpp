@@ -1,7 +1,9 @@
 #pragma once
 // Random crowds for the safety property tests: bodies in a box, some exactly touching, none overlapping, around a
 // few convex obstacles.
+#include "swirl/controller.hpp"
 #include "swirl/scenario.hpp"
+#include "swirl/world_model.hpp"
 
 #include <cmath>
 #include <random>
@@ -64,6 +66,26 @@ inline Scenario crowd(std::mt19937& rng, int dimension, int n, double dt) {
   }
   s.agents = placed;
   return s;
+}
+
+/// Every agent's velocity for one step of s.run.dt through the safety filter, from what it senses in `world`: the
+/// filtered form of a random nominal command of up to 50 m/s (`random_nominal`), or the controller's command.
+inline std::vector<Vec3> filteredVelocities(const WorldModel& world, const Scenario& s, bool random_nominal,
+                                            std::mt19937& rng) {
+  std::vector<Sensing> sensing;
+  world.senseAll(sensing);
+  const auto& agents = world.agents();
+  std::vector<Vec3> velocity(agents.size(), Vec3::Zero());
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    if (random_nominal) {
+      const Vec3 nominal = 50.0 * unit(rng) * randomDirection(rng, s.dimension);
+      velocity[k] = safeVelocity(agents[k].params, nominal, sensing[k], s.run.dt);
+    } else {
+      velocity[k] = computeCommand(agents[k].params, agents[k].position, sensing[k], nullptr, s.run.dt).u;
+    }
+  }
+  return velocity;
 }
 
 }  // namespace swirl::testing

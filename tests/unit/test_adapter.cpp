@@ -100,6 +100,126 @@ TEST(Adapter, KeepsTheNearestWhenTooManyAreSeen) {
   EXPECT_EQ(in.sensing.neighbours[0].offset.x(), 1.0);
 }
 
+TEST(Adapter, RobotSamplesCarryTheMotionAndTheStoppingPathsExactly) {
+  Sensing s;
+  for (int k = 0; k < 300; ++k) s.neighbours.push_back({Vec3(300.0 - k, 0, 0), 1.0, 1, false, 0.001 * (300 - k)});
+  MotionState motion;
+  motion.velocity = Vec3(0.3, -1.0 / 3.0, 0);
+  motion.speed = -0.25;
+  motion.heading = -3.0;
+  motion.turn_rate = 1e-300;
+  const SensingIn in = fromMessage(toRobotMessage(6, 40, 2.0, Vec3(1, 2, 0), motion, s));
+  EXPECT_EQ(in.id, 6);
+  EXPECT_EQ(in.step, 40u);
+  EXPECT_EQ(in.motion.velocity, motion.velocity);
+  EXPECT_EQ(in.motion.speed, motion.speed);
+  EXPECT_EQ(in.motion.heading, motion.heading);
+  EXPECT_EQ(in.motion.turn_rate, motion.turn_rate);
+  // The nearest kMaxObservations are kept, each with its own stopping path.
+  ASSERT_EQ(in.sensing.neighbours.size(), kMaxObservations);
+  for (const NeighbourObservation& n : in.sensing.neighbours) EXPECT_EQ(n.stopping_distance, 0.001 * n.offset.x());
+
+  Command c;
+  c.u = Vec3(1, 0, 0);
+  c.actuation = Vec3(0.5, -0.75, 0);
+  const CommandIn out = fromMessage(toRobotMessage(6, 9, 40, c, CommandKind::Move));
+  EXPECT_EQ(out.command.u, c.u);
+  EXPECT_EQ(out.command.actuation, c.actuation);
+  EXPECT_EQ(out.incarnation, 9u);
+  // A single integrator's actuation is its velocity.
+  EXPECT_EQ(fromMessage(toMessage(6, 9, 40, c, CommandKind::Move)).command.actuation, c.u);
+}
+
+/// Two neighbours, the first a shaped pair, and one boundary point seen by a shaped body.
+Sensing shapedSensing() {
+  Sensing s;
+  s.neighbours.push_back({Vec3(2, 0, 0), 1.0});
+  s.neighbours.back().contact = 0;
+  s.contacts.push_back({0.25, Vec3(0.6, 0.8, 0), Vec3(1.5, 0.1, 0), 0.3});
+  s.neighbours.push_back({Vec3(0, 3, 0), 0.5});
+  s.boundary.push_back({Vec3(0, -1, 0), Vec3::UnitY()});
+  s.boundary.back().shaped = true;
+  s.boundary.back().gap = 1.0 / 3.0;
+  return s;
+}
+
+TEST(Adapter, ShapedSensingCarriesTheNearestPointsExactly) {
+  const Sensing s = shapedSensing();
+  const SensingIn in = fromMessage(toRobotMessage(6, 40, 2.0, Vec3(1, 2, 0), MotionState{}, s));
+  ASSERT_EQ(in.sensing.neighbours.size(), 2u);
+  ASSERT_EQ(in.sensing.neighbours[0].contact, 0);
+  ASSERT_EQ(in.sensing.contacts.size(), 1u);
+  const OutlineContact& c = in.sensing.contacts[0];
+  EXPECT_EQ(c.gap, 0.25);
+  EXPECT_EQ(c.normal, Vec3(0.6, 0.8, 0));
+  EXPECT_EQ(c.nearest, Vec3(1.5, 0.1, 0));
+  EXPECT_EQ(c.contact_radius, 0.3);
+  EXPECT_EQ(in.sensing.neighbours[1].contact, -1);  // two discs: the centre form
+  ASSERT_EQ(in.sensing.boundary.size(), 1u);
+  EXPECT_TRUE(in.sensing.boundary[0].shaped);
+  EXPECT_EQ(in.sensing.boundary[0].gap, 1.0 / 3.0);
+  // Discs only: nothing more goes on the wire.
+  Sensing discs;
+  discs.neighbours.push_back({Vec3(2, 0, 0), 1.0});
+  const msg::RobotSensingSample m = toRobotMessage(6, 40, 2.0, Vec3(1, 2, 0), MotionState{}, discs);
+  EXPECT_TRUE(m.contacts().empty());
+  EXPECT_TRUE(m.boundary_gap().empty());
+}
+
+TEST(Adapter, RefusesBrokenShapeContacts) {
+  const Sensing s = shapedSensing();
+  msg::RobotSensingSample m = toRobotMessage(1, 0, 0.0, Vec3::Zero(), MotionState{}, s);
+  m.contacts()[0].gap(kNan);
+  EXPECT_EQ(refusal([&] { fromMessage(m); }), "RobotSensingSample.contacts[0].gap: not finite (got nan)");
+  m = toRobotMessage(1, 0, 0.0, Vec3::Zero(), MotionState{}, s);
+  m.contacts()[0].normal().x(3.0);
+  EXPECT_NE(refusal([&] { fromMessage(m); }).find("RobotSensingSample.contacts[0].normal"), std::string::npos);
+  m = toRobotMessage(1, 0, 0.0, Vec3::Zero(), MotionState{}, s);
+  m.contacts()[0].nearest().y(kInf);
+  EXPECT_EQ(refusal([&] { fromMessage(m); }), "RobotSensingSample.contacts[0].nearest.y: not finite (got inf)");
+  m = toRobotMessage(1, 0, 0.0, Vec3::Zero(), MotionState{}, s);
+  m.contacts()[0].contact_radius(-1.0);
+  EXPECT_EQ(refusal([&] { fromMessage(m); }),
+            "RobotSensingSample.contacts[0].contact_radius: must be in (0, 1000] (got -1)");
+  m = toRobotMessage(1, 0, 0.0, Vec3::Zero(), MotionState{}, s);
+  m.contacts().pop_back();
+  EXPECT_NE(refusal([&] { fromMessage(m); }).find("must be empty or have one per neighbour (2)"), std::string::npos);
+  m = toRobotMessage(1, 0, 0.0, Vec3::Zero(), MotionState{}, s);
+  m.boundary_gap()[0] = 1e9;
+  EXPECT_EQ(refusal([&] { fromMessage(m); }), "RobotSensingSample.boundary_gap[0]: beyond 1000 (got 1000000000)");
+  m.boundary_gap().push_back(0.0);
+  EXPECT_NE(refusal([&] { fromMessage(m); }).find("one per boundary point (1)"), std::string::npos);
+}
+
+TEST(Adapter, RefusesBrokenRobotSamples) {
+  Sensing s;
+  s.neighbours.push_back({Vec3(2, 0, 0), 1.0, 1, false, kNan});
+  EXPECT_EQ(refusal([&] { fromMessage(toRobotMessage(1, 0, 0.0, Vec3::Zero(), MotionState{}, s)); }),
+            "RobotSensingSample.stopping_distance[0]: must be in [0, 1000] (got nan)");
+  s.neighbours[0].stopping_distance = 0.5;
+  msg::RobotSensingSample m = toRobotMessage(1, 0, 0.0, Vec3::Zero(), MotionState{}, s);
+  m.stopping_distance().clear();
+  EXPECT_NE(refusal([&] { fromMessage(m); }).find("one per neighbour"), std::string::npos);
+  MotionState motion;
+  motion.heading = 4.0;
+  EXPECT_EQ(refusal([&] { fromMessage(toRobotMessage(1, 0, 0.0, Vec3::Zero(), motion, s)); }),
+            "RobotSensingSample.motion.heading: beyond 3.1415926535897931 (got 4)");
+  m = toRobotMessage(1, 0, 0.0, Vec3(kInf, 0, 0), MotionState{}, s);
+  EXPECT_EQ(refusal([&] { fromMessage(m); }), "RobotSensingSample.sensing.position.x: not finite (got inf)");
+  m = toRobotMessage(1, 0, 0.0, Vec3::Zero(), MotionState{}, s);
+  m.agent_id(2);
+  EXPECT_NE(refusal([&] { fromMessage(m); }).find("differs from sensing.agent_id 1"), std::string::npos);
+
+  Command c;
+  c.actuation = Vec3(0, kNan, 0);
+  EXPECT_EQ(refusal([&] { fromMessage(toRobotMessage(1, 0, 0, c, CommandKind::Move)); }),
+            "RobotCommandSample.actuation.y: not finite (got nan)");
+  c.actuation = Vec3::Zero();
+  c.us = Vec3(1e9, 0, 0);
+  EXPECT_EQ(refusal([&] { fromMessage(toRobotMessage(1, 0, 0, c, CommandKind::Move)); }),
+            "RobotCommandSample.command.us.x: beyond 1000 (got 1000000000)");
+}
+
 TEST(HandshakeRetry, EveryTenSecondsThreeTimesThenLonger) {
   using std::chrono::seconds;
   HandshakeRetry retry;

@@ -87,6 +87,21 @@ TEST(AgentFlags, TheSensingRangeWinsOverDelta) {
   EXPECT_DOUBLE_EQ(agentsFromFlags(f, s).at(0).sensing_range, 3.0);
 }
 
+TEST(AgentFlags, ACapsuleTakesNoRadiusFlag) {
+  const Scenario s = parseScenario(
+      "agent_defaults: {shape: {type: capsule, radius: 0.3, length: 1}}\n"
+      "agents:\n  - {id: 1, start: [-4, 0], goal: [4, 0]}\n",
+      "carts.yaml");
+  AgentFlags f = withScenario();
+  f.id = 1;
+  f.radius = 0.5;
+  const FlagError e = errorOf(f, s);
+  EXPECT_EQ(e.flag(), "--radius");
+  EXPECT_NE(std::string(e.what()).find("capsule or a box"), std::string::npos) << e.what();
+  f.radius.reset();
+  EXPECT_DOUBLE_EQ(agentsFromFlags(f, s).at(0).radius, 0.8);  // its bounding radius
+}
+
 TEST(AgentFlags, BadFlagsNameTheFlagAndTheValue) {
   const Scenario s = parseScenario(kScene, "flags.yaml");
   AgentFlags f = withScenario();

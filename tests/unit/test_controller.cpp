@@ -32,6 +32,46 @@ TEST(Controller, UIsTheSumOfTheFourTerms) {
   EXPECT_TRUE(c.uo.isApprox(Vec3(0, -30 * 0.1, 0)));  // 30 * (0.3 - 0.2) away from the wall
 }
 
+AgentParams onARoad() {  // bound east by a constant field, as on Case 5's road
+  AgentParams a = agent();
+  a.purpose.kind = PurposeKind::Constant;
+  a.purpose.velocity = Vec3(1, 0, 0);
+  return a;
+}
+
+TEST(Controller, AnAgentOnARoadLeansToItsRight) {
+  const Command c = computeCommand(onARoad(), Vec3::Zero(), Sensing{}, nullptr, 0.1);
+  EXPECT_LT(c.uct.y(), 0.0);  // bound east, its right is -y: the side the common circulation passes on
+  EXPECT_DOUBLE_EQ(c.uct.x(), 0.0);
+  EXPECT_GT(c.u.x(), 0.0);  // and it still goes its way
+  AgentParams paper = onARoad();
+  paper.safety = false;  // the paper's own controller does not lean
+  EXPECT_EQ(computeCommand(paper, Vec3::Zero(), Sensing{}, nullptr, 0.1).uct, Vec3::Zero());
+}
+
+TEST(Controller, NoLeanWhileAStillBodyIsInTheRing) {
+  Sensing s;
+  s.neighbours.push_back({Vec3(-4.0, 0, 0), 1.0});  // behind it, beyond the shell: no CRF of its own
+  const Command moving = computeCommand(onARoad(), Vec3::Zero(), s, nullptr, 0.1);
+  s.neighbours.front().still = true;
+  const Command beside_still = computeCommand(onARoad(), Vec3::Zero(), s, nullptr, 0.1);
+  EXPECT_LT(moving.uct.y(), 0.0);
+  EXPECT_EQ(beside_still.uct, Vec3::Zero());  // it passes the still body by circulation alone
+}
+
+TEST(Controller, ARobotOnARoadLeansLessAndAlways) {
+  AgentParams robot = onARoad();
+  robot.dynamics.kind = DynamicsKind::DoubleIntegrator;
+  const Command disc = computeCommand(onARoad(), Vec3::Zero(), Sensing{}, nullptr, 0.1);
+  const Command body = computeCommand(robot, Vec3::Zero(), Sensing{}, nullptr, 0.1);
+  EXPECT_LT(body.uct.y(), 0.0);
+  EXPECT_LT(-body.uct.y(), -disc.uct.y());
+  Sensing s;
+  s.neighbours.push_back({Vec3(-4.0, 0, 0), 1.0});
+  s.neighbours.front().still = true;
+  EXPECT_TRUE(computeCommand(robot, Vec3::Zero(), s, nullptr, 0.1).uct.isApprox(body.uct));
+}
+
 TEST(Controller, NeighbourOutsideTheShellExertsNothing) {
   Sensing s;
   s.neighbours.push_back({Vec3(3.6, 0, 0), 1.0});  // gap 1.6 > delta 1.5

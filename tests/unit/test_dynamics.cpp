@@ -61,6 +61,65 @@ TEST(Dynamics, TheStoppingDistanceIsThePathCoveredBraking) {
   EXPECT_EQ(stoppingDistance(AgentParams{}, MotionState{}, 0.1), 0.0);
 }
 
+TEST(Dynamics, TheWorldsBrakingCommandCoversTheStoppingDistance) {
+  // What the world applies to a robot that did not answer: its path, braking on, is the stopping distance.
+  for (double dt : {0.01, 0.05, 0.25}) {
+    const AgentParams u = unicycle(1.5, 2.0, 4.0);
+    MotionState s = initialMotion(u);
+    s.speed = 0.9;
+    s.turn_rate = 1.2;
+    const double stop = stoppingDistance(u, s, dt);
+    Vec3 x = Vec3::Zero();
+    double path = 0.0;
+    for (int k = 0; k < 1000; ++k) {
+      const Vec3 c = brakingCommand(u, s, dt);
+      EXPECT_EQ(actuationFault(u, s, c, dt), "") << "dt " << dt;
+      path += std::abs(c.x()) * dt;
+      advance(u, c, dt, x, s);
+    }
+    EXPECT_NEAR(path, stop, 1e-9);
+    EXPECT_EQ(s.speed, 0.0);
+    EXPECT_EQ(s.turn_rate, 0.0);
+    const AgentParams d = doubleIntegrator(1.5);
+    MotionState v;
+    v.velocity = Vec3(0.6, -0.8, 0.1);
+    const double stop_d = stoppingDistance(d, v, dt);
+    Vec3 at = Vec3::Zero();
+    double covered = 0.0;
+    for (int k = 0; k < 1000; ++k) covered += advance(d, brakingCommand(d, v, dt), dt, at, v).norm();
+    EXPECT_NEAR(covered, stop_d, 1e-9);
+    EXPECT_EQ(v.velocity.norm(), 0.0);
+  }
+}
+
+TEST(Dynamics, ACommandBeyondTheLimitsIsNamed) {
+  const double dt = 0.1;
+  const AgentParams u = unicycle(1.0, 2.0, 4.0);  // max_speed 1 (the default)
+  MotionState s = initialMotion(u);
+  s.speed = 0.5;
+  EXPECT_EQ(actuationFault(u, s, Vec3(0.6, 0.4, 0), dt), "");
+  EXPECT_NE(actuationFault(u, s, Vec3(0.7, 0, 0), dt).find("speed change in one step"), std::string::npos);
+  EXPECT_NE(actuationFault(u, s, Vec3(0.5, 0.5, 0), dt).find("turn-rate change"), std::string::npos);
+  s.speed = 0.0;
+  EXPECT_NE(actuationFault(u, s, Vec3(-0.05, 0, 0), dt).find("reverse is false"), std::string::npos);
+  EXPECT_NE(actuationFault(u, s, Vec3(0, 0, 1), dt).find("third component"), std::string::npos);
+  const AgentParams d = doubleIntegrator(0.5);
+  EXPECT_EQ(actuationFault(d, MotionState{}, Vec3(0.3, 0.4, 0), dt), "");
+  EXPECT_NE(actuationFault(d, MotionState{}, Vec3(0.3, 0.41, 0), dt).find("acceleration"), std::string::npos);
+  // Commands from actuate() itself always pass.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> any(-2.0, 2.0);
+  for (const AgentParams& a : {u, d}) {
+    MotionState m = initialMotion(a);
+    Vec3 x = Vec3::Zero();
+    for (int k = 0; k < 500; ++k) {
+      const Vec3 c = actuate(a, m, Vec3(any(rng), any(rng), 0), Sensing{}, dt);
+      ASSERT_EQ(actuationFault(a, m, c, dt), "") << modelName(a.dynamics.kind) << ", step " << k;
+      advance(a, c, dt, x, m);
+    }
+  }
+}
+
 TEST(Dynamics, AUnicycleTurnsToTheDesiredVelocityAndTracksIt) {
   const double dt = 0.05;
   const AgentParams a = unicycle(1.0, 2.0, 4.0);

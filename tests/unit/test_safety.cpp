@@ -14,6 +14,7 @@
 namespace swirl {
 namespace {
 using testing::crowd;
+using testing::filteredVelocities;
 using testing::randomDirection;
 
 /// Dykstra's alternating projections onto the ball and each half-space: converges to the same projection,
@@ -105,19 +106,8 @@ TEST(Safety, AStepNeverOutrunsTheRing) {
 void expectNoOverlapAfterOneStep(const Scenario& s, bool random_nominal, std::mt19937& rng) {
   WorldModel world(s);
   for (const AgentParams& a : s.agents) ASSERT_GE(world.addAgent(a), 0);
-  std::vector<Sensing> sensing;
-  world.senseAll(sensing);
+  const std::vector<Vec3> velocity = filteredVelocities(world, s, random_nominal, rng);
   const auto& agents = world.agents();
-  std::vector<Vec3> velocity(agents.size(), Vec3::Zero());
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (std::size_t k = 0; k < agents.size(); ++k) {
-    if (random_nominal) {
-      const Vec3 nominal = 50.0 * unit(rng) * randomDirection(rng, s.dimension);
-      velocity[k] = safeVelocity(agents[k].params, nominal, sensing[k], s.run.dt);
-    } else {
-      velocity[k] = computeCommand(agents[k].params, agents[k].position, sensing[k], nullptr, s.run.dt).u;
-    }
-  }
   std::vector<Vec3> before;
   for (const AgentRecord& a : agents) before.push_back(a.position);
   world.step(velocity, s.run.dt);

@@ -12,7 +12,7 @@ namespace swirl {
 struct AgentMemory {
   /// For agent `params` in a run whose deadlock window is `deadlock_window` [s].
   AgentMemory(const AgentParams& params, double deadlock_window)
-      : stillness(params.radius), yielding(params, deadlock_window) {}
+      : stillness(contactRadius(params.shape, params.radius)), yielding(params, deadlock_window) {}
   StillnessMemory stillness;  ///< which neighbours hold still, and on which side to pass each
   Yielding yielding;          ///< when it gives way
 

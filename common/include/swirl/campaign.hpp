@@ -46,9 +46,12 @@ struct SceneOutcome {
 /// 1 m; delta 0.5 to 1.5 m; dt log-uniform from 0.01 to 0.25 s; kills of 0 to 3 agents and, in 3 scenes of 10, a
 /// freeze, at times in the first 30 s. The motion model is drawn uniformly from `models` (of motionModels()), with
 /// random limits for a robot (docs/guarantees.md); with the single integrator alone nothing more is drawn, so the
-/// scene is the one it was before robots. The same seed, index and models give the same scene.
+/// other draws of a scene do not depend on the models asked for. Then the body shape is drawn from `shapes` (of bodyShapes()), with an
+/// aspect of 0.3 to 0.9; a unicycle's stays a disc, and with the disc alone nothing more is drawn. The same seed,
+/// index, models and shapes give the same scene.
 CampaignScene drawScene(unsigned seed, int index, int max_agents,
-                        const std::vector<std::string>& models = {"single_integrator"});
+                        const std::vector<std::string>& models = {"single_integrator"},
+                        const std::vector<std::string>& shapes = {"disc"});
 
 /// Makes the scene and runs it; for every deadlock verdict, runs it on again with the window ten times as long.
 SceneOutcome runScene(const CampaignScene& scene);

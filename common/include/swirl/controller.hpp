@@ -3,6 +3,7 @@
 // It sees only what its own sensing ring S_i reports (eq. 4-6): nothing global, nothing about other agents' goals.
 
 #include "swirl/fields.hpp"
+#include "swirl/shape.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -48,7 +49,14 @@ struct AgentParams {
   /// false: the paper's own behaviour, with only the contact projection of the barrier weight.
   bool safety = true;
   DynamicsParams dynamics;      ///< the default: a single integrator, as in the paper
+  /// The body's shape (2-D); the default is the paper's disc. For any other shape, `radius` is its bounding radius.
+  ShapeParams shape;
 };
+
+/// The outline of agent `p`'s body centred at `x`: turned by the shape's fixed heading (2-D).
+inline Outline outlineAt(const AgentParams& p, const Vec3& x) {
+  return outlineOf(p.shape, p.radius, x, p.shape.heading);
+}
 
 /// Zero for a point goal; for a constant PRF, the unit flow direction: its goal is the finish plane through C
 /// normal to it.
@@ -83,13 +91,35 @@ struct NeighbourObservation {
   /// How far the neighbour would still travel if it braked now, as hard as it can [m]: 0 for a single integrator
   /// or a body at rest (dynamics.hpp). An agent keeps its own stopping path clear of it.
   double stopping_distance = 0.0;
+  /// Where the true outlines meet, for a pair where either body is not a disc: its OutlineContact in
+  /// Sensing::contacts. -1 for two discs, whose gap and normal follow from offset and radius.
+  int contact = -1;
+};
+
+/// Where an agent and a neighbour meet when either body is not a disc (shape.hpp): the true outlines' nearest points.
+struct OutlineContact {
+  double gap = 0.0;             ///< between the outlines [m], negative in overlap
+  Vec3 normal = Vec3::UnitX();  ///< unit, from this agent's nearest point toward the neighbour's
+  /// The neighbour's nearest point p_j - x_i [m]; this agent's is nearest - gap normal. (With the outlines'
+  /// cores overlapping, which the safety filter never lets happen, it is the midpoint of the two cores' centres.)
+  Vec3 nearest = Vec3::Zero();
+  double contact_radius = 0.0;  ///< the neighbour's contactRadius() [m]
 };
 
 /// An obstacle boundary point seen in the ring (S_i intersect Gamma, eq. 4).
 struct BoundaryObservation {
   Vec3 offset;  ///< p - x_i, p the nearest boundary point of one obstacle, world frame [m]
   Vec3 normal;  ///< unit normal at p out of the obstacle [-]
+  /// True for an agent that is not a disc: `gap` is then its outline's gap to the obstacle [m] (negative in
+  /// penetration) and p the obstacle's point nearest to the outline. For a disc the gap is -offset . normal - rho_i.
+  bool shaped = false;
+  double gap = 0.0;
 };
+
+/// Agent `p`'s gap to the obstacle boundary it observes in `b` [m], negative in penetration.
+inline double boundaryGap(const AgentParams& p, const BoundaryObservation& b) {
+  return b.shaped ? b.gap : -b.offset.dot(b.normal) - p.radius;
+}
 
 /// What the world tells agent i at one step: its own ring, nothing else.
 struct Sensing {
@@ -98,6 +128,8 @@ struct Sensing {
   /// Samples of the obstacle boundary inside the ring (S_i intersect Gamma, eq. 4) as offsets p - x_i [m], for
   /// agents that map what they see (the harmonic PRF). Empty for the others.
   std::vector<Vec3> surface;
+  /// The nearest points of each pair where either body is not a disc (NeighbourObservation::contact); else empty.
+  std::vector<OutlineContact> contacts;
 };
 
 /// The control and the terms it is made of, for recording. With the safety filter on, u = ug + ucr + uct + uo + us

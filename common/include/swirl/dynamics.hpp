@@ -40,6 +40,15 @@ double stoppingDistance(const AgentParams& params, const MotionState& state, dou
 Vec3 actuate(const AgentParams& params, const MotionState& state, const Vec3& desired, const Sensing& sensing,
              double dt);
 
+/// The command that brakes as hard as the limits allow over a step of dt: the world's command for a robot that did
+/// not answer in time (a single integrator stops: zero). Its path stays within the body's present stopping path.
+Vec3 brakingCommand(const AgentParams& params, const MotionState& state, double dt);
+
+/// Empty when `command` is one that actuate() could give a body of `params` in `state` over a step of dt: within
+/// its speed, turn-rate and acceleration limits, forward only without `reverse`. Else what it breaks, with the
+/// values. A single integrator's command is not checked here.
+std::string actuationFault(const AgentParams& params, const MotionState& state, const Vec3& command, double dt);
+
 /// Advances `position` and `state` by one step of dt under `command` (actuate()'s), held over the step and
 /// integrated exactly. Returns the displacement [m].
 Vec3 advance(const AgentParams& params, const Vec3& command, double dt, Vec3& position, MotionState& state);

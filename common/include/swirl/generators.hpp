@@ -26,7 +26,14 @@ struct GeneratorOptions {
   double max_turn_rate = 0.0;             ///< unicycle [rad/s]
   double max_angular_acceleration = 0.0;  ///< unicycle [rad/s^2]
   bool reverse = false;                   ///< unicycle
+  /// Every agent's body (docs/scenarios.md, `shape`): disc, capsule or box, its bounding radius `radius` and its
+  /// width over its length `aspect`, in (0, 1); each lies along its way to the goal (or its flow). Not on a unicycle.
+  std::string shape = "disc";
+  double aspect = 0.5;
 };
+
+/// disc, capsule, box.
+const std::vector<std::string>& bodyShapes();
 
 /// single_integrator, unicycle, double_integrator.
 const std::vector<std::string>& motionModels();

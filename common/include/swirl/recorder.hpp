@@ -75,7 +75,4 @@ class RunRecorder : public StepObserver {
   bool robot_columns_ = false;
 };
 
-/// True when some agent of the scenario has a motion model other than the single integrator.
-bool hasRobots(const Scenario& scenario);
-
 }  // namespace swirl

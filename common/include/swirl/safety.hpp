@@ -32,6 +32,11 @@ inline constexpr double kSafetyMargin = 1e-6;
 /// time: only a neighbour in contact bounds u.
 VelocityBound neighbourBound(const Vec3& offset, double contact_distance, double dt);
 
+/// The same half-the-gap bound along a unit direction `towards` the neighbour with a given surface gap: for bodies
+/// that are not both discs, the nearest-point normal and the gap between their outlines (shape.hpp). Two convex
+/// bodies that translate close the gap by at most the relative velocity along that normal (docs/design.md).
+VelocityBound gapBound(const Vec3& towards, double gap, double dt);
+
 /// The bound that keeps the agent out of the supporting half-space of a convex obstacle at its nearest boundary
 /// point: -normal . u <= (gap - margin) / dt, `normal` out of the obstacle.
 VelocityBound boundaryBound(const Vec3& normal, double gap, double dt);

@@ -85,9 +85,23 @@ AgentParams agentFromDefaults(const Scenario& scenario, int id, const Vec3& star
 /// scenario's agent_defaults; checked against the workspace and obstacles. Throws ScenarioError naming `source`.
 AgentParams parseAgentSpec(const Scenario& scenario, const std::string& text, const std::string& source);
 
-/// Throws ScenarioError naming the first agent whose motion model is not the single integrator: `program` (the
-/// world process, an agent process) runs single integrators only.
-void requireSingleIntegrators(const Scenario& scenario, const std::string& program);
+/// True when some agent of the scenario, or its agent_defaults (the agents added mid-run), has a motion model other
+/// than the single integrator. Such a scene runs on the robot wire (docs/interface.md).
+bool hasRobots(const Scenario& scenario);
+
+/// True when some agent of the scenario, or its agent_defaults, is not a disc (shape.hpp).
+bool hasShapes(const Scenario& scenario);
+
+/// True for a scene on the robot wire (docs/interface.md): one with robots or with shapes. Its sensing samples carry
+/// each agent's motion, and the nearest points of every pair where a body is not a disc.
+inline bool onRobotWire(const Scenario& scenario) { return hasRobots(scenario) || hasShapes(scenario); }
+
+/// The motion model, limits and speed cap the world moves agent `id` by: its entry's, or agent_defaults' for an
+/// agent the scenario does not list. (An announcement does not carry them.)
+AgentParams worldMotion(const Scenario& scenario, int id);
+
+/// Empty when the world moves `agent` by its own motion model and limits (worldMotion()); else why not.
+std::string unknownToTheWorld(const Scenario& scenario, const AgentParams& agent);
 
 /// Fills what depends on other keys: sensing_range defaults to delta, target_radius to radius + sensing_range,
 /// and the exponential cut-off is the ring width.

@@ -19,7 +19,34 @@ struct Body {
   double sensing_range;  ///< ring width beyond the body [m]; 0 for a body that senses nothing
   double surface_spacing = 0.0;  ///< > 0: also sample the obstacle boundary in the ring at about this spacing [m]
   double stopping_distance = 0.0;  ///< how far it would still travel braking now [m] (dynamics.hpp); 0 for a single integrator
+  /// Its shape when it is not a disc (then `radius` is its bounding radius), else null; it keeps `heading` [rad].
+  const ShapeParams* shape = nullptr;
+  double heading = 0.0;
 };
+
+/// The outline of a body (shape.hpp): its disc, or its shape turned by its heading (2-D).
+inline Outline outlineOf(const Body& body) {
+  return body.shape ? outlineOf(*body.shape, body.radius, body.position, body.heading)
+                    : outlineOf(ShapeParams{}, body.radius, body.position, 0.0);
+}
+
+/// Agent `p`'s body centred at `x`, for the gaps between true shapes; it senses nothing.
+inline Body bodyOf(const AgentParams& p, const Vec3& x) {
+  return {x, p.radius, 0.0, 0.0, 0.0, p.shape.kind == ShapeKind::Disc ? nullptr : &p.shape, p.shape.heading};
+}
+
+/// The gap between two bodies' outlines [m], negative in overlap: their centres' distance less the radii for two
+/// discs, else between the true shapes.
+inline double bodyGap(const Body& a, const Body& b) {
+  if (!a.shape && !b.shape) return (a.position - b.position).norm() - a.radius - b.radius;
+  return nearestPoints(outlineOf(a), outlineOf(b)).gap;
+}
+
+/// The gap between a body's outline and an obstacle [m], negative in penetration.
+inline double obstacleGap(const Body& body, const Obstacle& obstacle) {
+  if (!body.shape) return nearestBoundary(obstacle, body.position).signed_distance - body.radius;
+  return nearestPoints(outlineOf(body), obstacle).gap;
+}
 
 /// Samples of the boundary of `obstacle` inside the ring of `body` (within radius + sensing_range of its centre),
 /// about `body.surface_spacing` apart, appended to `out` as offsets from the body's centre. `dimension` is 2 or 3.

@@ -16,7 +16,8 @@ inline constexpr double kStillAfter = 2.0;
 
 class StillnessMemory {
  public:
-  /// For an agent of radius `own_radius` [m]. A neighbour holds still once it has stayed within `tolerance` [m] of
+  /// For an agent of radius `own_radius` [m]: its contact radius (shape.hpp), the half-width it passes a body
+  /// with. A neighbour holds still once it has stayed within `tolerance` [m] of
   /// one place for `still_after` [s].
   explicit StillnessMemory(double own_radius, double still_after = kStillAfter, double tolerance = 1e-3)
       : own_radius_(own_radius), still_after_(still_after), tolerance_(tolerance) {}
@@ -40,7 +41,8 @@ class StillnessMemory {
  private:
   struct Remembered {
     Vec3 anchor;    ///< where it has held since `since` [m]
-    double radius;  ///< [m]
+    double radius;  ///< as sensed, which names it [m]
+    double extent;  ///< the radius it is passed as: its contact radius for a shaped pair, else `radius` [m]
     double since;   ///< [s]
     int sense;      ///< 0 until it is seen still; then the side to pass it on
   };

@@ -31,10 +31,11 @@ class Yielding {
   /// the agent gives way.
   double observe(const Vec3& x, double time, const Vec3& ug, const Sensing& sensing);
 
-  /// Takes in the command computed after observe(): whether the safety filter took most of it.
-  void noteCommand(const Command& command) {
+  /// Takes in the command computed after observe() and the velocity it moves the body at over the step (u itself,
+  /// or a double integrator's, after its braking form of the filter): whether the filter took most of it.
+  void noteCommand(const Command& command, const Vec3& moved) {
     const Vec3 nominal = command.u - command.us;
-    wedged_ = nominal.squaredNorm() > 0.0 && 4.0 * command.u.norm() < nominal.norm();
+    wedged_ = nominal.squaredNorm() > 0.0 && 4.0 * moved.norm() < nominal.norm();
   }
 
   /// The weight observe() last returned (RK4's stages).
