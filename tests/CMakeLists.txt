@@ -53,7 +53,7 @@ foreach(case IN LISTS SWIRL_PAPER_CASES)
 endforeach()
 
 # Robots (scenarios/robots/): every agent arrives, nothing overlaps, every command keeps its model's limits.
-foreach(scene double-integrators-3d unicycle-room unicycle-circle-64 carts-road)
+foreach(scene double-integrators-3d unicycle-room unicycle-circle-64 carts-road capsule-unicycles-room)
   add_test(NAME robots.${scene}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/robots/check_robot_scene.py
       ${PROJECT_SOURCE_DIR}/scenarios/robots/${scene}.yaml --sim $<TARGET_FILE:swirl_sim>
@@ -201,6 +201,14 @@ add_test(NAME campaign.shapes
     --models single_integrator,double_integrator --shapes capsule,box --seed 4 --scenes 40 --max-agents 60
     --min-arrival 0.97 --min-robot-arrival 0.85 --min-shape-arrival 0.85)
 set_tests_properties(campaign.shapes PROPERTIES LABELS campaign TIMEOUT 900 PROCESSORS 2)
+# And for capsule and box unicycles, whose bodies turn with them: each shape's arrival rate reported, at least 75 %
+# (a floor against regressions; docs/guarantees.md has the rates measured).
+add_test(NAME campaign.turning-shapes
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/campaign/check_campaign.py
+    --campaign $<TARGET_FILE:swirl_campaign> --sim $<TARGET_FILE:swirl_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/campaign-runs
+    --models unicycle --shapes capsule,box --seed 5 --scenes 40 --max-agents 60
+    --min-robot-arrival 0.75 --min-shape-arrival 0.75)
+set_tests_properties(campaign.turning-shapes PROPERTIES LABELS campaign TIMEOUT 900 PROCESSORS 2)
 
 # Progress lines on a terminal only.
 add_test(NAME cli.progress

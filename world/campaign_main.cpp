@@ -222,7 +222,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember(swirl::motionModels()));
   app.add_option("--shapes", f.shapes,
-                 "the body shapes drawn, one per scene (default all: disc, capsule, box; a unicycle's is a disc)")
+                 "the body shapes drawn, one per scene (default all: disc, capsule, box)")
       ->delimiter(',')
       ->check(CLI::IsMember(swirl::bodyShapes()));
   app.add_option("--export", f.export_index,

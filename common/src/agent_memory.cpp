@@ -9,16 +9,20 @@ Command commandFromSample(const AgentParams& params, const Vec3& x, const Motion
   const double purpose_weight = memory.yielding.observe(x, time, ug, sensing);
   Command command = computeCommand(params, x, sensing, purpose, dt, purpose_weight);
   command.actuation = actuate(params, motion, command.u, sensing, dt);
-  if (params.dynamics.kind != DynamicsKind::DoubleIntegrator) {
+  const bool turning_shape = params.dynamics.kind == DynamicsKind::Unicycle && coreReach(params.shape) > 0.0;
+  if (params.dynamics.kind != DynamicsKind::DoubleIntegrator && !turning_shape) {
     memory.yielding.noteCommand(command, command.u);
     return command;
   }
   // A double integrator's braking form may hold it where u would not: at rest against a body, the only steps it
-  // could still stop from lead away along the normal (docs/design.md, "Robots"). (A unicycle can always turn in
-  // place, and turning is no wedge.)
+  // could still stop from lead away along the normal (docs/design.md, "Robots"). A capsule or box unicycle may be
+  // held from turning too: its body moves as fast as its centre plus its core's reach times its turn rate. (A disc
+  // unicycle can always turn in place, and turning is no wedge.)
   MotionState after = motion;
   Vec3 at = Vec3::Zero();
-  memory.yielding.noteCommand(command, advance(params, command.actuation, dt, at, after) / dt);
+  Vec3 moved = advance(params, command.actuation, dt, at, after) / dt;
+  if (turning_shape) moved = Vec3(moved.norm() + coreReach(params.shape) * std::abs(command.actuation.y()), 0.0, 0.0);
+  memory.yielding.noteCommand(command, moved);
   return command;
 }
 

@@ -108,7 +108,6 @@ CampaignScene drawScene(unsigned seed, int index, int max_agents, const std::vec
   if (shapes.size() > 1 || (shapes.size() == 1 && shapes.front() != "disc")) {
     g.shape = shapes[rng() % shapes.size()];
     g.aspect = 0.3 + 0.6 * unit(rng);
-    if (g.model == "unicycle") g.shape = "disc";  // a unicycle's body turns with it
   }
   return scene;
 }

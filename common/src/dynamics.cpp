@@ -5,6 +5,7 @@
 #include "show_number.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -32,12 +33,21 @@ double stopFrom(const AgentParams& p, double speed, double dt) {
   return p.dynamics.kind == DynamicsKind::DoubleIntegrator ? 0.5 * speed * dt + slowing : slowing;
 }
 
+/// How far a turning capsule or box unicycle's outline may still move through its turn while it brakes from
+/// `turn_rate` [m]: its core's reach times the angle it still turns (docs/design.md, "Shapes"); 0 for a disc, and
+/// 0 for a turn rate that one step's braking ends.
+double sweepWhileSlowing(const AgentParams& p, double turn_rate, double dt) {
+  const double reach = coreReach(p.shape);
+  if (reach == 0.0) return 0.0;
+  return reach * pathWhileSlowing(std::abs(turn_rate), p.dynamics.max_angular_acceleration * dt, dt);
+}
+
 /// Where a body may go in one step of dt and still stop within its share of each gap it senses (docs/design.md,
 /// "Robots"), for a step d [m] along a path of length l (|d| for a straight step, the arc for a unicycle) followed
-/// by a stopping path of length r [m]: l + r <= cap (half the ring's width) and, for each bound b,
-/// normal . d + r <= b (the end, and its stopping path) and (normal . d + l) / 2 <= b (every point of the path on
-/// the way). Toward a neighbour the bound is half of what the two stopping paths leave of the gap, plus its own
-/// stopping path; toward an obstacle, the whole gap.
+/// by a stopping path of length r [m] (for a turning capsule or box, the turn while braking included): l + r <=
+/// cap (half the ring's width) and, for each bound b, normal . d + r <= b (the end, and its stopping path) and
+/// (normal . d + l) / 2 <= b (every point of the path on the way). Toward a neighbour the bound is half of what the
+/// two stopping paths leave of the gap, plus its own stopping path; toward an obstacle, the whole gap.
 struct TravelLimits {
   struct Bound {
     Vec3 normal;
@@ -53,6 +63,54 @@ struct TravelLimits {
       if (along + stop > b.bound || along + path > 2.0 * b.bound) return false;
     }
     return true;
+  }
+
+  /// allow() for a body that also turns by `angle` [rad] about its centre over the step, its centre on an arc of
+  /// that angle: along each normal, the most its core gains by the turn on the way (way) and at the end (end) join
+  /// the centre's; reach |angle| joins the path in the cap. On the way the centre stays within the arc's sagitta
+  /// of its chord, which bounds it more tightly than (normal . d + l) / 2 where the step leads off the normal.
+  template <typename Gain>
+  bool allowTurning(const Vec3& step, double path, double stop, double angle, double reach, const Gain& gain) const {
+    if (path + reach * std::abs(angle) + stop > cap) return false;
+    const double turn = std::abs(angle);
+    const double sagitta = turn > kPi ? path : path * (turn < 1e-4 ? turn / 8.0 : (1.0 - std::cos(0.5 * turn)) / turn);
+    for (const Bound& b : bounds) {
+      const double along = b.normal.dot(step);
+      const auto [way, end] = gain(b.normal);
+      const double on_the_way = std::min(0.5 * (along + path), std::max(0.0, along) + sagitta);
+      const double bound = std::max(0.0, b.bound);  // below 0 by rounding only: a step that loses nothing is safe
+      if (along + end + stop > bound || on_the_way + way > bound) return false;
+    }
+    return true;
+  }
+};
+
+/// The core of an outline about its centre (world frame, 2-D), for how far it reaches along a normal as it turns.
+struct TurningCore {
+  std::array<Vec3, 4> offsets{};
+  int count = 0;
+
+  TurningCore(const Outline& outline, const Vec3& centre) : count(outline.count) {
+    for (int k = 0; k < count; ++k) offsets[k] = outline.core[k] - Vec3(centre.x(), centre.y(), 0.0);
+  }
+
+  /// The most the core's reach along `normal` grows [m] while it turns by an angle between 0 and `angle`, and
+  /// at `angle`: each core point rho gives normal . R(a) rho = A cos a + B sin a, whose largest value on the
+  /// interval is its peak hypot(A, B) where the interval holds the peak's angle, else at an end.
+  std::pair<double, double> gain(const Vec3& normal, double angle) const {
+    const double c = std::cos(angle), s = std::sin(angle);
+    const double lo = std::min(0.0, angle), hi = std::max(0.0, angle), mid = 0.5 * (lo + hi);
+    double base = -kUnlimited, way = -kUnlimited, end = -kUnlimited;
+    for (int k = 0; k < count; ++k) {
+      const Vec3& r = offsets[k];
+      const double a = normal.x() * r.x() + normal.y() * r.y(), b = normal.y() * r.x() - normal.x() * r.y();
+      const double at_end = a * c + b * s;
+      const bool peak_inside = std::abs(std::remainder(std::atan2(b, a) - mid, 2.0 * kPi)) <= 0.5 * (hi - lo);
+      base = std::max(base, a);
+      end = std::max(end, at_end);
+      way = std::max({way, a, at_end, peak_inside ? std::hypot(a, b) : -kUnlimited});
+    }
+    return {way - base, end - base};
   }
 };
 
@@ -100,16 +158,32 @@ Vec3 actuateUnicycle(const AgentParams& p, const MotionState& s, const Vec3& des
   // the angular braking allow.
   const double desired_speed = std::hypot(desired.x(), desired.y());
   double error = desired_speed > 0.0 ? wrapAngle(std::atan2(desired.y(), desired.x()) - s.heading) : 0.0;
-  double v = desired_speed * std::cos(error);
-  if (v < 0.0 && d.reverse) error = wrapAngle(error + kPi);  // the back faces u
-  if (v < 0.0 && !d.reverse) v = 0.0;                        // turn in place
-  double turn = std::min(d.max_turn_rate, std::abs(error) / dt);
-  if (d.max_angular_acceleration < kUnlimited)
-    turn = std::min(turn, std::sqrt(2.0 * d.max_angular_acceleration * std::abs(error)));
-  double omega = std::copysign(turn, error);
+  // With reverse, the back faces u where u lies behind. Where u lies within 0.25 rad of its side, the body keeps
+  // the face it has (backing or driving; at rest, the one it turns toward), so that the face does not flip to and
+  // fro there. Without reverse, u behind turns it in place.
+  const double along = std::cos(error);
+  const bool by_side = std::abs(along) < std::sin(0.25);
+  bool back = along < 0.0;
+  if (by_side && s.speed != 0.0) back = s.speed < 0.0;
+  if (by_side && s.speed == 0.0 && s.turn_rate != 0.0) back = (s.turn_rate > 0.0) != (error > 0.0);
+  back = back && d.reverse;
+  double v = desired_speed * along;
+  if (back) {
+    error = wrapAngle(error + kPi);
+    v = std::min(v, 0.0);
+  } else {
+    v = std::max(v, 0.0);
+  }
   const double dw = d.max_angular_acceleration * dt;
-  if (dw < kUnlimited) omega = std::clamp(omega, s.turn_rate - dw, s.turn_rate + dw);
-  omega = std::clamp(omega, -d.max_turn_rate, d.max_turn_rate);
+  const auto tracked_turn = [&](double to_turn) {
+    double turn = std::min(d.max_turn_rate, std::abs(to_turn) / dt);
+    if (d.max_angular_acceleration < kUnlimited)
+      turn = std::min(turn, std::sqrt(2.0 * d.max_angular_acceleration * std::abs(to_turn)));
+    double w = std::copysign(turn, to_turn);
+    if (dw < kUnlimited) w = std::clamp(w, s.turn_rate - dw, s.turn_rate + dw);
+    return std::clamp(w, -d.max_turn_rate, d.max_turn_rate);
+  };
+  const double omega = tracked_turn(error);
 
   // Limits on v, then the braking form of the safety filter: of the speeds between braking and the tracked one,
   // the furthest from braking whose arc, and the stopping path after it, keep every share.
@@ -121,16 +195,67 @@ Vec3 actuateUnicycle(const AgentParams& p, const MotionState& s, const Vec3& des
   }
   v = std::clamp(v, lo, hi);
   const double braking = std::copysign(std::max(0.0, std::abs(s.speed) - dv), s.speed);
-  const TravelLimits& limits = travelLimits(p, stopFrom(p, std::abs(s.speed), dt), sensing);
-  const auto feasible = [&](double t) {
-    const double speed = braking + t * (v - braking);
+  const TravelLimits& limits = travelLimits(p, stoppingDistance(p, s, dt), sensing);
+  if (!p.safety || coreReach(p.shape) == 0.0) {  // a disc: turning moves no point of it
+    const auto feasible = [&](double t) {
+      const double speed = braking + t * (v - braking);
+      MotionState probe = s;
+      Vec3 at = Vec3::Zero();
+      const Vec3 step = advance(p, Vec3(speed, omega, 0.0), dt, at, probe);
+      const auto no_reach_gained = [](const Vec3&) { return std::pair<double, double>(0.0, 0.0); };
+      return limits.allowTurning(step, std::abs(speed) * dt, stopFrom(p, std::abs(speed), dt), omega * dt, 0.0,
+                                 no_reach_gained);
+    };
+    const double speed = braking + largestFeasible(feasible) * (v - braking);
+    return Vec3(std::clamp(speed, std::min(braking, v), std::max(braking, v)), omega, 0.0);  // no ulp past either end
+  }
+  // A capsule or box turns with the pose, and its turn may itself be what a gap forbids. From braking in both
+  // speed and turn rate: first the furthest turn toward the tracked one whose sweep keeps every share, then, with
+  // it, the furthest speed toward the tracked one. Where the heading is more than a quarter turn off and the turn
+  // is held, it turns the other way round if that goes further, and keeps that sense while it is that far off.
+  const double braking_turn = std::copysign(std::max(0.0, std::abs(s.turn_rate) - dw), s.turn_rate);
+  const double reach = coreReach(p.shape);
+  const TurningCore core(outlineOf(p.shape, p.radius, Vec3::Zero(), shapeHeading(p, s.heading)), Vec3::Zero());
+  const auto allowed = [&](const Vec3& pair) {
     MotionState probe = s;
     Vec3 at = Vec3::Zero();
-    const Vec3 step = advance(p, Vec3(speed, omega, 0.0), dt, at, probe);
-    return limits.allow(step, std::abs(speed) * dt, stopFrom(p, std::abs(speed), dt));
+    const Vec3 step = advance(p, pair, dt, at, probe);
+    const double angle = pair.y() * dt;
+    return limits.allowTurning(step, std::abs(pair.x()) * dt, stoppingDistance(p, probe, dt), angle, reach,
+                               [&](const Vec3& normal) { return core.gain(normal, angle); });
   };
-  const double speed = braking + largestFeasible(feasible) * (v - braking);
-  return Vec3(std::clamp(speed, std::min(braking, v), std::max(braking, v)), omega, 0.0);  // no ulp past either end
+  const auto between = [](double from, double to, double t) {
+    return std::clamp(from + t * (to - from), std::min(from, to), std::max(from, to));  // no ulp past either end
+  };
+  const auto furthest_turn = [&](double speed, double to) {
+    return between(braking_turn, to, largestFeasible([&](double t) {
+                     return allowed(Vec3(speed, between(braking_turn, to, t), 0.0));
+                   }));
+  };
+  const auto furthest_speed = [&](double turn) {
+    return between(braking, v, largestFeasible([&](double t) { return allowed(Vec3(between(braking, v, t), turn, 0.0)); }));
+  };
+  const double long_way = tracked_turn(error - std::copysign(2.0 * kPi, error));
+  const bool far_off = std::abs(error) > 0.5 * kPi;
+  double to_turn = far_off && s.turn_rate * error < 0.0 ? long_way : omega;
+  double turn = furthest_turn(braking, to_turn);
+  if (far_off && 2.0 * std::abs(turn - braking_turn) < std::abs(to_turn - braking_turn)) {  // held: the other way
+    const double other_way = to_turn == omega ? long_way : omega;
+    const double other = furthest_turn(braking, other_way);
+    if (std::abs(other - braking_turn) > std::abs(turn - braking_turn)) {
+      turn = other;
+      to_turn = other_way;
+    }
+  }
+  double speed = furthest_speed(turn);
+  if (2.0 * std::abs(speed - braking) < std::abs(v - braking)) {  // the turn took the room: drive first, then turn
+    const double drive = furthest_speed(braking_turn);
+    if (std::abs(drive - braking) > std::abs(speed - braking)) {
+      speed = drive;
+      turn = furthest_turn(drive, to_turn);
+    }
+  }
+  return Vec3(speed, turn, 0.0);
 }
 
 Vec3 actuateDoubleIntegrator(const AgentParams& p, const MotionState& s, const Vec3& desired,
@@ -189,8 +314,9 @@ MotionState initialMotion(const AgentParams& params) {
 
 double stoppingDistance(const AgentParams& params, const MotionState& state, double dt) {
   if (!hasInertia(params)) return 0.0;  // every body of every step asks: no norm for a single integrator
-  return stopFrom(params,
-                  params.dynamics.kind == DynamicsKind::Unicycle ? std::abs(state.speed) : state.velocity.norm(), dt);
+  if (params.dynamics.kind == DynamicsKind::Unicycle)
+    return stopFrom(params, std::abs(state.speed), dt) + sweepWhileSlowing(params, state.turn_rate, dt);
+  return stopFrom(params, state.velocity.norm(), dt);
 }
 
 Vec3 actuate(const AgentParams& params, const MotionState& state, const Vec3& desired, const Sensing& sensing,

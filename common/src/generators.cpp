@@ -132,7 +132,7 @@ std::string emit(const GeneratorOptions& o, const Scene& scene) {
     if (o.model == "unicycle")  // facing its goal (or its flow)
       out << YAML::Key << "dynamics" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "heading"
           << YAML::Value << round6(std::atan2(toward.y(), toward.x())) << YAML::EndMap;
-    if (o.shape != "disc")  // lying along its way
+    if (o.shape != "disc" && o.model != "unicycle")  // lying along its way (a unicycle's turns with it)
       out << YAML::Key << "shape" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "heading"
           << YAML::Value << round6(std::atan2(toward.y(), toward.x())) << YAML::EndMap;
     out << YAML::EndMap;
@@ -416,8 +416,6 @@ std::string generateScenario(const GeneratorOptions& o) {
   const auto& shapes = bodyShapes();
   if (std::find(shapes.begin(), shapes.end(), o.shape) == shapes.end())
     throw GeneratorError("shape: unknown body shape '" + o.shape + "'; one of disc, capsule, box");
-  if (o.shape != "disc" && o.model == "unicycle")
-    throw GeneratorError("shape: a unicycle's body is a disc (got " + o.shape + ")");
   if (!(o.aspect > 0.0 && o.aspect < 1.0)) throw GeneratorError("aspect: must be in (0, 1) (got " + std::to_string(o.aspect) + ")");
   const auto& models = motionModels();
   if (std::find(models.begin(), models.end(), o.model) == models.end())

@@ -189,10 +189,6 @@ void readAgentKeys(const Reader& r, const YAML::Node& node, const std::string& f
     if (node["radius"])
       r.fail(node["radius"], f("radius"),
              "is the bounding radius of a capsule or box, made from its shape's sizes; give those in shape");
-    if (a.dynamics.kind == DynamicsKind::Unicycle)
-      r.fail(node["shape"] ? node["shape"] : node, f("shape"),
-             "a unicycle's body is a disc: a capsule or box would turn with it, and the safety filter's guarantee "
-             "covers bodies that keep their heading");
   }
 }
 

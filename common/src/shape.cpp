@@ -161,6 +161,15 @@ double contactRadius(const ShapeParams& shape, double disc_radius) {
   return disc_radius;
 }
 
+double coreReach(const ShapeParams& shape) {
+  switch (shape.kind) {
+    case ShapeKind::Disc: return 0.0;
+    case ShapeKind::Capsule: return 0.5 * shape.length;
+    case ShapeKind::Box: return 0.5 * std::hypot(shape.length, shape.width);
+  }
+  return 0.0;
+}
+
 Outline outlineOf(const ShapeParams& shape, double disc_radius, const Vec3& position, double heading) {
   const Vec3 centre(position.x(), position.y(), 0.0);
   const Vec3 along(std::cos(heading), std::sin(heading), 0.0), across(-along.y(), along.x(), 0.0);

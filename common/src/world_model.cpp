@@ -114,7 +114,7 @@ int WorldModel::addAgent(const AgentParams& params, std::string* reason, Admissi
     if (!why.empty()) break;
     if (!a.present()) continue;
     if (disc && a.params.shape.kind == ShapeKind::Disc ? (a.position - params.start).norm() < a.params.radius + params.radius
-                                                       : bodyGap(bodyOf(a.params, a.position), body) < 0.0)
+                                                       : bodyGap(bodyOf(a.params, a.position, a.motion.heading), body) < 0.0)
       why = "start overlaps agent " + std::to_string(a.params.id);
   }
   AgentRecord rec;
@@ -153,7 +153,7 @@ void WorldModel::bodies(std::vector<Body>& out, std::vector<int>& slots,
       const AgentRecord& a = agents_[s];
       // Agents that map what they see (harmonic PRF, unknown map) also get samples of the boundary in their ring.
       const bool maps = a.moving() && mapsWhatItSenses(a.params);
-      Body& b = out[k] = bodyOf(a.params, positions_by_slot ? (*positions_by_slot)[s] : a.position);
+      Body& b = out[k] = bodyOf(a.params, positions_by_slot ? (*positions_by_slot)[s] : a.position, a.motion.heading);
       b.sensing_range = a.moving() ? a.params.sensing_range : 0.0;
       b.surface_spacing = maps ? 0.5 * a.params.purpose.cell : 0.0;
       b.stopping_distance = a.moving() ? stoppingDistance(a.params, a.motion, scenario_.run.dt) : 0.0;
@@ -280,8 +280,15 @@ std::string WorldModel::goalCovered(const AgentRecord& a) const {
   for (const AgentRecord& b : agents_) {
     if (!b.frozen || !b.present()) continue;
     const bool discs = a.params.shape.kind == ShapeKind::Disc && b.params.shape.kind == ShapeKind::Disc;
+    // A unicycle may reach its goal facing any way: it is covered only where even the disc inside its shape at
+    // every heading (of its contact radius) overlaps.
+    Body arriving = bodyOf(a.params, a.params.goal);
+    if (a.params.dynamics.kind == DynamicsKind::Unicycle) {
+      arriving.shape = nullptr;
+      arriving.radius = contactRadius(a.params.shape, a.params.radius);
+    }
     const double room = discs ? (b.position - a.params.goal).norm() - a.params.radius - b.params.radius
-                              : bodyGap(bodyOf(a.params, a.params.goal), bodyOf(b.params, b.position));
+                              : bodyGap(arriving, bodyOf(b.params, b.position, b.motion.heading));
     if (room < -tolerance) {
       char text[200];
       std::snprintf(text, sizeof text, "its goal is covered by the body of agent %d at (%.2f, %.2f, %.2f), which never "

@@ -90,7 +90,7 @@ def draw_disc(ax, info, i, x, y, failed, heading=None):
     """The body (its disc, or a capsule's or a box's true outline), its sensing ring and its id; a unicycle's heading as a notch from the centre to the rim; a failed
     agent crossed out."""
     ax.add_patch(Circle((x, y), info["radius"] + info["sensing_range"], color=colour(i), alpha=0.12, lw=0, zorder=3))
-    outline = body_outline(info)
+    outline = body_outline(info, heading or 0.0)
     if outline:  # a capsule or a box, drawn as it is
         ax.add_patch(Polygon([(x + dx, y + dy) for dx, dy in outline], closed=True, color=colour(i), zorder=4))
     else:

@@ -10,13 +10,14 @@ import os
 TRAJECTORY_HEADER = "step,time,id,status"
 
 
-def body_outline(agent, arc_points=12):
+def body_outline(agent, theta=0.0, arc_points=12):
     """The true outline of an agent that is not a disc, from summary.json's `shape`, as (dx, dy) points about its
-    centre, counter-clockwise (its heading is fixed); None for a disc."""
+    centre, counter-clockwise; None for a disc. Its heading is fixed, or, for a unicycle facing `theta` [rad], the
+    shape's heading turned by theta."""
     shape = agent.get("shape")
     if not shape:
         return None
-    h = shape.get("heading", 0.0)
+    h = shape.get("heading", 0.0) + (theta if agent.get("model") == "unicycle" else 0.0)
     along, across = (math.cos(h), math.sin(h)), (-math.sin(h), math.cos(h))
     if shape["type"] == "box":
         half_l, half_w = shape["length"] / 2, shape["width"] / 2

@@ -4,7 +4,9 @@
 Usage: check_pictures.py --sim SWIRL_SIM --root SOURCE_DIR --work DIR
 """
 import argparse
+import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -96,6 +98,33 @@ def main():
         side = image[int(round(d["py"] - 1.0 * scale)), int(round(d["px"]))][:3]
         check(max(abs(x - y) for x, y in zip(tip, want)) < 0.08, f"carts-road: cart {d['id']}'s end is drawn")
         check(max(abs(x - y) for x, y in zip(side, want)) > 0.2, f"carts-road: cart {d['id']} is no disc of its length")
+    # Capsule unicycles are drawn turned by their heading: full colour near the front cap, off the heading's notch,
+    # and not across the middle, where a capsule along +x would be.
+    run = os.path.join(args.work, "capsule-unicycles-room")
+    subprocess.run([args.sim, os.path.join(args.root, "scenarios", "robots", "capsule-unicycles-room.yaml"), "--out",
+                    run, "-q"], check=True, timeout=120)
+    plot(args.root, run)
+    with open(os.path.join(run, "frames.json")) as f:
+        discs = [d for d in json.load(f)["discs"] if d["frame"] == 0 and d["in_view"]]
+    with open(os.path.join(run, "trajectories.csv")) as f:
+        theta = {r["id"]: float(r["theta"]) for r in csv.DictReader(f) if r["step"] == "0"}
+    a, b = min(discs, key=lambda d: d["x"]), max(discs, key=lambda d: d["x"])
+    scale = (b["px"] - a["px"]) / (b["x"] - a["x"])
+    image = matplotlib.image.imread(os.path.join(run, "frames.png"))
+
+    def pixel(d, along, across):  # metres along and across the heading; image rows grow downward
+        t = theta[str(d["id"])]
+        dx, dy = along * math.cos(t) - across * math.sin(t), along * math.sin(t) + across * math.cos(t)
+        return image[int(round(d["py"] - dy * scale)), int(round(d["px"] + dx * scale))][:3]
+
+    turned = [d for d in discs if abs(math.sin(theta[str(d["id"])])) > 0.5]  # a capsule along x would miss these
+    check(len(turned) >= 8, f"capsule-unicycles-room: {len(turned)} bases face well away from x")
+    for d in turned:  # caps of radius 0.25 on a 0.7 m segment: the front cap's centre is 0.35 m ahead
+        want = rgb(d["colour"])
+        check(max(abs(x - y) for x, y in zip(pixel(d, 0.45, 0.15), want)) < 0.08,
+              f"capsule-unicycles-room: base {d['id']}'s front is drawn along its heading")
+        check(max(abs(x - y) for x, y in zip(pixel(d, 0.0, 0.45), want)) > 0.2,
+              f"capsule-unicycles-room: base {d['id']} is no wider than its width across its heading")
     # A failed agent is crossed out from the step it failed.
     run = os.path.join(args.work, "case1-swap")
     with open(os.path.join(run, "events.csv"), "a") as f:

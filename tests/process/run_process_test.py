@@ -117,11 +117,11 @@ def test_reproduces(args, work):
 def test_robots_reproduce(args, work):
     """Robots and shapes over processes, on the robot wire: every scene of scenarios/robots/ in lockstep gives the
     in-process run bit for bit (pose, speed, turn rate and the model's command of every body at every step; for the
-    capsule carts, the commands made from the true shapes' nearest points), every agent arrives and nothing
-    overlaps. The 64 unicycles run in 4 agent processes of 16 (host mode)."""
+    capsule carts and the capsule unicycles, which turn, the commands made from the true shapes' nearest points),
+    every agent arrives and nothing overlaps. The 64 unicycles run in 4 agent processes of 16 (host mode)."""
     sim = os.path.join(args.bin, "world", "swirl_sim")
     for name, extra in (("double-integrators-3d", ()), ("unicycle-room", ()), ("unicycle-circle-64", ("--hosts", "4")),
-                        ("carts-road", ())):
+                        ("carts-road", ()), ("capsule-unicycles-room", ())):
         path = os.path.join(args.root, "scenarios", "robots", name + ".yaml")
         sim_out = os.path.join(work, name + "-sim")
         subprocess.run([sim, path, "--out", sim_out, "--integrator", "euler", "-q"], check=True, timeout=120)
@@ -130,9 +130,9 @@ def test_robots_reproduce(args, work):
         check(proc.returncode == 0, f"{name}: the launcher exited {proc.returncode}")
         compare(sim_out, dist_out, name)
         everyone_arrived(summary(dist_out))
-        if name == "carts-road":
-            check(summary(dist_out)["overlaps"] == 0 and summary(dist_out)["obstacle_overlaps"] == 0,
-                  f"{name}: no two carts overlap, and none enters a rail")
+        check(summary(dist_out)["overlaps"] == 0 and summary(dist_out)["obstacle_overlaps"] == 0,
+              f"{name}: no two bodies overlap, and none enters an obstacle")
+        if name == "carts-road":  # single integrators
             continue
         with open(os.path.join(dist_out, "trajectories.csv")) as f:
             header = f.readline().strip().split(",")

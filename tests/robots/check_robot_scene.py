@@ -98,7 +98,9 @@ def main():
             worst["dv"] = max(worst["dv"], abs(v - pv) / (amax * dt))
             worst["domega"] = max(worst["domega"], abs(omega - pomega) / (d["max_angular_acceleration"] * dt))
             step = math.hypot(x - px, y - py)
-            if step > 1e-9:  # the chord of an arc runs along the mean heading
+            # The chord of an arc runs along the mean heading: on steps of 1e-7 m or more, where the positions'
+            # rounding (about 1e-14 m) turns the chord by less than 1e-6.
+            if step > 1e-7:
                 mean = ptheta + 0.5 * pomega * dt
                 worst["slip"] = max(worst["slip"], abs(math.sin(math.atan2(y - py, x - px) - mean)))
             last[r["id"]] = (v, omega, theta, x, y)

@@ -1,6 +1,7 @@
 // The exact nearest points of body outlines (shape.hpp), against closed forms and against dense sampling.
 #include "swirl/shape.hpp"
 
+#include "swirl/dynamics.hpp"
 #include "swirl/safety.hpp"
 #include "swirl/scenario.hpp"
 #include "swirl/sensing.hpp"
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 namespace swirl {
 namespace {
@@ -199,8 +201,6 @@ TEST(Shape, BadShapesNameTheFileTheLineAndTheField) {
   EXPECT_EQ(errorOf(cart("{type: box, length: 1, width: 1, radius: 2}")), "agents[0].shape.radius = '2' (line 4)");
   EXPECT_EQ(errorOf(cart("{type: capsule, radius: 0.3, length: 1}", 3)), "agents[0].shape.type = 'capsule' (line 4)");
   EXPECT_EQ(errorOf(cart("{type: box, length: 1, width: 1}", 2, ", radius: 0.5")), "agents[0].radius = '0.5' (line 4)");
-  EXPECT_EQ(errorOf(cart("{type: box, length: 1, width: 1}", 2, ", dynamics: {model: unicycle}")),
-            "agents[0].shape = {type: box, length: 1, width: 1} (line 4)");
   // A long box across another agent's start overlaps it, though their centres are 1.5 apart.
   EXPECT_EQ(errorOf("agents:\n  - {id: 1, start: [0, 0], goal: [5, 0], shape: {type: box, length: 4, width: 0.2}}\n"
                     "  - {id: 2, start: [1.5, 0.3], goal: [5, 3], radius: 0.2}\n"),
@@ -292,6 +292,90 @@ TEST(Shape, NoEulerStepMakesAnOverlapBetweenTrueShapes) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     expectNoShapedOverlapAfterOneStep(s, trial % 2 == 0, rng);
   }
+}
+
+/// Crowds of unicycles whose capsules, boxes and discs turn with them (a fifth of the agents single integrators),
+/// one ring width for all (the braking guarantee needs every pair to sense each other), driven for many steps by
+/// random desired velocities. Returns the steps at which two true outlines overlapped, or an outline entered an
+/// obstacle, at the end of the step or at a quarter, half or three quarters of it, with the first in `first`.
+/// `blind_to_turning`: each agent's filter takes its body for a disc that turning does not move.
+int turningOverlapSteps(unsigned seed, bool blind_to_turning, std::string& first) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int overlapping = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double dt = std::pow(10.0, -2.0 + 1.4 * unit(rng));
+    Scenario s = shapedCrowd(rng, 2 + trial % 25, dt);
+    const double range = 0.3 + 2.0 * unit(rng);
+    for (AgentParams& a : s.agents) {
+      a.sensing_range = range;
+      a.weight.delta = range;
+      a.target_radius = a.radius + range;
+      a.max_speed = 0.2 + 5.0 * unit(rng);
+      if (unit(rng) < 0.2) continue;
+      DynamicsParams& d = a.dynamics;
+      d.kind = DynamicsKind::Unicycle;
+      d.max_acceleration = 0.1 + 5.0 * unit(rng);
+      d.max_turn_rate = 0.5 + 5.0 * unit(rng);
+      d.max_angular_acceleration = unit(rng) < 0.2 ? kUnlimited : 1.0 + 20.0 * unit(rng);
+      d.reverse = unit(rng) < 0.5;
+      const double offset = unit(rng) < 0.5 ? 0.0 : 2 * kPi * unit(rng);  // the same outline as placed
+      d.heading = a.shape.heading - offset;
+      a.shape.heading = offset;
+    }
+    WorldModel world(s);
+    for (const AgentParams& a : s.agents) EXPECT_GE(world.addAgent(a), 0);
+    const auto& agents = world.agents();
+    std::vector<Vec3> desired(agents.size(), Vec3::Zero()), command(agents.size());
+    std::vector<Sensing> sensing;
+    const auto overlapAt = [&](double part) {
+      std::vector<Outline> outlines;
+      for (std::size_t k = 0; k < agents.size(); ++k) {
+        Vec3 at = agents[k].position;
+        MotionState state = agents[k].motion;
+        if (part > 0.0) advance(agents[k].params, command[k], part * dt, at, state);
+        outlines.push_back(outlineAt(agents[k].params, at, state.heading));
+      }
+      for (std::size_t i = 0; i < outlines.size(); ++i) {
+        for (std::size_t j = i + 1; j < outlines.size(); ++j)
+          if (nearestPoints(outlines[i], outlines[j]).gap < -1e-12) return true;
+        for (const Obstacle& o : s.obstacles)
+          if (nearestPoints(outlines[i], o).gap < -1e-12) return true;
+      }
+      return false;
+    };
+    for (int step = 0; step < 60; ++step) {
+      world.senseAll(sensing);
+      for (std::size_t k = 0; k < agents.size(); ++k) {
+        if (unit(rng) < 0.2) desired[k] = 10.0 * unit(rng) * testing::randomDirection(rng, 2);
+        AgentParams p = agents[k].params;
+        if (blind_to_turning) p.shape = ShapeParams{};
+        command[k] = hasInertia(p) ? actuate(p, agents[k].motion, desired[k], sensing[k], dt)
+                                   : safeVelocity(p, desired[k], sensing[k], dt);
+        EXPECT_EQ(actuationFault(p, agents[k].motion, command[k], dt), "");
+      }
+      bool overlap = false;
+      for (double part : {0.25, 0.5, 0.75, 1.0}) overlap = overlap || overlapAt(part);
+      if (overlap && first.empty()) first = "trial " + std::to_string(trial) + ", step " + std::to_string(step);
+      overlapping += overlap;
+      world.step(command, dt);
+    }
+  }
+  return overlapping;
+}
+
+TEST(Shape, NoStepOfTurningCapsulesAndBoxesMakesAnOverlap) {
+  for (unsigned seed : {31u, 32u}) {
+    std::string first;
+    EXPECT_EQ(turningOverlapSteps(seed, false, first), 0) << "seed " << seed << ": " << first;
+  }
+}
+
+TEST(Shape, BlindToTheirTurnCapsulesAndBoxesOverlap) {
+  // The check above can fail: a filter that takes a turning capsule or box for a disc lets its ends swing into
+  // what it senses.
+  std::string first;
+  EXPECT_GT(turningOverlapSteps(31, true, first), 0);
 }
 
 TEST(Shape, ForTwoDiscsTheNearestPointFormIsTheCentreForm) {

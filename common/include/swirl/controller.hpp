@@ -53,10 +53,17 @@ struct AgentParams {
   ShapeParams shape;
 };
 
-/// The outline of agent `p`'s body centred at `x`: turned by the shape's fixed heading (2-D).
-inline Outline outlineAt(const AgentParams& p, const Vec3& x) {
-  return outlineOf(p.shape, p.radius, x, p.shape.heading);
+/// The direction of agent `p`'s shape [rad]: its fixed heading, or, for a unicycle whose pose faces `theta`, that
+/// turned by the shape's heading.
+inline double shapeHeading(const AgentParams& p, double theta) {
+  return p.dynamics.kind == DynamicsKind::Unicycle ? theta + p.shape.heading : p.shape.heading;
 }
+
+/// The outline of agent `p`'s body centred at `x`, a unicycle facing `theta` (its start's heading by default) (2-D).
+inline Outline outlineAt(const AgentParams& p, const Vec3& x, double theta) {
+  return outlineOf(p.shape, p.radius, x, shapeHeading(p, theta));
+}
+inline Outline outlineAt(const AgentParams& p, const Vec3& x) { return outlineAt(p, x, p.dynamics.heading); }
 
 /// Zero for a point goal; for a constant PRF, the unit flow direction: its goal is the finish plane through C
 /// normal to it.

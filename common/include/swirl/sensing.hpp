@@ -30,10 +30,12 @@ inline Outline outlineOf(const Body& body) {
                     : outlineOf(ShapeParams{}, body.radius, body.position, 0.0);
 }
 
-/// Agent `p`'s body centred at `x`, for the gaps between true shapes; it senses nothing.
-inline Body bodyOf(const AgentParams& p, const Vec3& x) {
-  return {x, p.radius, 0.0, 0.0, 0.0, p.shape.kind == ShapeKind::Disc ? nullptr : &p.shape, p.shape.heading};
+/// Agent `p`'s body centred at `x`, a unicycle facing `theta`, for the gaps between true shapes; it senses nothing.
+inline Body bodyOf(const AgentParams& p, const Vec3& x, double theta) {
+  return {x, p.radius, 0.0, 0.0, 0.0, p.shape.kind == ShapeKind::Disc ? nullptr : &p.shape, shapeHeading(p, theta)};
 }
+/// bodyOf() at the start's heading.
+inline Body bodyOf(const AgentParams& p, const Vec3& x) { return bodyOf(p, x, p.dynamics.heading); }
 
 /// The gap between two bodies' outlines [m], negative in overlap: their centres' distance less the radii for two
 /// discs, else between the true shapes.

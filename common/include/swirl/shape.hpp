@@ -23,7 +23,9 @@ struct ShapeParams {
   double radius = 0.0;  ///< capsule: the radius of its caps and half its width [m]
   double length = 0.0;  ///< capsule: between the caps' centres; box: along the heading [m]
   double width = 0.0;   ///< box: across the heading [m]
-  double heading = 0.0; ///< the direction of its length, fixed: the body translates and never turns [rad]
+  /// The direction of its length [rad]: fixed, as the body translates and never turns; on a unicycle, from the
+  /// robot's heading theta, with which it turns.
+  double heading = 0.0;
 };
 
 /// The largest distance of the shape's outline from its centre [m]; `disc_radius` for a disc.
@@ -32,6 +34,10 @@ double boundingRadius(const ShapeParams& shape, double disc_radius);
 /// The radius of the disc a shape behaves as in the conflict-resolving field along the nearest-point normal: the
 /// disc's own, a capsule's cap radius, half a box's smaller side [m].
 double contactRadius(const ShapeParams& shape, double disc_radius);
+
+/// The largest distance of the shape's core from its centre [m]: 0 for a disc, half a capsule's length, half a
+/// box's diagonal. Turning the body by dtheta moves no point of it further than this times |dtheta|.
+double coreReach(const ShapeParams& shape);
 
 /// A convex core of 1, 2 or 4 points (a rectangle counter-clockwise), swept by a disc of `rounding`: the outline of
 /// a body or of a round or box obstacle, in the z = 0 plane.
