@@ -1,5 +1,7 @@
 #include "observers.hpp"
 
+#include "swirl/sensing.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -59,6 +61,8 @@ std::vector<wire::MirroredBody> Observers::presentBodies(const std::vector<Comma
     if (a.params.dynamics.kind == DynamicsKind::Unicycle) b.heading = a.motion.heading;
     b.radius = a.params.radius;
     b.ring_radius = a.params.radius + a.params.sensing_range;
+    if (a.params.shape.kind != ShapeKind::Disc)
+      b.outline = outlinePoints(outlineOf(bodyOf(a.params, a.position, a.motion.heading)));
     b.status = a.status;
     bodies.push_back(b);
   }

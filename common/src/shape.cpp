@@ -195,6 +195,34 @@ Outline outlineOf(const ShapeParams& shape, double disc_radius, const Vec3& posi
   return o;
 }
 
+std::vector<Vec3> outlinePoints(const Outline& outline, int arc_points) {
+  constexpr double kTau = 6.28318530717958647692;
+  std::vector<Vec3> points;
+  if (outline.rounding == 0.0) {
+    points.assign(outline.core.begin(), outline.core.begin() + outline.count);
+    return points;
+  }
+  const int n = outline.count;
+  for (int k = 0; k < n; ++k) {
+    const Vec3& c = outline.core[k];
+    // The outward normals of the edges into and out of corner k (counter-clockwise core); a lone point has none.
+    double from = 0.0, sweep = kTau;
+    if (n > 1) {
+      const Vec3 in = c - outline.core[(k + n - 1) % n], out = outline.core[(k + 1) % n] - c;
+      from = std::atan2(-in.x(), in.y());  // the right-hand normal of an edge, outward for a counter-clockwise core
+      const double to = std::atan2(-out.x(), out.y());
+      sweep = std::remainder(to - from, kTau);
+      if (sweep <= 0.0) sweep += kTau;
+      if (n == 2) sweep = kTau / 2.0;  // a segment: a half circle at each end
+    }
+    for (int m = 0; m <= arc_points; ++m) {
+      const double a = from + sweep * m / arc_points;
+      points.push_back(c + outline.rounding * Vec3(std::cos(a), std::sin(a), 0.0));
+    }
+  }
+  return points;
+}
+
 NearestPoints nearestPoints(const Outline& a, const Outline& b) { return nearestCores(coreOf(a), coreOf(b)); }
 
 NearestPoints nearestPoints(const Outline& a, const Obstacle& obstacle) {

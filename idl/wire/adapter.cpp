@@ -350,7 +350,7 @@ namespace rg = geometry_msgs::msg::dds_;
 namespace rv = visualization_msgs::msg::dds_;
 
 // visualization_msgs/Marker constants.
-constexpr std::int32_t kCube = 1, kSphere = 2, kCylinder = 3, kLineStrip = 4, kText = 9;
+constexpr std::int32_t kCube = 1, kSphere = 2, kCylinder = 3, kLineStrip = 4, kText = 9, kTriangleList = 11;
 constexpr std::int32_t kAdd = 0, kDeleteAll = 3;
 
 rs::Header_ header(double time) {
@@ -484,8 +484,18 @@ ros2::MarkerArray toMarkerArray(double time, int dimension, const Vec3& workspac
   for (const MirroredBody& b : bodies) {
     const double d = 2.0 * b.radius;
     const rs::ColorRGBA_ c = statusColour(b.status);
-    out.markers().push_back(marker(time, "agents", b.id, planar ? kCylinder : kSphere, b.position,
-                                   Vec3(d, d, planar ? 0.2 : d), c));
+    if (b.outline.empty()) {
+      out.markers().push_back(marker(time, "agents", b.id, planar ? kCylinder : kSphere, b.position,
+                                     Vec3(d, d, planar ? 0.2 : d), c));
+    } else {  // a capsule or a box as it is: a fan of triangles from its centre over its outline
+      rv::Marker_ body = marker(time, "agents", b.id, kTriangleList, Vec3::Zero(), Vec3(1.0, 1.0, 1.0), c);
+      for (std::size_t k = 0; k < b.outline.size(); ++k) {
+        body.points().push_back(rosPoint(b.position));
+        body.points().push_back(rosPoint(b.outline[k]));
+        body.points().push_back(rosPoint(b.outline[(k + 1) % b.outline.size()]));
+      }
+      out.markers().push_back(body);
+    }
     if (planar) {
       out.markers().push_back(outline(time, "rings", b.id, circle(b.position, b.ring_radius), 0.03, c));
     } else {

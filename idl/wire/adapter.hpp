@@ -96,6 +96,7 @@ struct MirroredBody {
   std::optional<double> heading;  ///< a unicycle's theta [rad], from +x toward +y: the pose's yaw instead
   double radius = 1.0;           ///< rho_i [m]
   double ring_radius = 2.0;      ///< rho'_i, the outer edge of the sensing ring [m]
+  std::vector<Vec3> outline;     ///< a capsule's or box's true outline, counter-clockwise, world frame [m]; empty for a disc
   AgentStatus status = AgentStatus::Active;
 };
 

@@ -2,8 +2,12 @@
 #include "wire/adapter.hpp"
 #include "wire/node.hpp"
 
+#include "swirl/shape.hpp"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace swirl::wire {
@@ -218,6 +222,50 @@ TEST(Adapter, RefusesBrokenRobotSamples) {
   c.us = Vec3(1e9, 0, 0);
   EXPECT_EQ(refusal([&] { fromMessage(toRobotMessage(1, 0, 0, c, CommandKind::Move)); }),
             "RobotCommandSample.command.us.x: beyond 1000 (got 1000000000)");
+}
+
+TEST(Adapter, MarkersDrawACapsuleAsItIsAndADiscAsADisc) {
+  ShapeParams capsule;
+  capsule.kind = ShapeKind::Capsule;
+  capsule.radius = 0.3;
+  capsule.length = 1.0;
+  const Outline truth = outlineOf(capsule, 0.8, Vec3(2, 1, 0), 0.7);  // turned by 0.7 rad
+  MirroredBody cart, disc;
+  cart.id = 1;
+  cart.position = Vec3(2, 1, 0);
+  cart.radius = 0.8;
+  cart.outline = outlinePoints(truth);
+  disc.id = 2;
+  disc.radius = 0.5;
+  const ros2::MarkerArray m = toMarkerArray(0.0, 2, Vec3(-5, -5, 0), Vec3(5, 5, 0), {}, {cart, disc});
+  int seen = 0;
+  for (const auto& marker : m.markers()) {
+    if (marker.ns() != "agents") continue;
+    ++seen;
+    if (marker.id() == 2) {
+      EXPECT_EQ(marker.type(), 3);  // CYLINDER, 2 rho across
+      EXPECT_DOUBLE_EQ(marker.scale().x(), 1.0);
+      continue;
+    }
+    EXPECT_EQ(marker.type(), 11);  // TRIANGLE_LIST: a fan from the centre over the outline
+    ASSERT_EQ(marker.points().size(), 3 * cart.outline.size());
+    double worst = 0.0, farthest = 0.0;
+    for (std::size_t k = 0; k < marker.points().size(); ++k) {
+      const auto& p = marker.points()[k];
+      const Vec3 at(p.x(), p.y(), p.z());
+      if (k % 3 == 0) {
+        EXPECT_EQ(at, cart.position);
+        continue;
+      }
+      Outline point;  // a point on the true outline is at gap 0 from it
+      point.core[0] = at;
+      worst = std::max(worst, std::abs(nearestPoints(point, truth).gap));
+      farthest = std::max(farthest, (at - cart.position).norm());
+    }
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_NEAR(farthest, 0.8, 1e-9);  // the caps' far ends, 0.5 + 0.3 m out along the heading
+  }
+  EXPECT_EQ(seen, 2);
 }
 
 TEST(HandshakeRetry, EveryTenSecondsThreeTimesThenLonger) {

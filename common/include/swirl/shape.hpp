@@ -7,6 +7,7 @@
 #include "swirl/geometry.hpp"
 
 #include <array>
+#include <vector>
 
 namespace swirl {
 
@@ -49,6 +50,10 @@ struct Outline {
 
 /// The outline of a body with `shape` (and disc radius `disc_radius`) centred at `position`, turned by `heading`.
 Outline outlineOf(const ShapeParams& shape, double disc_radius, const Vec3& position, double heading);
+
+/// Points along an outline, counter-clockwise, in the z = 0 plane: the corners of a box, or for each core point
+/// an arc of `arc_points` segments of the rounding between its edges' outward normals (a full circle for a disc).
+std::vector<Vec3> outlinePoints(const Outline& outline, int arc_points = 12);
 
 /// The nearest points of two outlines. With `gap` > 0 they are apart by exactly `gap`, and `normal` is the unit
 /// vector from `on_a` toward `on_b`. With `gap` <= 0 they touch or overlap: -gap is the depth along `normal`,
