@@ -9,7 +9,7 @@ Command commandFromSample(const AgentParams& params, const Vec3& x, const Motion
   const double purpose_weight = memory.yielding.observe(x, time, ug, sensing);
   Command command = computeCommand(params, x, sensing, purpose, dt, purpose_weight);
   command.actuation = actuate(params, motion, command.u, sensing, dt);
-  const bool turning_shape = params.dynamics.kind == DynamicsKind::Unicycle && coreReach(params.shape) > 0.0;
+  const bool turning_shape = turnsWithPose(params);
   if (params.dynamics.kind != DynamicsKind::DoubleIntegrator && !turning_shape) {
     memory.yielding.noteCommand(command, command.u);
     return command;

@@ -17,6 +17,9 @@ constexpr double kPi = 3.14159265358979323846;
 
 double wrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 
+/// `value` brought `by` (>= 0) closer to 0, and no further: one step of braking.
+double towardZero(double value, double by) { return std::copysign(std::max(0.0, std::abs(value) - by), value); }
+
 /// The path still covered by commands held dt each that fall by `decrement` [m/s] a step from `speed`, the first
 /// of them one decrement below it: dt * sum over m >= 1 of (speed - m decrement)+ [m].
 double pathWhileSlowing(double speed, double decrement, double dt) {
@@ -34,11 +37,11 @@ double stopFrom(const AgentParams& p, double speed, double dt) {
 }
 
 /// How far a turning capsule or box unicycle's outline may still move through its turn while it brakes from
-/// `turn_rate` [m]: its core's reach times the angle it still turns (docs/design.md, "Shapes"); 0 for a disc, and
-/// 0 for a turn rate that one step's braking ends.
+/// `turn_rate` [rad/s] [m]: its core's reach times the angle it still turns (docs/design.md, "Shapes that turn");
+/// 0 for a disc, and 0 for a turn rate that one step's braking ends.
 double sweepWhileSlowing(const AgentParams& p, double turn_rate, double dt) {
+  if (!turnsWithPose(p)) return 0.0;
   const double reach = coreReach(p.shape);
-  if (reach == 0.0) return 0.0;
   return reach * pathWhileSlowing(std::abs(turn_rate), p.dynamics.max_angular_acceleration * dt, dt);
 }
 
@@ -47,7 +50,8 @@ double sweepWhileSlowing(const AgentParams& p, double turn_rate, double dt) {
 /// by a stopping path of length r [m] (for a turning capsule or box, the turn while braking included): l + r <=
 /// cap (half the ring's width) and, for each bound b, normal . d + r <= b (the end, and its stopping path) and
 /// (normal . d + l) / 2 <= b (every point of the path on the way). Toward a neighbour the bound is half of what the
-/// two stopping paths leave of the gap, plus its own stopping path; toward an obstacle, the whole gap.
+/// two stopping paths leave of the gap, plus its own stopping path; toward an obstacle, the whole gap. allow()
+/// checks these; allowTurning() the unicycle's form of them ("Shapes that turn").
 struct TravelLimits {
   struct Bound {
     Vec3 normal;
@@ -78,7 +82,9 @@ struct TravelLimits {
       const double along = b.normal.dot(step);
       const auto [way, end] = gain(b.normal);
       const double on_the_way = std::min(0.5 * (along + path), std::max(0.0, along) + sagitta);
-      const double bound = std::max(0.0, b.bound);  // below 0 by rounding only: a step that loses nothing is safe
+      // Below 0 by rounding only (at least the stopping path under the invariant): taken as 0, so a step that
+      // loses nothing along the normal stays allowed; a pair's shares then exceed its gap by that rounding at most.
+      const double bound = std::max(0.0, b.bound);
       if (along + end + stop > bound || on_the_way + way > bound) return false;
     }
     return true;
@@ -138,8 +144,8 @@ const TravelLimits& travelLimits(const AgentParams& p, double own_stop, const Se
   return limits;
 }
 
-/// The largest t in [0, 1] with feasible(t), given feasible(0): bisection, which keeps a feasible end (convex sets,
-/// so the feasible t form an interval).
+/// A t in [0, 1] with feasible(t), given feasible(0), by bisection, which keeps a feasible end: the largest one
+/// where the feasible t form an interval (convex bounds), else one that is feasible.
 template <typename Feasible>
 double largestFeasible(const Feasible& feasible) {
   if (feasible(1.0)) return 1.0;
@@ -194,9 +200,9 @@ Vec3 actuateUnicycle(const AgentParams& p, const MotionState& s, const Vec3& des
     hi = std::min(hi, s.speed + dv);
   }
   v = std::clamp(v, lo, hi);
-  const double braking = std::copysign(std::max(0.0, std::abs(s.speed) - dv), s.speed);
+  const double braking = towardZero(s.speed, dv);
   const TravelLimits& limits = travelLimits(p, stoppingDistance(p, s, dt), sensing);
-  if (!p.safety || coreReach(p.shape) == 0.0) {  // a disc: turning moves no point of it
+  if (!p.safety || !turnsWithPose(p)) {  // a disc: turning moves no point of it
     const auto feasible = [&](double t) {
       const double speed = braking + t * (v - braking);
       MotionState probe = s;
@@ -213,7 +219,7 @@ Vec3 actuateUnicycle(const AgentParams& p, const MotionState& s, const Vec3& des
   // speed and turn rate: first the furthest turn toward the tracked one whose sweep keeps every share, then, with
   // it, the furthest speed toward the tracked one. Where the heading is more than a quarter turn off and the turn
   // is held, it turns the other way round if that goes further, and keeps that sense while it is that far off.
-  const double braking_turn = std::copysign(std::max(0.0, std::abs(s.turn_rate) - dw), s.turn_rate);
+  const double braking_turn = towardZero(s.turn_rate, dw);
   const double reach = coreReach(p.shape);
   const TurningCore core(outlineOf(p.shape, p.radius, Vec3::Zero(), shapeHeading(p, s.heading)), Vec3::Zero());
   const auto allowed = [&](const Vec3& pair) {
@@ -331,7 +337,6 @@ Vec3 actuate(const AgentParams& params, const MotionState& state, const Vec3& de
 
 Vec3 brakingCommand(const AgentParams& params, const MotionState& state, double dt) {
   const DynamicsParams& d = params.dynamics;
-  const auto towardZero = [](double value, double by) { return std::copysign(std::max(0.0, std::abs(value) - by), value); };
   switch (d.kind) {
     case DynamicsKind::SingleIntegrator: break;
     case DynamicsKind::Unicycle:

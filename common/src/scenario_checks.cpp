@@ -28,6 +28,14 @@ bool bodyHitsObstacle(const AgentParams& a, const Vec3& x, const Obstacle& ob, d
   return obstacleGap(bodyOf(a, x), ob) <= margin;
 }
 
+/// True when agent `a`'s goal `x` lies in the obstacle for every way its body may face there: a body that turns
+/// with its pose (a capsule or box unicycle) may arrive facing any way, so only the disc inside it at every heading
+/// (of its contact radius) counts.
+bool goalHitsObstacle(const AgentParams& a, const Vec3& x, const Obstacle& ob) {
+  if (turnsWithPose(a)) return ballHitsObstacle(ob, x, contactRadius(a.shape, a.radius));
+  return bodyHitsObstacle(a, x, ob);
+}
+
 /// The gap between agents a and b at their starts [m], negative in overlap: between their true shapes.
 double startGap(const AgentParams& a, const AgentParams& b) { return bodyGap(bodyOf(a, a.start), bodyOf(b, b.start)); }
 
@@ -48,7 +56,7 @@ void checkAgainstObstacles(const Reader& r, const YAML::Node& agents, std::size_
                           std::string("a ") + modelName(a.dynamics.kind) + " must start more than the safety margin "
                           "(1e-6 m) from obstacles[" + std::to_string(o) + "]: closer, it could never move");
     if (point_goal) {
-      if (bodyHitsObstacle(a, a.goal, ob))
+      if (goalHitsObstacle(a, a.goal, ob))
         throw ScenarioError(r.source(), agentLine(agents, i, "goal"), field + ".goal", showVec(a.goal, dim),
                             "the goal is inside obstacles[" + std::to_string(o) + "] (eq. 3: O and T_i disjoint)");
       if (ballHitsObstacle(ob, a.goal, a.target_radius))

@@ -59,6 +59,11 @@ inline double shapeHeading(const AgentParams& p, double theta) {
   return p.dynamics.kind == DynamicsKind::Unicycle ? theta + p.shape.heading : p.shape.heading;
 }
 
+/// True for a capsule or box on a unicycle: its outline turns with its pose.
+inline bool turnsWithPose(const AgentParams& p) {
+  return p.dynamics.kind == DynamicsKind::Unicycle && p.shape.kind != ShapeKind::Disc;
+}
+
 /// The outline of agent `p`'s body centred at `x`, a unicycle facing `theta` (its start's heading by default) (2-D).
 inline Outline outlineAt(const AgentParams& p, const Vec3& x, double theta) {
   return outlineOf(p.shape, p.radius, x, shapeHeading(p, theta));
@@ -95,8 +100,8 @@ struct NeighbourObservation {
   /// body's surface, where the circulation is strongest, and around it. The circulation is weighted by how hard ug
   /// still pulls (|ug| over its cap), so it fades as the agent reaches a goal that lies beside the body.
   bool still = false;
-  /// How far the neighbour would still travel if it braked now, as hard as it can [m]: 0 for a single integrator
-  /// or a body at rest (dynamics.hpp). An agent keeps its own stopping path clear of it.
+  /// How far the neighbour would still travel if it braked now, as hard as it can, its turn included [m]: 0 for a
+  /// single integrator or a body at rest (dynamics.hpp). An agent keeps its own stopping path clear of it.
   double stopping_distance = 0.0;
   /// Where the true outlines meet, for a pair where either body is not a disc: its OutlineContact in
   /// Sensing::contacts. -1 for two discs, whose gap and normal follow from offset and radius.

@@ -31,7 +31,8 @@ MotionState initialMotion(const AgentParams& params);
 inline bool hasInertia(const AgentParams& params) { return params.dynamics.kind != DynamicsKind::SingleIntegrator; }
 
 /// How far the body still travels if it brakes from now on as hard as its limits allow, one held command per step
-/// of dt [m]. 0 for a single integrator, which stops at once.
+/// of dt [m]; for a capsule or box unicycle, with the most its turn while braking moves its outline. 0 for a single
+/// integrator, which stops at once.
 double stoppingDistance(const AgentParams& params, const MotionState& state, double dt);
 
 /// The model's command for one step of dt (Command::actuation): it tracks `desired` (the velocity of eq. 18) within

@@ -18,8 +18,9 @@ struct Body {
   double radius;         ///< rho [m]
   double sensing_range;  ///< ring width beyond the body [m]; 0 for a body that senses nothing
   double surface_spacing = 0.0;  ///< > 0: also sample the obstacle boundary in the ring at about this spacing [m]
-  double stopping_distance = 0.0;  ///< how far it would still travel braking now [m] (dynamics.hpp); 0 for a single integrator
-  /// Its shape when it is not a disc (then `radius` is its bounding radius), else null; it keeps `heading` [rad].
+  double stopping_distance = 0.0;  ///< how far it would still travel braking now, its turn included [m] (dynamics.hpp); 0 for a single integrator
+  /// Its shape when it is not a disc (then `radius` is its bounding radius), else null, turned by `heading` [rad]
+  /// (shapeHeading(): fixed, or a unicycle's pose's).
   const ShapeParams* shape = nullptr;
   double heading = 0.0;
 };

@@ -37,7 +37,8 @@ double boundingRadius(const ShapeParams& shape, double disc_radius);
 double contactRadius(const ShapeParams& shape, double disc_radius);
 
 /// The largest distance of the shape's core from its centre [m]: 0 for a disc, half a capsule's length, half a
-/// box's diagonal. Turning the body by dtheta moves no point of it further than this times |dtheta|.
+/// box's diagonal. Turning the body by dtheta about its centre moves no point of its core further than this times
+/// |dtheta|, so the outline stays within that distance of where it was.
 double coreReach(const ShapeParams& shape);
 
 /// A convex core of 1, 2 or 4 points (a rectangle counter-clockwise), swept by a disc of `rounding`: the outline of
