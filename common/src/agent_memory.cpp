@@ -11,7 +11,7 @@ Command commandFromSample(const AgentParams& params, const Vec3& x, const Motion
   command.actuation = actuate(params, motion, command.u, sensing, dt);
   const bool turning_shape = turnsWithPose(params);
   if (params.dynamics.kind != DynamicsKind::DoubleIntegrator && !turning_shape) {
-    memory.yielding.noteCommand(command, command.u);
+    memory.yielding.noteCommand(command, command.u.norm());
     return command;
   }
   // A double integrator's braking form may hold it where u would not: at rest against a body, the only steps it
@@ -20,9 +20,9 @@ Command commandFromSample(const AgentParams& params, const Vec3& x, const Motion
   // unicycle can always turn in place, and turning is no wedge.)
   MotionState after = motion;
   Vec3 at = Vec3::Zero();
-  Vec3 moved = advance(params, command.actuation, dt, at, after) / dt;
-  if (turning_shape) moved = Vec3(moved.norm() + coreReach(params.shape) * std::abs(command.actuation.y()), 0.0, 0.0);
-  memory.yielding.noteCommand(command, moved);
+  double moved_speed = (advance(params, command.actuation, dt, at, after) / dt).norm();
+  if (turning_shape) moved_speed += coreReach(params.shape) * std::abs(command.actuation.y());
+  memory.yielding.noteCommand(command, moved_speed);
   return command;
 }
 

@@ -5,7 +5,6 @@
 #include "show_number.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <vector>
 
@@ -80,7 +79,7 @@ struct TravelLimits {
     const double sagitta = turn > kPi ? path : path * (turn < 1e-4 ? turn / 8.0 : (1.0 - std::cos(0.5 * turn)) / turn);
     for (const Bound& b : bounds) {
       const double along = b.normal.dot(step);
-      const auto [way, end] = gain(b.normal);
+      const auto [way, end] = gain(b.normal);  // a ReachGain
       const double on_the_way = std::min(0.5 * (along + path), std::max(0.0, along) + sagitta);
       // Below 0 by rounding only (at least the stopping path under the invariant): taken as 0, so a step that
       // loses nothing along the normal stays allowed; a pair's shares then exceed its gap by that rounding at most.
@@ -91,24 +90,26 @@ struct TravelLimits {
   }
 };
 
-/// The core of an outline about its centre (world frame, 2-D), for how far it reaches along a normal as it turns.
+/// How much a turn adds to a body's reach along a normal [m]: the most on the way, and at the end.
+struct ReachGain {
+  double way = 0.0;
+  double end = 0.0;
+};
+
+/// The core of an outline centred at the origin (world axes, 2-D), for how far it reaches along a normal as it
+/// turns.
 struct TurningCore {
-  std::array<Vec3, 4> offsets{};
-  int count = 0;
+  const Outline& core;
 
-  TurningCore(const Outline& outline, const Vec3& centre) : count(outline.count) {
-    for (int k = 0; k < count; ++k) offsets[k] = outline.core[k] - Vec3(centre.x(), centre.y(), 0.0);
-  }
-
-  /// The most the core's reach along `normal` grows [m] while it turns by an angle between 0 and `angle`, and
-  /// at `angle`: each core point rho gives normal . R(a) rho = A cos a + B sin a, whose largest value on the
-  /// interval is its peak hypot(A, B) where the interval holds the peak's angle, else at an end.
-  std::pair<double, double> gain(const Vec3& normal, double angle) const {
-    const double c = std::cos(angle), s = std::sin(angle);
+  /// The most the core's reach along `normal` grows while it turns by an angle between 0 and `angle` [rad] (whose
+  /// cosine and sine are `c` and `s`), and at `angle`: each core point rho gives normal . R(a) rho = A cos a +
+  /// B sin a, whose largest value on the interval is its peak hypot(A, B) where the interval holds the peak's
+  /// angle, else at an end.
+  ReachGain gain(const Vec3& normal, double angle, double c, double s) const {
     const double lo = std::min(0.0, angle), hi = std::max(0.0, angle), mid = 0.5 * (lo + hi);
     double base = -kUnlimited, way = -kUnlimited, end = -kUnlimited;
-    for (int k = 0; k < count; ++k) {
-      const Vec3& r = offsets[k];
+    for (int k = 0; k < core.count; ++k) {
+      const Vec3& r = core.core[k];
       const double a = normal.x() * r.x() + normal.y() * r.y(), b = normal.y() * r.x() - normal.x() * r.y();
       const double at_end = a * c + b * s;
       const bool peak_inside = std::abs(std::remainder(std::atan2(b, a) - mid, 2.0 * kPi)) <= 0.5 * (hi - lo);
@@ -208,7 +209,7 @@ Vec3 actuateUnicycle(const AgentParams& p, const MotionState& s, const Vec3& des
       MotionState probe = s;
       Vec3 at = Vec3::Zero();
       const Vec3 step = advance(p, Vec3(speed, omega, 0.0), dt, at, probe);
-      const auto no_reach_gained = [](const Vec3&) { return std::pair<double, double>(0.0, 0.0); };
+      const auto no_reach_gained = [](const Vec3&) { return ReachGain{}; };
       return limits.allowTurning(step, std::abs(speed) * dt, stopFrom(p, std::abs(speed), dt), omega * dt, 0.0,
                                  no_reach_gained);
     };
@@ -221,14 +222,15 @@ Vec3 actuateUnicycle(const AgentParams& p, const MotionState& s, const Vec3& des
   // is held, it turns the other way round if that goes further, and keeps that sense while it is that far off.
   const double braking_turn = towardZero(s.turn_rate, dw);
   const double reach = coreReach(p.shape);
-  const TurningCore core(outlineOf(p.shape, p.radius, Vec3::Zero(), shapeHeading(p, s.heading)), Vec3::Zero());
+  const Outline outline = outlineOf(p.shape, p.radius, Vec3::Zero(), shapeHeading(p, s.heading));
+  const TurningCore core{outline};
   const auto allowed = [&](const Vec3& pair) {
     MotionState probe = s;
     Vec3 at = Vec3::Zero();
     const Vec3 step = advance(p, pair, dt, at, probe);
-    const double angle = pair.y() * dt;
+    const double angle = pair.y() * dt, c = std::cos(angle), sn = std::sin(angle);
     return limits.allowTurning(step, std::abs(pair.x()) * dt, stoppingDistance(p, probe, dt), angle, reach,
-                               [&](const Vec3& normal) { return core.gain(normal, angle); });
+                               [&](const Vec3& normal) { return core.gain(normal, angle, c, sn); });
   };
   const auto between = [](double from, double to, double t) {
     return std::clamp(from + t * (to - from), std::min(from, to), std::max(from, to));  // no ulp past either end

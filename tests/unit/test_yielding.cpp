@@ -35,7 +35,7 @@ Command wedged(const Vec3& ug) {
 double step(Yielding& y, const Vec3& x, double t, const Vec3& ug, const Sensing& s) {
   const double w = y.observe(x, t, ug, s);
   const Command c = wedged(w * ug);
-  y.noteCommand(c, c.u);
+  y.noteCommand(c, c.u.norm());
   return w;
 }
 
@@ -116,7 +116,7 @@ TEST(Yielding, HeldByTheFieldsNotByTheFilterItStays) {
     balanced.ucr = Vec3(-0.999, 0, 0);
     balanced.u = balanced.ug + balanced.ucr;
     EXPECT_EQ(y.observe(Vec3::Zero(), k * 0.01, Vec3(1, 0, 0), blocked), 1.0);
-    y.noteCommand(balanced, balanced.u);
+    y.noteCommand(balanced, balanced.u.norm());
   }
   EXPECT_FALSE(y.mayGiveWay());
 }

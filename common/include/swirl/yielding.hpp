@@ -31,11 +31,11 @@ class Yielding {
   /// the agent gives way.
   double observe(const Vec3& x, double time, const Vec3& ug, const Sensing& sensing);
 
-  /// Takes in the command computed after observe() and the velocity it moves the body at over the step (u itself,
-  /// or a double integrator's, after its braking form of the filter): whether the filter took most of it.
-  void noteCommand(const Command& command, const Vec3& moved) {
+  /// Takes in the command computed after observe() and the speed the body moves at over the step [m/s] (|u|
+  /// itself, or a robot's after its braking form of the filter): whether the filter took most of it.
+  void noteCommand(const Command& command, double moved_speed) {
     const Vec3 nominal = command.u - command.us;
-    wedged_ = nominal.squaredNorm() > 0.0 && 4.0 * moved.norm() < nominal.norm();
+    wedged_ = nominal.squaredNorm() > 0.0 && 4.0 * moved_speed < nominal.norm();
   }
 
   /// The weight observe() last returned (RK4's stages).
