@@ -28,7 +28,7 @@ gtest_discover_tests(swirl_unit_tests PROPERTIES LABELS unit)
 # The true shapes' gaps against FCL's narrowphase.
 find_package(fcl 0.7 REQUIRED)
 add_executable(swirl_fcl_shape_tests world/test_fcl_shapes.cpp)
-target_link_libraries(swirl_fcl_shape_tests PRIVATE swirl_core fcl GTest::gtest_main swirl_warnings)
+target_link_libraries(swirl_fcl_shape_tests PRIVATE swirl_fcl_shapes GTest::gtest_main swirl_warnings)
 gtest_discover_tests(swirl_fcl_shape_tests PROPERTIES LABELS unit)
 
 # The wire adapter, tested without any transport.
@@ -57,7 +57,7 @@ foreach(scene double-integrators-3d unicycle-room unicycle-circle-64 carts-road 
   add_test(NAME robots.${scene}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/robots/check_robot_scene.py
       ${PROJECT_SOURCE_DIR}/scenarios/robots/${scene}.yaml --sim $<TARGET_FILE:swirl_sim>
-      --work ${CMAKE_CURRENT_BINARY_DIR}/robot-runs)
+      --audit $<TARGET_FILE:swirl_audit> --work ${CMAKE_CURRENT_BINARY_DIR}/robot-runs)
   set_tests_properties(robots.${scene} PROPERTIES LABELS robots TIMEOUT 300)
 endforeach()
 
@@ -65,7 +65,7 @@ endforeach()
 add_test(NAME cli.bad_input
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_input.py
     --sim $<TARGET_FILE:swirl_sim> --agent $<TARGET_FILE:swirl_agent> --world $<TARGET_FILE:swirl_world>
-    --scenario $<TARGET_FILE:swirl_scenario>
+    --scenario $<TARGET_FILE:swirl_scenario> --audit $<TARGET_FILE:swirl_audit>
     --work ${CMAKE_CURRENT_BINARY_DIR}/cli-runs)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli TIMEOUT 120)
 

@@ -24,9 +24,18 @@ endif()
 
 # The FCL proximity engine, behind world/proximity/swirl/proximity.hpp: the only header it exports.
 find_package(fcl 0.7 REQUIRED)
+# swirl's bodies and obstacles as FCL geometry, for the broadphase and for swirl_audit.
+add_library(swirl_fcl_shapes fcl_shapes.cpp)
+target_include_directories(swirl_fcl_shapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fcl_shapes)
+target_link_libraries(swirl_fcl_shapes PUBLIC swirl_core fcl PRIVATE swirl_warnings)
 add_library(swirl_proximity fcl_proximity.cpp)
 target_include_directories(swirl_proximity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/proximity)
-target_link_libraries(swirl_proximity PUBLIC swirl_core PRIVATE fcl swirl_warnings)
+target_link_libraries(swirl_proximity PUBLIC swirl_core PRIVATE swirl_fcl_shapes fcl swirl_warnings)
+
+# swirl_audit: a recorded run measured again by FCL, between the true shapes.
+add_executable(swirl_audit audit_main.cpp)
+target_link_libraries(swirl_audit PRIVATE swirl_fcl_shapes swirl_cli nlohmann_json::nlohmann_json swirl_warnings)
+install(TARGETS swirl_audit RUNTIME DESTINATION bin)
 
 # The live view's page, embedded in the world (world/live.html).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/live.html SWIRL_LIVE_HTML)

@@ -1,8 +1,8 @@
 #include "swirl/proximity.hpp"
 
+#include "swirl/fcl_shapes.hpp"
+
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/sphere.h>
 
 #include <algorithm>
@@ -12,36 +12,6 @@ namespace swirl {
 namespace {
 
 using Object = fcl::CollisionObjectd;
-
-std::shared_ptr<fcl::CollisionGeometryd> geometryOf(const Obstacle& o, fcl::Transform3d& pose) {
-  pose = fcl::Transform3d::Identity();
-  if (const auto* s = std::get_if<Sphere>(&o)) {
-    pose.translation() = s->center;
-    return std::make_shared<fcl::Sphered>(s->radius);
-  }
-  if (const auto* b = std::get_if<Box>(&o)) {
-    pose.translation() = 0.5 * (b->min + b->max);
-    return std::make_shared<fcl::Boxd>(b->max - b->min);
-  }
-  if (const auto* p = std::get_if<ConvexPolygon>(&o)) {
-    // The prism of the polygon over z in [-1, 1].
-    auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
-    const int n = static_cast<int>(p->vertices.size());
-    for (double z : {-1.0, 1.0})
-      for (const Vec3& v : p->vertices) vertices->emplace_back(v.x(), v.y(), z);
-    auto faces = std::make_shared<std::vector<int>>();
-    for (int k = 0; k < n; ++k) {  // the sides
-      const int a = k, b = (k + 1) % n;
-      faces->insert(faces->end(), {4, a, b, n + b, n + a});
-    }
-    faces->push_back(n);  // bottom and top
-    for (int k = n - 1; k >= 0; --k) faces->push_back(k);
-    faces->push_back(n);
-    for (int k = 0; k < n; ++k) faces->push_back(n + k);
-    return std::make_shared<fcl::Convexd>(vertices, 2 + n, faces);
-  }
-  return nullptr;  // walls never enter the tree (see the constructor)
-}
 
 std::intptr_t indexOf(const Object* o) { return reinterpret_cast<std::intptr_t>(o->getUserData()); }
 
@@ -100,9 +70,8 @@ FclProximity::FclProximity(const std::vector<Obstacle>& obstacles) : impl_(std::
       impl_->walls.push_back(static_cast<int>(k));
       continue;
     }
-    fcl::Transform3d pose;
-    auto geometry = geometryOf(obstacles[k], pose);
-    impl_->obstacle_objects.push_back(std::make_unique<Object>(geometry, pose));
+    const FclPlaced placed = fclObstacle(obstacles[k]);
+    impl_->obstacle_objects.push_back(std::make_unique<Object>(placed.geometry, placed.pose));
     // Obstacles carry -(k + 1), bodies their index i >= 0, so a callback can tell them apart.
     impl_->obstacle_objects.back()->setUserData(reinterpret_cast<void*>(-static_cast<std::intptr_t>(k) - 1));
     impl_->obstacle_objects.back()->computeAABB();

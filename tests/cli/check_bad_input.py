@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Bad input through swirl_sim's command line: each gets a message naming file, line, field and value, and exit 2."""
+"""Bad input through the programs' command lines and files: each gets a message naming file, line, field and value,
+and exit 2."""
 import argparse
 import os
 import subprocess
@@ -65,6 +66,7 @@ def main():
     p.add_argument("--agent", required=True)
     p.add_argument("--world", required=True)
     p.add_argument("--scenario", required=True)
+    p.add_argument("--audit", required=True)
     p.add_argument("--work", required=True)
     args = p.parse_args()
     os.makedirs(args.work, exist_ok=True)
@@ -78,6 +80,15 @@ def main():
     robots = os.path.join(args.work, "robots.yaml")
     with open(robots, "w") as f:
         f.write(GOOD.replace("agents:", "agent_defaults: {dynamics: {model: unicycle, max_acceleration: 1}}\nagents:"))
+    # Records that swirl_audit cannot read: the message names the file, the line, the column and the value.
+    records = {}
+    for name, rows in (("nan", "0,0,1,active,nan,0,0\n"), ("unknown-id", "0,0,77,active,1,0,0\n"),
+                       ("no-id-column", "")):
+        records[name] = os.path.join(args.work, "record-" + name)
+        os.makedirs(records[name], exist_ok=True)
+        header = "step,time,id,status,x,y,z\n" if rows else "step,time,ident,status,x,y,z\n"
+        with open(os.path.join(records[name], "trajectories.csv"), "w") as f:
+            f.write(header + rows)
     # The processes: they must refuse before they join any DDS domain.
     process_cases = [
         ("agent-robot-in-a-scene-of-discs", [args.agent, "-s", good, "--spec", "{id: 3, start: [0, 6], goal: [0, -6], "
@@ -120,6 +131,9 @@ def main():
         ("world-resume-nowhere", [args.world, "--resume", os.path.join(args.work, "nowhere")], ["--resume", "nowhere"]),
         ("world-resume-not-a-run", [args.world, "--resume", args.work], ["--resume", "not a run directory"]),
         ("world-no-out", [args.world, good], ["--out"]),
+        ("audit-not-a-number", [args.audit, good, records["nan"]], ["trajectories.csv:2:", "x", "nan"]),
+        ("audit-unknown-id", [args.audit, good, records["unknown-id"]], ["trajectories.csv:2:", "id", "77"]),
+        ("audit-no-id-column", [args.audit, good, records["no-id-column"]], ["trajectories.csv:1:", "id"]),
         ("world-bad-domain", [args.world, good, "--out", os.path.join(args.work, "w3"), "--domain", "999"], ["--domain", "999"]),
     ]
     for name, cmd, expected in process_cases:

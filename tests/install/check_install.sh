@@ -5,9 +5,9 @@ set -euo pipefail
 build="$1" source="$2" work="$3"
 rm -rf "$work" && mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
-for f in bin/swirl_sim bin/swirl_world bin/swirl_agent bin/swirl_scenario bin/swirl_report bin/swirl_replay \
-         share/swirl/replay_template.html share/swirl/python/swirl_tools/report.py include/swirl/controller.hpp \
-         lib/cmake/swirl/swirlConfig.cmake; do
+for f in bin/swirl_sim bin/swirl_world bin/swirl_agent bin/swirl_scenario bin/swirl_audit bin/swirl_report \
+         bin/swirl_replay share/swirl/replay_template.html share/swirl/python/swirl_tools/report.py \
+         include/swirl/controller.hpp lib/cmake/swirl/swirlConfig.cmake; do
   [ -e "$work/prefix/$f" ] || { echo "FAIL: $f was not installed"; exit 1; }
 done
 ls "$work"/prefix/lib/python3/dist-packages/swirl*.so > /dev/null || { echo "FAIL: the Python module was not installed"; exit 1; }
@@ -26,4 +26,5 @@ PYTHONPATH="$work/prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
 test -s "$work/run/report.json"
 "$work/prefix/bin/swirl_replay" "$work/run"
 test -s "$work/run/replay.html"
+"$work/prefix/bin/swirl_audit" "$source/scenarios/paper/case1-swap.yaml" "$work/run"
 echo "installed and consumed"

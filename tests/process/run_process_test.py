@@ -118,7 +118,8 @@ def test_robots_reproduce(args, work):
     """Robots and shapes over processes, on the robot wire: every scene of scenarios/robots/ in lockstep gives the
     in-process run bit for bit (pose, speed, turn rate and the model's command of every body at every step; for the
     capsule carts and the capsule unicycles, which turn, the commands made from the true shapes' nearest points),
-    every agent arrives and nothing overlaps. The 64 unicycles run in 4 agent processes of 16 (host mode)."""
+    every agent arrives and nothing overlaps, as the world measured it and again by FCL (swirl_audit). The 64
+    unicycles run in 4 agent processes of 16 (host mode)."""
     sim = os.path.join(args.bin, "world", "swirl_sim")
     for name, extra in (("double-integrators-3d", ()), ("unicycle-room", ()), ("unicycle-circle-64", ("--hosts", "4")),
                         ("carts-road", ()), ("capsule-unicycles-room", ())):
@@ -132,6 +133,10 @@ def test_robots_reproduce(args, work):
         everyone_arrived(summary(dist_out))
         check(summary(dist_out)["overlaps"] == 0 and summary(dist_out)["obstacle_overlaps"] == 0,
               f"{name}: no two bodies overlap, and none enters an obstacle")
+        fcl = subprocess.run([os.path.join(args.bin, "world", "swirl_audit"), path, dist_out], capture_output=True,
+                             text=True, timeout=300)
+        check(fcl.returncode == 0, f"{name}: FCL finds no collision between the true shapes ({fcl.returncode}): "
+                                   f"{fcl.stdout.strip()}")
         if name == "carts-road":  # single integrators
             continue
         with open(os.path.join(dist_out, "trajectories.csv")) as f:

@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Runs a scene of robots (scenarios/robots/) through swirl_sim and checks, from the run directory as a user would:
-every agent arrives, no two bodies overlap and no body enters an obstacle, and at every recorded step every
+every agent arrives, no two bodies overlap and no body enters an obstacle (as swirl measured them, and again by
+FCL between the true shapes with swirl_audit, which must also find a collision planted in a copy of the record),
+and at every recorded step every
 command keeps its model's limits: |a| <= max_acceleration; for a unicycle |v| <= max_speed, |omega| <=
 max_turn_rate, v >= 0 without reverse, the changes of v and omega within the accelerations, and no sideways slip
 (each step runs along the heading).
 
-Usage: check_robot_scene.py SCENE.yaml --sim SWIRL_SIM --work DIR
+Usage: check_robot_scene.py SCENE.yaml --sim SWIRL_SIM --audit SWIRL_AUDIT --work DIR
 """
 import argparse
 import csv
@@ -46,10 +48,64 @@ def limits_of(scene, summary):
     return out
 
 
+def audit(program, scene_path, out, scene, summary):
+    """swirl_audit measures the run again with FCL: no collision, and FCL's least distances are swirl's. Then two
+    copies of the record's first step, one with agent B moved onto agent A, one with A's centre put on an
+    obstacle's boundary: it must find each collision."""
+    report = os.path.join(out, "audit.json")
+    proc = subprocess.run([program, scene_path, out, "--json", report], capture_output=True, text=True, timeout=600)
+    sys.stdout.write(proc.stdout + proc.stderr)
+    check(proc.returncode == 0, f"swirl_audit exited {proc.returncode}")
+    with open(report) as f:
+        fcl = json.load(f)
+    check(fcl["body_collisions"] == 0 and fcl["obstacle_collisions"] == 0,
+          f"FCL: {fcl['body_collisions']} body and {fcl['obstacle_collisions']} obstacle collisions over "
+          f"{fcl['steps']} steps")
+    check(fcl["rows"] == summary_rows(out), f"FCL measured every recorded row ({fcl['rows']})")
+    # swirl measures the gaps within each body's sensing range; within it the least gap is the least of all.
+    ring = min(a["sensing_range"] for a in summary["agents"])
+    for key, ours in (("least_body_distance", summary["min_separation"]),
+                      ("least_obstacle_distance", summary.get("min_obstacle_clearance"))):
+        if ours is not None and ours < ring:
+            check(fcl[key] is not None and abs(fcl[key] - ours) <= 1e-6,
+                  f"FCL's {key} {fcl[key]} m is swirl's {ours:.9f} m")
+
+    with open(os.path.join(out, "trajectories.csv")) as f:
+        header = f.readline()
+        first = []
+        for line in f:
+            if not line.startswith("0,"):
+                break
+            first.append(line.split(","))
+    planted = [("agent", lambda rows: rows[1].__setitem__(slice(4, 7), rows[0][4:7]))]
+    wall = next((o for o in scene.get("obstacles") or [] if o["type"] == "wall"), None)
+    if wall is not None:
+        point = [str(v) for v in wall["point"]] + ["0"] * (3 - len(wall["point"]))
+        planted.append(("obstacle", lambda rows: rows[0].__setitem__(slice(4, 7), point)))
+    for what, plant in planted:
+        rows = [list(r) for r in first]
+        plant(rows)
+        doctored = os.path.join(out, f"planted-{what}")
+        os.makedirs(doctored, exist_ok=True)
+        with open(os.path.join(doctored, "trajectories.csv"), "w") as f:
+            f.write(header + "".join(",".join(r) for r in rows))
+        proc = subprocess.run([program, scene_path, doctored], capture_output=True, text=True, timeout=60)
+        moved = rows[1][2] if what == "agent" else rows[0][2]
+        first_line = next((l for l in proc.stdout.splitlines() if "first collision: step 0:" in l), "")
+        check(proc.returncode == 3 and f"agent {moved} " in first_line + " ",
+              f"swirl_audit finds the planted {what} collision (exit {proc.returncode}): {proc.stdout.strip()}")
+
+
+def summary_rows(out):
+    with open(os.path.join(out, "trajectories.csv")) as f:
+        return sum(1 for _ in f) - 1
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("scene")
     p.add_argument("--sim", required=True)
+    p.add_argument("--audit", required=True)
     p.add_argument("--work", required=True)
     args = p.parse_args()
     name = os.path.splitext(os.path.basename(args.scene))[0]
@@ -67,6 +123,8 @@ def main():
     check(summary["overlaps"] == 0, f"{summary['overlaps']} overlap pair-steps (min separation "
                                     f"{summary['min_separation']:.4f} m)")
     check(summary["obstacle_overlaps"] == 0, f"{summary['obstacle_overlaps']} obstacle overlaps")
+
+    audit(args.audit, args.scene, out, scene, summary)
 
     limits = limits_of(scene, summary)
     worst = {"a": 0.0, "v": 0.0, "omega": 0.0, "dv": 0.0, "domega": 0.0, "backwards": 0, "slip": 0.0, "mean": 0.0}

@@ -1,11 +1,8 @@
 // The outlines of shape.hpp against FCL's own narrowphase: the 2-D gap of two bodies is the 3-D distance of their
-// FCL shapes laid in the z = 0 plane (a disc as a sphere, a capsule as a capsule with its axis in the plane, a box
-// as a box one metre tall), and an overlap is an FCL collision.
+// FCL shapes laid in the z = 0 plane (fcl_shapes.hpp), and an overlap is an FCL collision.
+#include "swirl/fcl_shapes.hpp"
 #include "swirl/shape.hpp"
 
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <gtest/gtest.h>
@@ -18,33 +15,6 @@ namespace swirl {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-struct Placed {
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  fcl::Transform3d pose;
-};
-
-/// The FCL shape of a body at (x, y) turned by `heading` in the z = 0 plane.
-Placed fclBody(const ShapeParams& shape, double disc_radius, const Vec3& x, double heading) {
-  Placed p;
-  p.pose = fcl::Transform3d::Identity();
-  p.pose.translation() = Vec3(x.x(), x.y(), 0.0);
-  const Eigen::Matrix3d turn = Eigen::AngleAxisd(heading, Vec3::UnitZ()).toRotationMatrix();
-  switch (shape.kind) {
-    case ShapeKind::Disc:
-      p.geometry = std::make_shared<fcl::Sphered>(disc_radius);
-      break;
-    case ShapeKind::Capsule:  // FCL's capsule lies along its local z: turn z onto the heading
-      p.geometry = std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
-      p.pose.linear() = turn * Eigen::AngleAxisd(kPi / 2, Vec3::UnitY()).toRotationMatrix();
-      break;
-    case ShapeKind::Box:
-      p.geometry = std::make_shared<fcl::Boxd>(shape.length, shape.width, 1.0);
-      p.pose.linear() = turn;
-      break;
-  }
-  return p;
-}
 
 TEST(FclShapes, GapsAndOverlapsAgreeWithFcl) {
   std::mt19937 rng(17);
@@ -64,7 +34,7 @@ TEST(FclShapes, GapsAndOverlapsAgreeWithFcl) {
     const double ra = size(rng) / 2, rb = size(rng) / 2, ha = turn(rng), hb = turn(rng);
     const Vec3 xa(place(rng), place(rng), 0), xb(place(rng), place(rng), 0);
     const double gap = nearestPoints(outlineOf(sa, ra, xa, ha), outlineOf(sb, rb, xb, hb)).gap;
-    const Placed a = fclBody(sa, ra, xa, ha), b = fclBody(sb, rb, xb, hb);
+    const FclPlaced a = fclBody(sa, ra, xa, ha), b = fclBody(sb, rb, xb, hb);
     fcl::CollisionRequestd collision_request;
     fcl::CollisionResultd collision;
     fcl::collide(a.geometry.get(), a.pose, b.geometry.get(), b.pose, collision_request, collision);
