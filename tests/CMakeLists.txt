@@ -77,7 +77,7 @@ set(SWIRL_PROCESS_TESTS
   agent-before-world overlapping-start-rejected duplicate-id-refused rogue-commands realtime launcher-interrupt agent-leaves case7-processes world-killed agent-frozen lossy-10 lossy-30 agents-killed world-resumed secure-case5
   agent-host multi-host silent-agent lapse-before-start case5-kills run-ends-first nobody-comes
   secure-impersonation announced-differs secure-rejoin absent-noted secure-on-the-wire lease-too-long
-  robots-reproduce-sim robot-over-limit refused-while-waiting)
+  robots-reproduce-sim robot-over-limit refused-while-waiting crash-before-admission)
 set(domain 100)
 foreach(t IN LISTS SWIRL_PROCESS_TESTS)
   add_test(NAME process.${t}

@@ -18,6 +18,10 @@ Ctrl-C stops everything; no process is left behind.
                               discover through a Fast DDS Discovery Server: the one at IP:PORT, or, without a value,
                               one started here on 127.0.0.1 (port 11811 + domain) and stopped at the end
   --pace N                    start at most N agent processes per second (default: all at once)
+
+An agent process that dies of a signal the launcher did not send before the world admitted any of its agents (a
+crash while it joins, in DDS discovery or the security handshake) is started again, up to 3 times, and the
+launcher says so; its exit statuses list every try. Once admitted, a death is the run's fault to notice.
 """
 import argparse
 import json
@@ -190,9 +194,11 @@ class Processes:
         self.children = {}  # name -> Popen
 
     def start(self, name, cmd):
-        log = open(os.path.join(self.logs, name + ".log"), "w")
+        log = open(os.path.join(self.logs, name + ".log"), "a" if name in self.children else "w")
         child = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=self.env, start_new_session=True)
         child.log = log
+        child.cmd = cmd
+        child.tries = self.children[name].tries + [self.children[name].returncode] if name in self.children else []
         self.children[name] = child
         return child
 
@@ -263,13 +269,34 @@ class Supervisor:
     """Follows the run's simulation time and applies the schedule: kills, leaves and additions. On a terminal, one
     progress line kept up to date; none in a log."""
 
+    RESTARTS = 3  # tries again for an agent process that crashed before its admission
+
     def __init__(self, args, procs, agent_cmd, kills, adds, host_of):
         self.args, self.procs, self.agent_cmd = args, procs, agent_cmd
         self.kills, self.adds, self.host_of = kills, adds, host_of
+        self.signalled = set()  # the processes the schedule has signalled
+        self.settled = set()  # the dead processes not to start again
         self.clock = SimClock(args.out)
         self.on_terminal = not args.quiet and sys.stdout.isatty()
         self.progress_shown = False
         self.next_line = time.monotonic()
+
+    def restart_crashed(self, t):
+        """Starts again an agent process that died of a signal nobody sent, before the world admitted any of its
+        agents."""
+        for name, c in list(self.procs.children.items()):
+            if not name.startswith(Processes.AGENTS) or name in self.signalled or c.poll() is None or c.returncode >= 0:
+                continue
+            if len(c.tries) >= self.RESTARTS or c in self.settled:
+                continue
+            ids = [i for i, host in self.host_of.items() if host == name] if name.startswith("host-") \
+                else [int(name.split("-", 1)[1])] if name.split("-", 1)[1].isdigit() else []
+            if not ids or admitted(self.args.out) & set(ids):
+                self.settled.add(c)  # a death in the run: the world notices it
+                continue
+            self.procs.start(name, c.cmd)
+            self.say(t, f"{name} died of signal {-c.returncode} before the world admitted it: started again "
+                        f"({len(c.tries) + 1} of {self.RESTARTS})")
 
     def say(self, t, what):
         print(("\r\033[K" if self.on_terminal else "") + f"launch: t = {t:.2f} s: " + what, flush=True)
@@ -280,6 +307,7 @@ class Supervisor:
             self.kills.remove(k)
             c = self.procs.children.get(self.host_of.get(k["id"], f"agent-{k['id']}"))
             if c and c.poll() is None:
+                self.signalled.add(self.host_of.get(k["id"], f"agent-{k['id']}"))
                 os.killpg(c.pid, k["signal"])
                 what = "killed agent {} (SIGKILL)" if k["signal"] == signal.SIGKILL else "agent {} leaves (SIGTERM)"
                 who = str(k["id"])
@@ -292,6 +320,7 @@ class Supervisor:
                                                                "--goal", a["goal"]]
             self.procs.start(f"agent-{a['id']}", self.agent_cmd(which))
             self.say(t, f"added agent {a['id']}")
+        self.restart_crashed(t)
         if self.on_terminal and time.monotonic() >= self.next_line:
             self.next_line += 0.5
             counts = {}
@@ -302,8 +331,24 @@ class Supervisor:
             self.progress_shown = True
 
 
+def admitted(out):
+    """The ids the world's events.csv says it admitted."""
+    ids = set()
+    try:
+        with open(os.path.join(out, "events.csv")) as f:
+            for line in f:
+                cells = line.split(",", 4)
+                if len(cells) > 3 and cells[3] == "admit" and cells[2].lstrip("-").isdigit():
+                    ids.add(int(cells[2]))
+    except OSError:
+        pass
+    return ids
+
+
 def print_summary(out, logs, children):
-    print("launch: exit statuses: " + ", ".join(f"{n} {c.returncode}" for n, c in sorted(children.items())))
+    def statuses(c):  # every try of a process started again, in order
+        return " then ".join(str(r) for r in [*c.tries, c.returncode])
+    print("launch: exit statuses: " + ", ".join(f"{n} {statuses(c)}" for n, c in sorted(children.items())))
     summary_path = os.path.join(out, "summary.json")
     if os.path.exists(summary_path):
         with open(summary_path) as f:

@@ -765,6 +765,48 @@ def test_add(args, work):
     everyone_arrived(s)
 
 
+def test_crash_before_admission(args, work):
+    """An agent process that crashes while it joins (SIGSEGV before the world admitted it, as a DDS library can) is
+    started again by the launcher, which says so, and the run has both agents, who arrive. The same crash once the
+    agent is in the run is not started again: the world marks it failed."""
+    # A bin directory whose swirl_agent is the real one, except that agent 1's first start dies of SIGSEGV.
+    bin_dir = os.path.join(work, "bin")
+    os.makedirs(os.path.join(bin_dir, "agent"))
+    os.symlink(os.path.join(os.path.abspath(args.bin), "world"), os.path.join(bin_dir, "world"))
+    marker = os.path.join(work, "agent-1-crashed")
+    wrapper = os.path.join(bin_dir, "agent", "swirl_agent")
+    with open(wrapper, "w") as f:
+        f.write("#!/bin/sh\n"
+                f'case " $* " in *" --id 1 "*) [ -e {marker} ] || {{ touch {marker}; kill -SEGV $$; }} ;; esac\n'
+                f'exec {os.path.join(os.path.abspath(args.bin), "agent", "swirl_agent")} "$@"\n')
+    os.chmod(wrapper, 0o755)
+    out = os.path.join(work, "run")
+    proc = launch(args.root, bin_dir, args.domain, scenario(args, "case1-swap"), out)
+    check(os.path.exists(marker), "agent 1's first start crashed")
+    check("agent-1 died of signal 11 before the world admitted it: started again (1 of 3)" in proc.stdout,
+          "the launcher says it started agent 1 again")
+    check("agent-1 -11 then 0" in proc.stdout and "agent-2 0" in proc.stdout, "the exit statuses list both tries")
+    check(proc.returncode == 0, f"the launcher exited {proc.returncode}")
+    everyone_arrived(summary(out), expected=[1, 2])
+    # The same crash once agent 1 is in the run: a fault the world notices, not a start to try again.
+    out = os.path.join(work, "crashed-in-the-run")
+    launcher = running_launcher(args, "case1-swap", out, "--quiet")
+    try:
+        agent_1 = [pid for pid, _ in swirl_processes(args.domain)
+                   if b"--id\x001\x00" in (open(f"/proc/{pid}/cmdline", "rb").read() + b"\x00")]
+        check(len(agent_1) == 1, f"agent 1's process found ({agent_1})")
+        os.kill(agent_1[0], signal.SIGSEGV)
+        check(exited(launcher, 120), "the run ends")
+        stdout = launcher.stdout.read()
+    finally:
+        if launcher.poll() is None:
+            launcher.kill()
+    print(stdout[-2000:])
+    check("started again" not in stdout and "agent-1 -11," in stdout, "an agent that crashed in the run is not "
+                                                                      "started again")
+    check(statuses(summary(out)).get(1) == "failed", f"the world marked it failed: {statuses(summary(out))}")
+
+
 def test_agent_first(args, work):
     out = os.path.join(work, "run")
     name = scenario(args, "case1-swap")
@@ -1054,6 +1096,15 @@ def test_realtime(args, work):
     everyone_arrived(summary(out))
 
 
+def running_launcher(args, name, out, *extra):
+    """scripts/launch on scenario `name` in the background, once its run has reached t = 1 s."""
+    cmd = [sys.executable, os.path.join(args.root, "scripts", "launch"), scenario(args, name), "--out", out,
+           "--domain", str(args.domain), "--bin", args.bin, *extra]
+    launcher = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    wait_for(lambda: sim_time(out) >= 1.0, 60, "the run to start")
+    return launcher
+
+
 def swirl_processes(domain):
     """swirl processes on this test's domain still alive, from /proc."""
     return procs.processes(domain, procs.SWIRL_PROGRAMS)
@@ -1061,11 +1112,8 @@ def swirl_processes(domain):
 
 def test_interrupt(args, work):
     out = os.path.join(work, "run")
-    cmd = [sys.executable, os.path.join(args.root, "scripts", "launch"), scenario(args, "circle-16"), "--out", out,
-           "--domain", str(args.domain), "--bin", args.bin, "--world-arg=--mode=realtime"]
-    launcher = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    launcher = running_launcher(args, "circle-16", out, "--world-arg=--mode=realtime")
     try:
-        wait_for(lambda: sim_time(out) >= 1.0, 60, "the run to start")
         check(len(swirl_processes(args.domain)) == 17, f"17 processes run ({len(swirl_processes(args.domain))})")
         launcher.send_signal(signal.SIGINT)
         check(exited(launcher, 30), "the launcher stops on Ctrl-C")
@@ -1106,6 +1154,7 @@ TESTS = {
     "world-killed": test_world_killed,
     "world-resumed": test_world_resumed,
     "agent-before-world": test_agent_first,
+    "crash-before-admission": test_crash_before_admission,
     "overlapping-start-rejected": lambda a, w: test_rejections(a, w, False),
     "duplicate-id-refused": lambda a, w: test_rejections(a, w, True),
     "rogue-commands": test_rogue,
