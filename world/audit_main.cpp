@@ -17,11 +17,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -36,10 +38,11 @@ constexpr int kBadRun = 3;
 struct Findings {
   long steps = 0;
   long rows = 0;
+  long expected_steps = -1;      ///< the steps summary.json says the run made, plus step 0 (-1: no summary)
   long body_collisions = 0;      ///< pair-steps in which two bodies collide
   long obstacle_collisions = 0;  ///< body-obstacle pair-steps in which they collide
   double least_body_distance = std::numeric_limits<double>::infinity();      ///< [m], over the pairs apart
-  double least_obstacle_distance = std::numeric_limits<double>::infinity();  ///< [m]
+  double least_obstacle_distance = std::numeric_limits<double>::infinity();  ///< [m], over the pairs apart
   std::string first_collision;   ///< where, as "step S: agent A and agent B" (empty when none)
 };
 
@@ -103,6 +106,7 @@ class Auditor {
     long line_number = 1, current = -1;
     while (std::getline(in, line)) {
       ++line_number;
+      if (in.eof()) break;  // a last line without its newline: cut off by a killed run, as the report takes it
       if (line.empty()) continue;
       const std::vector<std::string> cells = split(line);
       const auto cell = [&](int k, const char* name) {
@@ -121,6 +125,9 @@ class Auditor {
         throw ScenarioError(path_, static_cast<int>(line_number), name, text, "must be a finite number");
       };
       const long step = static_cast<long>(number(c.step, "step"));
+      if (step < current)
+        throw ScenarioError(path_, static_cast<int>(line_number), "step", std::to_string(step),
+                            "comes after step " + std::to_string(current));
       if (step != current) {
         measureStep(current);
         current = step;
@@ -130,6 +137,10 @@ class Auditor {
       if (it == by_id_.end())
         throw ScenarioError(path_, static_cast<int>(line_number), "id", std::to_string(id),
                             "no agent of the scenario has this id");
+      if (std::find(ids_in_step_.begin(), ids_in_step_.end(), id) != ids_in_step_.end())
+        throw ScenarioError(path_, static_cast<int>(line_number), "id", std::to_string(id),
+                            "a second row of this agent in step " + std::to_string(step));
+      ids_in_step_.push_back(id);
       const AgentParams& p = *it->second.params;
       const Vec3 x(number(c.x, "x"), number(c.y, "y"), c.z >= 0 ? number(c.z, "z") : 0.0);
       const double theta = c.theta >= 0 ? number(c.theta, "theta") : p.dynamics.heading;
@@ -191,10 +202,17 @@ class Auditor {
       for (std::size_t w = 0; w < walls_.size(); ++w) {
         collide(body, walls_[w].get());
         double ignored = std::numeric_limits<double>::infinity();
-        distance(body, wall_slabs_[w].get(), ignored);
+        distance(body, wall_slabs_[w].get(), ignored, walls_[w].get());
       }
+    for (const auto& [a, b] : colliding_) {
+      (isBody(a) && isBody(b) ? findings_.body_collisions : findings_.obstacle_collisions) += 1;
+      if (findings_.first_collision.empty())
+        findings_.first_collision = "step " + std::to_string(step_) + ": " + nameOf(a) + " and " + nameOf(b);
+    }
+    colliding_.clear();
     present_.clear();
     ids_.clear();
+    ids_in_step_.clear();
   }
 
   std::string nameOf(const Object* o) const {
@@ -204,21 +222,31 @@ class Auditor {
 
   bool isBody(const Object* o) const { return ids_.count(o) > 0; }
 
+  /// A pair in collision this step, counted once whichever query found it; `a` is the body when one is.
+  void markColliding(Object* a, Object* b) {
+    if (!isBody(a)) std::swap(a, b);
+    if (isBody(b) && ids_.at(b) < ids_.at(a)) std::swap(a, b);
+    colliding_.insert({a, b});
+  }
+
   void collide(Object* a, Object* b) {
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(a, b, request, result);
-    if (!result.isCollision()) return;
-    (isBody(a) && isBody(b) ? findings_.body_collisions : findings_.obstacle_collisions) += 1;
-    if (findings_.first_collision.empty())
-      findings_.first_collision = "step " + std::to_string(step_) + ": " + nameOf(a) + " and " + nameOf(b);
+    if (result.isCollision()) markColliding(a, b);
   }
 
-  /// FCL's distance of a pair, kept when it is the least so far; `least` lets FCL's broadphase skip pairs whose
-  /// bounding boxes lie further apart.
-  void distance(Object* a, Object* b, double& least) {
+  /// FCL's distance of a pair apart, kept when it is the least so far; `least` lets FCL's broadphase skip pairs
+  /// whose bounding boxes lie further apart. FCL gives -1 for shapes that meet: that pair collides (`as`, when
+  /// given, names the obstacle for the collision: a wall's half-space rather than the cube its distance is
+  /// measured to).
+  void distance(Object* a, Object* b, double& least, Object* as = nullptr) {
     fcl::DistanceResultd result;
     fcl::distance(a, b, distance_request_, result);
+    if (result.min_distance < 0.0) {
+      markColliding(a, as ? as : b);
+      return;
+    }
     const bool bodies = isBody(a) && isBody(b);
     double& kept = bodies ? findings_.least_body_distance : findings_.least_obstacle_distance;
     kept = std::min(kept, result.min_distance);
@@ -233,6 +261,8 @@ class Auditor {
   fcl::DistanceRequestd distance_request_;
   std::vector<Object*> present_;
   std::map<const Object*, int> ids_;
+  std::vector<int> ids_in_step_;
+  std::set<std::pair<Object*, Object*>> colliding_;  ///< this step's
   long step_ = 0;
   Findings findings_;
 };
@@ -240,6 +270,7 @@ class Auditor {
 nlohmann::json toJson(const Findings& f) {
   const auto metres = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"steps", f.steps},
+          {"expected_steps", f.expected_steps},
           {"rows", f.rows},
           {"body_collisions", f.body_collisions},
           {"obstacle_collisions", f.obstacle_collisions},
@@ -262,12 +293,23 @@ int main(int argc, char** argv) {
   return swirl::cli::exitStatusOf([&] {
     const swirl::Scenario scenario = swirl::loadScenario(scenario_path);
     swirl::Auditor auditor(scenario, run_dir + "/trajectories.csv");
-    const swirl::Findings f = auditor.run();
+    swirl::Findings f = auditor.run();
+    if (f.steps == 0)
+      throw swirl::ScenarioError(run_dir + "/trajectories.csv", 1, "rows", "",
+                                 "no step to audit (a run recorded with trajectories: false?)");
+    if (std::ifstream summary(run_dir + "/summary.json"); summary) {
+      const auto j = nlohmann::json::parse(summary, nullptr, false);
+      if (j.is_object() && j.contains("steps") && j["steps"].is_number_integer())
+        f.expected_steps = j["steps"].get<long>() + 1;
+    }
     std::cout << "swirl_audit: " << f.steps << " steps, " << f.rows << " body rows; FCL collisions: "
               << f.body_collisions << " between bodies, " << f.obstacle_collisions
               << " with obstacles; least FCL distance " << f.least_body_distance << " m between bodies, "
               << f.least_obstacle_distance << " m to an obstacle\n";
     if (!f.first_collision.empty()) std::cout << "swirl_audit: the first collision: " << f.first_collision << "\n";
+    if (f.expected_steps >= 0 && f.steps != f.expected_steps)
+      std::cout << "swirl_audit: warning: the record has " << f.steps << " of the run's " << f.expected_steps
+                << " steps (run.record.every > 1?): only those were measured\n";
     if (!json_path.empty()) {
       std::ofstream out(json_path);
       out << swirl::toJson(f).dump(2) << "\n";

@@ -19,9 +19,9 @@ Ctrl-C stops everything; no process is left behind.
                               one started here on 127.0.0.1 (port 11811 + domain) and stopped at the end
   --pace N                    start at most N agent processes per second (default: all at once)
 
-An agent process that dies of a signal the launcher did not send before the world admitted any of its agents (a
-crash while it joins, in DDS discovery or the security handshake) is started again, up to 3 times, and the
-launcher says so; its exit statuses list every try. Once admitted, a death is the run's fault to notice.
+An agent process that dies of a signal the launcher did not send before the world heard any of its agents (a crash
+while it joins, in DDS discovery or the security handshake) is started again, up to 3 times, and the launcher
+says so; its exit statuses list every try. Once the world has its announcement, a death is the run's to notice.
 """
 import argparse
 import json
@@ -193,12 +193,13 @@ class Processes:
         self.env = dict(os.environ, SWIRL_DOMAIN=str(domain))
         self.children = {}  # name -> Popen
 
-    def start(self, name, cmd):
-        log = open(os.path.join(self.logs, name + ".log"), "a" if name in self.children else "w")
+    def start(self, name, cmd, again=False):
+        """Starts `name`; `again`: the same process once more after it died, its log and earlier tries kept."""
+        log = open(os.path.join(self.logs, name + ".log"), "a" if again else "w")
         child = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=self.env, start_new_session=True)
         child.log = log
         child.cmd = cmd
-        child.tries = self.children[name].tries + [self.children[name].returncode] if name in self.children else []
+        child.tries = self.children[name].tries + [self.children[name].returncode] if again else []
         self.children[name] = child
         return child
 
@@ -282,8 +283,8 @@ class Supervisor:
         self.next_line = time.monotonic()
 
     def restart_crashed(self, t):
-        """Starts again an agent process that died of a signal nobody sent, before the world admitted any of its
-        agents."""
+        """Starts again an agent process that died of a signal nobody sent before the world heard any of its
+        agents announce themselves."""
         for name, c in list(self.procs.children.items()):
             if not name.startswith(Processes.AGENTS) or name in self.signalled or c.poll() is None or c.returncode >= 0:
                 continue
@@ -291,11 +292,13 @@ class Supervisor:
                 continue
             ids = [i for i, host in self.host_of.items() if host == name] if name.startswith("host-") \
                 else [int(name.split("-", 1)[1])] if name.split("-", 1)[1].isdigit() else []
-            if not ids or admitted(self.args.out) & set(ids):
-                self.settled.add(c)  # a death in the run: the world notices it
+            if not ids or announced(self.args.out) & set(ids):
+                # The world heard it (it holds the announcement, or admitted or refused it): a new process would be
+                # refused as a second agent with its id, and the world notices this one's death itself.
+                self.settled.add(c)
                 continue
-            self.procs.start(name, c.cmd)
-            self.say(t, f"{name} died of signal {-c.returncode} before the world admitted it: started again "
+            self.procs.start(name, c.cmd, again=True)
+            self.say(t, f"{name} died of signal {-c.returncode} before the world heard it: started again "
                         f"({len(c.tries) + 1} of {self.RESTARTS})")
 
     def say(self, t, what):
@@ -305,9 +308,10 @@ class Supervisor:
         t = self.clock.poll()
         for k in [k for k in self.kills if k["time"] <= t]:
             self.kills.remove(k)
-            c = self.procs.children.get(self.host_of.get(k["id"], f"agent-{k['id']}"))
+            name = self.host_of.get(k["id"], f"agent-{k['id']}")
+            self.signalled.add(name)  # the schedule owns its fate from now on, even if it died just before
+            c = self.procs.children.get(name)
             if c and c.poll() is None:
-                self.signalled.add(self.host_of.get(k["id"], f"agent-{k['id']}"))
                 os.killpg(c.pid, k["signal"])
                 what = "killed agent {} (SIGKILL)" if k["signal"] == signal.SIGKILL else "agent {} leaves (SIGTERM)"
                 who = str(k["id"])
@@ -319,6 +323,7 @@ class Supervisor:
             which = ["--spec", a["spec"]] if "spec" in a else ["--id", str(a["id"]), "--start", a["start"],
                                                                "--goal", a["goal"]]
             self.procs.start(f"agent-{a['id']}", self.agent_cmd(which))
+            self.signalled.discard(f"agent-{a['id']}")
             self.say(t, f"added agent {a['id']}")
         self.restart_crashed(t)
         if self.on_terminal and time.monotonic() >= self.next_line:
@@ -331,14 +336,14 @@ class Supervisor:
             self.progress_shown = True
 
 
-def admitted(out):
-    """The ids the world's events.csv says it admitted."""
+def announced(out):
+    """The ids whose announcement the world's events.csv says it heard (join), took (admit) or refused (reject)."""
     ids = set()
     try:
         with open(os.path.join(out, "events.csv")) as f:
             for line in f:
                 cells = line.split(",", 4)
-                if len(cells) > 3 and cells[3] == "admit" and cells[2].lstrip("-").isdigit():
+                if len(cells) > 3 and cells[3] in ("join", "admit", "reject") and cells[2].lstrip("-").isdigit():
                     ids.add(int(cells[2]))
     except OSError:
         pass

@@ -83,12 +83,13 @@ def main():
     # Records that swirl_audit cannot read: the message names the file, the line, the column and the value.
     records = {}
     for name, rows in (("nan", "0,0,1,active,nan,0,0\n"), ("unknown-id", "0,0,77,active,1,0,0\n"),
-                       ("no-id-column", "")):
+                       ("no-id-column", ""), ("no-rows", None),
+                       ("repeated-row", "0,0,1,active,-4,0,0\n0,0,1,active,-4,0,0\n")):
         records[name] = os.path.join(args.work, "record-" + name)
         os.makedirs(records[name], exist_ok=True)
-        header = "step,time,id,status,x,y,z\n" if rows else "step,time,ident,status,x,y,z\n"
+        header = "step,time,id,status,x,y,z\n" if rows != "" else "step,time,ident,status,x,y,z\n"
         with open(os.path.join(records[name], "trajectories.csv"), "w") as f:
-            f.write(header + rows)
+            f.write(header + (rows or ""))
     # The processes: they must refuse before they join any DDS domain.
     process_cases = [
         ("agent-robot-in-a-scene-of-discs", [args.agent, "-s", good, "--spec", "{id: 3, start: [0, 6], goal: [0, -6], "
@@ -134,6 +135,9 @@ def main():
         ("audit-not-a-number", [args.audit, good, records["nan"]], ["trajectories.csv:2:", "x", "nan"]),
         ("audit-unknown-id", [args.audit, good, records["unknown-id"]], ["trajectories.csv:2:", "id", "77"]),
         ("audit-no-id-column", [args.audit, good, records["no-id-column"]], ["trajectories.csv:1:", "id"]),
+        ("audit-no-rows", [args.audit, good, records["no-rows"]], ["trajectories.csv:1:", "no step to audit"]),
+        ("audit-repeated-row", [args.audit, good, records["repeated-row"]],
+         ["trajectories.csv:3:", "id", "a second row of this agent in step 0"]),
         ("world-bad-domain", [args.world, good, "--out", os.path.join(args.work, "w3"), "--domain", "999"], ["--domain", "999"]),
     ]
     for name, cmd, expected in process_cases:

@@ -766,7 +766,7 @@ def test_add(args, work):
 
 
 def test_crash_before_admission(args, work):
-    """An agent process that crashes while it joins (SIGSEGV before the world admitted it, as a DDS library can) is
+    """An agent process that crashes while it joins (SIGSEGV before the world heard it, as a DDS library can) is
     started again by the launcher, which says so, and the run has both agents, who arrive. The same crash once the
     agent is in the run is not started again: the world marks it failed."""
     # A bin directory whose swirl_agent is the real one, except that agent 1's first start dies of SIGSEGV.
@@ -783,7 +783,7 @@ def test_crash_before_admission(args, work):
     out = os.path.join(work, "run")
     proc = launch(args.root, bin_dir, args.domain, scenario(args, "case1-swap"), out)
     check(os.path.exists(marker), "agent 1's first start crashed")
-    check("agent-1 died of signal 11 before the world admitted it: started again (1 of 3)" in proc.stdout,
+    check("agent-1 died of signal 11 before the world heard it: started again (1 of 3)" in proc.stdout,
           "the launcher says it started agent 1 again")
     check("agent-1 -11 then 0" in proc.stdout and "agent-2 0" in proc.stdout, "the exit statuses list both tries")
     check(proc.returncode == 0, f"the launcher exited {proc.returncode}")

@@ -89,10 +89,14 @@ def audit(program, scene_path, out, scene, summary):
         os.makedirs(doctored, exist_ok=True)
         with open(os.path.join(doctored, "trajectories.csv"), "w") as f:
             f.write(header + "".join(",".join(r) for r in rows))
-        proc = subprocess.run([program, scene_path, doctored], capture_output=True, text=True, timeout=60)
-        moved = rows[1][2] if what == "agent" else rows[0][2]
-        first_line = next((l for l in proc.stdout.splitlines() if "first collision: step 0:" in l), "")
-        check(proc.returncode == 3 and f"agent {moved} " in first_line + " ",
+        found = os.path.join(doctored, "audit.json")
+        proc = subprocess.run([program, scene_path, doctored, "--json", found], capture_output=True, text=True,
+                              timeout=60)
+        with open(found) as f:
+            planted_fcl = json.load(f)
+        # Agent B on agent A: a body collision. A's centre on a wall: a collision with it (and maybe a neighbour).
+        hit = planted_fcl["body_collisions"] >= 1 if what == "agent" else planted_fcl["obstacle_collisions"] >= 1
+        check(proc.returncode == 3 and hit and "first collision: step 0:" in proc.stdout,
               f"swirl_audit finds the planted {what} collision (exit {proc.returncode}): {proc.stdout.strip()}")
 
 

@@ -14,7 +14,7 @@
 namespace swirl::cli {
 
 /// The exit statuses every swirl program shares. swirl_agent adds 3 (rejected) and 4 (the run ended first);
-/// swirl_campaign adds 3 (a promise did not hold).
+/// swirl_campaign adds 3 (a promise did not hold); swirl_audit adds 3 (FCL found a collision).
 enum ExitStatus : int {
   kSuccess = 0,
   kFailure = 1,   ///< anything else that stopped the program
