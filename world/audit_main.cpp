@@ -2,7 +2,7 @@
 // geometry (fcl_shapes.hpp: each body's true shape at its recorded pose), and FCL's broadphase and narrowphase say
 // which bodies collide with each other or with an obstacle, and how near they came. This is a check independent of
 // swirl's own geometry (shape.hpp), which the run measured itself with.
-//   swirl_audit SCENARIO RUN_DIR [--json FILE]
+//   swirl_audit [SCENARIO] RUN_DIR [--json FILE]   (SCENARIO: by default the run's own RUN_DIR/scenario.yaml)
 // Exit status: 0 when FCL finds no collision, 3 when it finds one, 2 for bad input, 1 for other failures.
 
 #include "swirl/controller.hpp"
@@ -284,11 +284,21 @@ nlohmann::json toJson(const Findings& f) {
 
 int main(int argc, char** argv) {
   CLI::App app{"swirl_audit: measure a recorded run again with FCL, between the bodies' true shapes"};
-  std::string scenario_path, run_dir, json_path;
-  app.add_option("scenario", scenario_path, "the run's scenario YAML")->required()->check(CLI::ExistingFile);
-  app.add_option("run", run_dir, "the run directory (its trajectories.csv)")->required()->check(CLI::ExistingDirectory);
+  std::vector<std::string> paths;
+  std::string json_path;
+  app.add_option("paths", paths, "[SCENARIO] RUN_DIR: the run's scenario YAML (default RUN_DIR/scenario.yaml, the "
+                                 "run's own copy) and the run directory (its trajectories.csv)")
+      ->required()
+      ->expected(1, 2);
   app.add_option("--json", json_path, "also write the findings to this file as JSON");
   if (const auto stop = swirl::cli::parse(app, argc, argv)) return *stop;
+  const std::string run_dir = paths.back();
+  const std::string scenario_path = paths.size() == 2 ? paths.front() : run_dir + "/scenario.yaml";
+  for (const std::string& why : {CLI::ExistingFile(scenario_path), CLI::ExistingDirectory(run_dir)})
+    if (!why.empty()) {
+      std::cerr << "swirl_audit: " << why << "\n";
+      return swirl::cli::kBadInput;
+    }
 
   return swirl::cli::exitStatusOf([&] {
     const swirl::Scenario scenario = swirl::loadScenario(scenario_path);

@@ -136,6 +136,7 @@ def main():
         ("audit-unknown-id", [args.audit, good, records["unknown-id"]], ["trajectories.csv:2:", "id", "77"]),
         ("audit-no-id-column", [args.audit, good, records["no-id-column"]], ["trajectories.csv:1:", "id"]),
         ("audit-no-rows", [args.audit, good, records["no-rows"]], ["trajectories.csv:1:", "no step to audit"]),
+        ("audit-run-without-scenario", [args.audit, records["nan"]], ["record-nan/scenario.yaml"]),
         ("audit-repeated-row", [args.audit, good, records["repeated-row"]],
          ["trajectories.csv:3:", "id", "a second row of this agent in step 0"]),
         ("world-bad-domain", [args.world, good, "--out", os.path.join(args.work, "w3"), "--domain", "999"], ["--domain", "999"]),

@@ -62,6 +62,11 @@ def audit(program, scene_path, out, scene, summary):
           f"FCL: {fcl['body_collisions']} body and {fcl['obstacle_collisions']} obstacle collisions over "
           f"{fcl['steps']} steps")
     check(fcl["rows"] == summary_rows(out), f"FCL measured every recorded row ({fcl['rows']})")
+    own = os.path.join(out, "audit-own-scenario.json")  # the run's own copy of its scenario, by default
+    proc = subprocess.run([program, out, "--json", own], capture_output=True, text=True, timeout=600)
+    with open(own) as f:
+        check(proc.returncode == 0 and json.load(f) == fcl,
+              "swirl_audit RUN_DIR (the run's scenario.yaml) finds the same")
     # swirl measures the gaps within each body's sensing range; within it the least gap is the least of all.
     ring = min(a["sensing_range"] for a in summary["agents"])
     for key, ours in (("least_body_distance", summary["min_separation"]),
