@@ -46,10 +46,12 @@ struct Findings {
   std::string first_collision;   ///< where, as "step S: agent A and agent B" (empty when none)
 };
 
-/// One agent's FCL object, made once from its scenario entry.
+/// One agent's FCL object, made once from its scenario entry; the object's user data points back here (an
+/// obstacle's has none).
 struct Tracked {
   const AgentParams* params = nullptr;
   std::unique_ptr<Object> object;
+  long step = -1;  ///< the last step with a row of it
 };
 
 /// The columns of trajectories.csv the audit reads.
@@ -69,13 +71,16 @@ class Auditor {
   Auditor(const Scenario& scenario, const std::string& trajectories) : scenario_(scenario), path_(trajectories) {
     for (const AgentParams& p : scenario.agents) {
       FclPlaced placed = fclBody(p.shape, p.radius, p.start, shapeHeading(p, p.dynamics.heading));
-      Tracked t{&p, std::make_unique<Object>(placed.geometry, placed.pose)};
-      by_id_[p.id] = std::move(t);
+      Tracked& t = by_id_[p.id];
+      t.params = &p;
+      t.object = std::make_unique<Object>(placed.geometry, placed.pose);
+      t.object->setUserData(&t);
     }
     std::vector<Object*> raw;
     for (const Obstacle& o : scenario.obstacles) {
       const FclPlaced placed = fclObstacle(o);
       auto object = std::make_unique<Object>(placed.geometry, placed.pose);
+      object->setUserData(nullptr);  // FCL leaves it unset: null marks an obstacle
       object->computeAABB();
       // A wall's bounding box is infinite, which FCL's tree cannot hold: walls are measured against every body,
       // FCL's collision with the half-space itself, its distance with a cube far larger than the workspace.
@@ -85,6 +90,7 @@ class Auditor {
         const double side = 4.0 * (scenario.workspace_max - scenario.workspace_min).norm() + 100.0;
         const FclPlaced slab = fclWallSlab(*wall, centre, side);
         wall_slabs_.push_back(std::make_unique<Object>(slab.geometry, slab.pose));
+        wall_slabs_.back()->setUserData(nullptr);
         wall_slabs_.back()->computeAABB();
       } else {
         obstacles_.push_back(std::move(object));
@@ -137,10 +143,10 @@ class Auditor {
       if (it == by_id_.end())
         throw ScenarioError(path_, static_cast<int>(line_number), "id", std::to_string(id),
                             "no agent of the scenario has this id");
-      if (std::find(ids_in_step_.begin(), ids_in_step_.end(), id) != ids_in_step_.end())
+      if (it->second.step == step)
         throw ScenarioError(path_, static_cast<int>(line_number), "id", std::to_string(id),
                             "a second row of this agent in step " + std::to_string(step));
-      ids_in_step_.push_back(id);
+      it->second.step = step;
       const AgentParams& p = *it->second.params;
       const Vec3 x(number(c.x, "x"), number(c.y, "y"), c.z >= 0 ? number(c.z, "z") : 0.0);
       const double theta = c.theta >= 0 ? number(c.theta, "theta") : p.dynamics.heading;
@@ -148,7 +154,6 @@ class Auditor {
       o->setTransform(fclBodyPose(p.shape, x, shapeHeading(p, theta)));
       o->computeAABB();
       present_.push_back(o);
-      ids_[o] = id;
       ++findings_.rows;
     }
     measureStep(current);
@@ -211,21 +216,18 @@ class Auditor {
     }
     colliding_.clear();
     present_.clear();
-    ids_.clear();
-    ids_in_step_.clear();
   }
 
-  std::string nameOf(const Object* o) const {
-    const auto it = ids_.find(o);
-    return it == ids_.end() ? "an obstacle" : "agent " + std::to_string(it->second);
+  static const Tracked* bodyOf(const Object* o) { return static_cast<const Tracked*>(o->getUserData()); }
+  static bool isBody(const Object* o) { return bodyOf(o) != nullptr; }
+  static std::string nameOf(const Object* o) {
+    return isBody(o) ? "agent " + std::to_string(bodyOf(o)->params->id) : "an obstacle";
   }
-
-  bool isBody(const Object* o) const { return ids_.count(o) > 0; }
 
   /// A pair in collision this step, counted once whichever query found it; `a` is the body when one is.
   void markColliding(Object* a, Object* b) {
     if (!isBody(a)) std::swap(a, b);
-    if (isBody(b) && ids_.at(b) < ids_.at(a)) std::swap(a, b);
+    if (isBody(b) && bodyOf(b)->params->id < bodyOf(a)->params->id) std::swap(a, b);
     colliding_.insert({a, b});
   }
 
@@ -260,8 +262,6 @@ class Auditor {
   fcl::DynamicAABBTreeCollisionManagerd obstacle_tree_;
   fcl::DistanceRequestd distance_request_;
   std::vector<Object*> present_;
-  std::map<const Object*, int> ids_;
-  std::vector<int> ids_in_step_;
   std::set<std::pair<Object*, Object*>> colliding_;  ///< this step's
   long step_ = 0;
   Findings findings_;

@@ -290,9 +290,8 @@ class Supervisor:
                 continue
             if len(c.tries) >= self.RESTARTS or c in self.settled:
                 continue
-            ids = [i for i, host in self.host_of.items() if host == name] if name.startswith("host-") \
-                else [int(name.split("-", 1)[1])] if name.split("-", 1)[1].isdigit() else []
-            if not ids or announced(self.args.out) & set(ids):
+            ids = {i for i, host in self.host_of.items() if host == name} or {int(name[len("agent-"):])}
+            if announced(self.args.out) & ids:
                 # The world heard it (it holds the announcement, or admitted or refused it): a new process would be
                 # refused as a second agent with its id, and the world notices this one's death itself.
                 self.settled.add(c)
